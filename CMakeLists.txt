@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(strider VERSION 0.1.0 LANGUAGES CXX)
+
+# Release with -O3 -march=native unless the user says otherwise (DESIGN.md, "Layout").
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(STRIDER_NATIVE "Compile with -march=native" ON)
+option(STRIDER_BUILD_TESTS "Build the test suite" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+if(STRIDER_NATIVE)
+  add_compile_options(-march=native)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers -Wno-restrict)
+
+# ---- dependencies: Debian packages, see DESIGN.md "Dependencies" ----
+find_package(PkgConfig REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(Threads REQUIRED)
+# The OpenImageIO CMake config names a missing /usr/include/opencv4 on Debian 12: use pkg-config.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+
+# ---- the library: one static library per stage, dependencies flow one way ----
+function(strider_stage name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(strider_${name} STATIC ${srcs})
+  target_include_directories(strider_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(strider_${name} PUBLIC ${ARGN})
+endfunction()
+
+strider_stage(core Eigen3::Eigen PkgConfig::LIBZIP Threads::Threads)
+target_include_directories(strider_core PUBLIC ${GLM_INCLUDE_DIR})
+target_compile_definitions(strider_core PUBLIC GLM_FORCE_XYZW_ONLY
+  STRIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+strider_stage(motion strider_core tomlplusplus::tomlplusplus)
+strider_stage(render strider_core embree TBB::tbb)
+strider_stage(compose strider_render PkgConfig::OIIO)
+strider_stage(shot strider_motion strider_render strider_compose)
+
+# ---- executables ----
+add_executable(strider tools/strider_main.cpp)
+target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR})
+target_link_libraries(strider PRIVATE strider_shot)
+
+add_executable(strider-bench tools/strider_bench.cpp)
+target_include_directories(strider-bench PRIVATE ${CLI11_INCLUDE_DIR})
+target_link_libraries(strider-bench PRIVATE strider_shot)
+
+if(STRIDER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

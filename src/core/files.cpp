@@ -1,0 +1,71 @@
+#include "core/files.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace strider {
+
+std::string read_file(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) fail({path.string()}, "is a folder, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail({path.string()}, std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path temp_path_for(const fs::path& target) {
+  static std::atomic<int> counter{0};
+  fs::path dir = target.parent_path();
+  std::string name = "." + target.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
+                     std::to_string(counter++) + target.extension().string();
+  return dir / name;
+}
+
+AtomicOutput::AtomicOutput(fs::path target) : target_(std::move(target)) {
+  if (target_.has_parent_path()) ensure_directory(target_.parent_path());
+  temp_ = temp_path_for(target_);
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove(temp_, ec);
+  }
+}
+
+void AtomicOutput::commit() {
+  std::error_code ec;
+  fs::rename(temp_, target_, ec);
+  if (ec) fail({target_.string()}, "cannot move the finished file into place: " + ec.message());
+  committed_ = true;
+}
+
+void write_file_atomic(const fs::path& path, std::string_view bytes) {
+  AtomicOutput out(path);
+  {
+    std::ofstream f(out.temp(), std::ios::binary);
+    if (!f) fail({path.string()}, std::string("cannot write: ") + std::strerror(errno));
+    f.write(bytes.data(), std::streamsize(bytes.size()));
+    f.close();
+    if (!f) fail({path.string()}, "write failed (disk full?)");
+  }
+  out.commit();
+}
+
+void ensure_directory(const fs::path& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) fail({dir.string()}, "cannot create folder: " + ec.message());
+}
+
+}  // namespace strider

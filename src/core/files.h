@@ -1,0 +1,43 @@
+// File helpers: whole-file reads with clear errors, and atomic writes
+// (write to a temporary name beside the target, then rename into place), so
+// no output is ever left half written.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace strider {
+
+namespace fs = std::filesystem;
+
+// Reads a whole file; fails with "PATH: cannot open ..." when missing.
+std::string read_file(const fs::path& path);
+
+// A temporary path beside `target` that keeps its extension (image writers
+// choose the format by extension): "dir/.name.tmp-PID-N.ext".
+fs::path temp_path_for(const fs::path& target);
+
+// Owns a temporary file until commit() renames it onto the target. If the
+// object dies uncommitted (an exception), the temporary is removed.
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(fs::path target);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+  const fs::path& temp() const { return temp_; }
+  const fs::path& target() const { return target_; }
+  void commit();
+
+ private:
+  fs::path target_, temp_;
+  bool committed_ = false;
+};
+
+// Creates parent folders, writes `bytes` atomically.
+void write_file_atomic(const fs::path& path, std::string_view bytes);
+
+// Creates the folder (and parents) or fails naming it.
+void ensure_directory(const fs::path& dir);
+
+}  // namespace strider

@@ -1,0 +1,82 @@
+#include "core/log.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <mutex>
+
+namespace strider {
+namespace {
+std::mutex g_mutex;
+bool g_quiet = false;
+
+std::string format_seconds(double s) {
+  char buf[32];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%.1fs", s);
+  else std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
+  return buf;
+}
+}  // namespace
+
+void set_quiet(bool quiet) { g_quiet = quiet; }
+bool is_quiet() { return g_quiet; }
+
+void log_info(const std::string& message) {
+  if (g_quiet) return;
+  std::lock_guard lock(g_mutex);
+  std::fprintf(stderr, "%s\n", message.c_str());
+}
+
+void log_warn(const std::string& message) {
+  std::lock_guard lock(g_mutex);
+  std::fprintf(stderr, "warning: %s\n", message.c_str());
+}
+
+Progress::Progress(std::string label, int64_t total, std::string unit)
+    : label_(std::move(label)), unit_(std::move(unit)), total_(total),
+      tty_(isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
+
+Progress::~Progress() { finish(); }
+
+void Progress::advance(int64_t n) {
+  std::lock_guard lock(g_mutex);
+  done_ += n;
+  auto now = std::chrono::steady_clock::now();
+  double since = std::chrono::duration<double>(now - last_draw_).count();
+  if (since >= (tty_ ? 0.1 : 5.0)) {
+    last_draw_ = now;
+    draw(false);
+  }
+}
+
+void Progress::finish() {
+  std::lock_guard lock(g_mutex);
+  if (finished_) return;
+  finished_ = true;
+  draw(true);
+}
+
+// Caller holds g_mutex.
+void Progress::draw(bool final_line) {
+  if (g_quiet) return;
+  double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  // Short jobs stay silent: progress is for work longer than a second.
+  if (final_line && elapsed < 1.0) {
+    if (tty_ && done_ > 0 && std::chrono::duration<double>(last_draw_ - start_).count() > 0)
+      std::fprintf(stderr, "\r\033[K");
+    return;
+  }
+  if (!final_line && elapsed < 1.0) return;
+  double rate = elapsed > 0 ? done_ / elapsed : 0;
+  std::string eta = (rate > 0 && done_ < total_) ? " ETA " + format_seconds((total_ - done_) / rate) : "";
+  char line[256];
+  std::snprintf(line, sizeof line, "%s %lld/%lld %s (%.1f/s, %s)%s", label_.c_str(),
+                (long long)done_, (long long)total_, unit_.c_str(), rate,
+                format_seconds(elapsed).c_str(), final_line ? "" : eta.c_str());
+  if (tty_) std::fprintf(stderr, "\r\033[K%s%s", line, final_line ? "\n" : "");
+  else std::fprintf(stderr, "%s\n", line);
+  std::fflush(stderr);
+}
+
+}  // namespace strider

@@ -1,0 +1,34 @@
+// Logging and progress on stderr. Progress redraws one line at most ~10 times a
+// second with a rate and an ETA; when stderr is not a terminal it prints a
+// line every few seconds instead, so CI logs stay readable.
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+namespace strider {
+
+void log_info(const std::string& message);
+void log_warn(const std::string& message);
+// Silence info and progress output (warnings still print). Used by --quiet and tests.
+void set_quiet(bool quiet);
+bool is_quiet();
+
+class Progress {
+ public:
+  Progress(std::string label, int64_t total, std::string unit = "");
+  ~Progress();
+  void advance(int64_t n = 1);  // thread-safe
+  void finish();
+
+ private:
+  void draw(bool final_line);
+  std::string label_, unit_;
+  int64_t total_;
+  int64_t done_ = 0;
+  bool finished_ = false;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+};
+
+}  // namespace strider

@@ -1,0 +1,69 @@
+#include "core/text.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+namespace strider {
+
+LineReader::LineReader(std::string text, std::string file)
+    : text_(std::move(text)), file_(std::move(file)) {}
+
+bool LineReader::next(std::string_view& line) {
+  if (pos_ >= text_.size()) return false;
+  size_t end = text_.find('\n', pos_);
+  if (end == std::string::npos) end = text_.size();
+  line = std::string_view(text_).substr(pos_, end - pos_);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  pos_ = end + 1;
+  ++line_;
+  return true;
+}
+
+std::vector<std::string_view> split_tokens(std::string_view line, bool commas) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  auto is_sep = [&](char c) { return c == ' ' || c == '\t' || c == '\r' || (commas && c == ','); };
+  while (i < line.size()) {
+    while (i < line.size() && is_sep(line[i])) ++i;
+    size_t start = i;
+    while (i < line.size() && !is_sep(line[i])) ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace((unsigned char)s.front())) s.remove_prefix(1);
+  while (!s.empty() && std::isspace((unsigned char)s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::string to_lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = char(std::tolower((unsigned char)c));
+  return out;
+}
+
+double parse_double(std::string_view token, const Where& where) {
+  double value = 0;
+  const char* begin = token.data();
+  const char* end = begin + token.size();
+  if (begin != end && *begin == '+') ++begin;
+  auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end)
+    fail(where, "expected a number, found '" + std::string(token) + "'");
+  if (!std::isfinite(value))
+    fail(where, "expected a finite number, found '" + std::string(token) + "'");
+  return value;
+}
+
+long long parse_int(std::string_view token, const Where& where) {
+  long long value = 0;
+  auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec != std::errc() || ptr != token.data() + token.size())
+    fail(where, "expected an integer, found '" + std::string(token) + "'");
+  return value;
+}
+
+}  // namespace strider

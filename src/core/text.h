@@ -1,0 +1,37 @@
+// Line-oriented text parsing shared by the ASF, AMC, BVH and CSV readers:
+// LF or CRLF line endings, 1-based line numbers for error messages, and
+// strict number parsing that rejects NaN, infinity and trailing garbage.
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+
+namespace strider {
+
+class LineReader {
+ public:
+  LineReader(std::string text, std::string file);
+  // Next line without its line ending; false at end of input.
+  bool next(std::string_view& line);
+  int line_number() const { return line_; }
+  const std::string& file() const { return file_; }
+  Where where(const std::string& field = "") const { return {file_, line_, field}; }
+
+ private:
+  std::string text_, file_;
+  size_t pos_ = 0;
+  int line_ = 0;
+};
+
+// Splits on spaces, tabs and (optionally) commas; empty tokens are dropped.
+std::vector<std::string_view> split_tokens(std::string_view line, bool commas = false);
+std::string_view trim(std::string_view s);
+std::string to_lower(std::string_view s);
+
+// Parse a finite number or fail at `where` naming what was expected.
+double parse_double(std::string_view token, const Where& where);
+long long parse_int(std::string_view token, const Where& where);
+
+}  // namespace strider

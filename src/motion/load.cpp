@@ -1,0 +1,99 @@
+#include "motion/load.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/npz.h"
+#include "core/text.h"
+#include "motion/asf_amc.h"
+#include "motion/bvh.h"
+
+namespace strider {
+namespace {
+
+JointMotion load_npz_motion(const std::filesystem::path& path, double fps) {
+  NpzArchive npz = read_npz(path);
+  auto it = npz.find("joints");
+  if (it == npz.end()) fail({path.string(), 0, "joints"}, "motion .npz lacks 'joints' (frames, 21, 3)");
+  const NpyArray& a = it->second;
+  if (a.shape.size() != 3 || a.shape[1] != kJoints || a.shape[2] != 3)
+    fail({path.string(), 0, "joints"}, "expected shape (frames, 21, 3)");
+  std::vector<double> v = a.to_doubles(path.string() + ":joints");
+  JointMotion m;
+  m.name = path.stem().string();
+  m.source = path.string();
+  m.fps = 60;
+  if (auto f = npz.find("fps"); f != npz.end()) m.fps = f->second.to_doubles(path.string() + ":fps").at(0);
+  m.positions.resize(v.size() / 3);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    m.positions[i] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    if (!std::isfinite(m.positions[i].x + m.positions[i].y + m.positions[i].z))
+      fail({path.string(), 0, "joints"}, "contains NaN or infinite values");
+  }
+  if (m.frames() == 0) fail({path.string(), 0, "joints"}, "has no frames");
+  if (std::abs(m.fps - fps) > 1e-6)
+    fail({path.string(), 0, "fps"}, "motion .npz is at " + std::to_string(m.fps) + " fps; expected " + std::to_string(fps));
+  return m;
+}
+
+}  // namespace
+
+void scale_clip(Clip& clip, double k) {
+  Skeleton& s = clip.skeleton;
+  for (int j = 0; j < s.size(); ++j) {
+    s.offsets[j] *= k;
+    s.end_sites[j] *= k;
+  }
+  for (Vec3& t : clip.translations) t *= k;
+}
+
+LoadedClip load_clip(const std::filesystem::path& path, const LoadOptions& o) {
+  std::string ext = to_lower(path.extension().string());
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) fail({path.string()}, "no such file");
+  LoadedClip out;
+  if (ext == ".amc") {
+    std::filesystem::path asf = o.skeleton.empty() ? asf_for_amc(path) : std::filesystem::path(o.skeleton);
+    out.clip = read_amc(path, read_asf(asf), o.source_fps);
+  } else if (ext == ".bvh") {
+    out.clip = read_bvh(path, 1.0);
+  } else {
+    fail({path.string()}, "unknown motion format '" + ext + "' (expected .amc, .bvh or .npz)");
+  }
+  out.rig = o.joint_map.empty() ? detect_rig(out.clip.skeleton, path.string()) : read_joint_map(o.joint_map);
+  if (!o.joint_map.empty()) {
+    auto missing = missing_joints(out.clip.skeleton, out.rig);
+    if (!missing.empty()) {
+      std::string list;
+      for (auto& m : missing) list += (list.empty() ? "" : ", ") + m;
+      fail({o.joint_map}, "joint map names joints that " + path.string() + " lacks: " + list);
+    }
+  }
+  if (ext == ".bvh") {
+    double k = o.metres_per_unit > 0 ? o.metres_per_unit : guess_metres_per_unit(out.clip.skeleton, out.rig);
+    scale_clip(out.clip, k);
+  }
+  return out;
+}
+
+void place_on_ground(JointMotion& m) {
+  double floor = 1e30;
+  for (int f = 0; f < m.frames(); ++f)
+    for (int j : kFootJoints) floor = std::min(floor, m.at(f, j).y);
+  if (floor > 1e29) return;
+  for (Vec3& p : m.positions) p.y -= floor;
+}
+
+JointMotion load_motion(const std::filesystem::path& path, const LoadOptions& o) {
+  if (to_lower(path.extension().string()) == ".npz") return load_npz_motion(path, o.fps);
+  LoadedClip lc = load_clip(path, o);
+  Clip clip = resample(lc.clip, o.fps);
+  JointMotion m = extract_joints(clip, lc.rig);
+  for (const Vec3& p : m.positions)
+    if (!std::isfinite(p.x + p.y + p.z)) fail({path.string()}, "motion contains NaN or infinite values");
+  place_on_ground(m);
+  return m;
+}
+
+}  // namespace strider

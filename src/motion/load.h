@@ -1,0 +1,39 @@
+// One entry point for every motion file a user can hand strider:
+// .amc (with its .asf), .bvh (any rig the rig maps place) and strider's own
+// motion .npz. The result is a 60 fps JointMotion in metres on y = 0 ground.
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "motion/clip.h"
+#include "motion/joints.h"
+#include "motion/rig_map.h"
+
+namespace strider {
+
+struct LoadOptions {
+  std::string skeleton;       // ASF for an AMC (default: the subject's ASF beside it)
+  std::string joint_map;      // rig map file for rigs strider does not know
+  double source_fps = 120;    // AMC rate (the file stores none; CMU is 120)
+  double metres_per_unit = 0; // BVH unit override (0: joint map's, else guessed)
+  double fps = 60;            // canonical rate (DESIGN.md)
+};
+
+struct LoadedClip {
+  Clip clip;   // in metres at the source rate
+  RigMap rig;  // the map that places its 21 joints
+};
+
+// Reads an AMC or BVH into metres and picks its rig.
+LoadedClip load_clip(const std::filesystem::path& path, const LoadOptions& options = {});
+
+// Any supported motion file -> 21 joints at options.fps, ground at y = 0.
+JointMotion load_motion(const std::filesystem::path& path, const LoadOptions& options = {});
+
+// Shifts a motion so its lowest foot joint over the whole clip sits at y = 0.
+void place_on_ground(JointMotion& motion);
+
+// Scales every length of a clip (offsets, end sites, translations).
+void scale_clip(Clip& clip, double factor);
+
+}  // namespace strider

@@ -1,0 +1,178 @@
+#include "motion/rig_map.h"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/text.h"
+
+namespace strider {
+namespace {
+
+RigMap make(const char* name, std::array<std::string, kJoints> s, double units = 0) {
+  return RigMap{name, std::move(s), units};
+}
+
+// Resolves "Name" / "Name:end" to (joint index, is_end); joint -1 if absent.
+std::pair<int, bool> resolve(const Skeleton& s, const std::string& source) {
+  std::string name = source;
+  bool end = false;
+  if (name.size() > 4 && to_lower(name.substr(name.size() - 4)) == ":end") {
+    end = true;
+    name.resize(name.size() - 4);
+  }
+  return {s.find(name), end};
+}
+
+}  // namespace
+
+const std::vector<RigMap>& builtin_rigs() {
+  static const std::vector<RigMap> rigs = {
+      // Joint = start of the named ASF bone (DESIGN.md's CMU correspondence).
+      make("cmu_asf", {"root", "lfemur", "ltibia", "lfoot", "ltoes", "rfemur", "rtibia", "rfoot",
+                       "rtoes", "upperback", "thorax", "upperneck", "head", "lhumerus", "lradius",
+                       "lwrist", "lhand:end", "rhumerus", "rradius", "rwrist", "rhand:end"}, 1.0),
+      make("cgspeed_motionbuilder",
+           {"Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg", "RightLeg",
+            "RightFoot", "RightToeBase", "Spine", "Spine1", "Neck1", "Head", "LeftArm",
+            "LeftForeArm", "LeftHand", "LeftHand:end", "RightArm", "RightForeArm", "RightHand",
+            "RightHand:end"}),
+      make("cgspeed_3dsmax",
+           {"Hips", "LeftHip", "LeftKnee", "LeftAnkle", "LeftToe", "RightHip", "RightKnee",
+            "RightAnkle", "RightToe", "Chest", "Chest2", "Neck", "Head", "LeftShoulder",
+            "LeftElbow", "LeftWrist", "lhand:end", "RightShoulder", "RightElbow", "RightWrist",
+            "rhand:end"}),
+      make("iclone_cc_base",
+           {"CC_Base_Hip", "CC_Base_L_Thigh", "CC_Base_L_Calf", "CC_Base_L_Foot",
+            "CC_Base_L_ToeBase", "CC_Base_R_Thigh", "CC_Base_R_Calf", "CC_Base_R_Foot",
+            "CC_Base_R_ToeBase", "CC_Base_Spine01", "CC_Base_Spine02", "CC_Base_NeckTwist02",
+            "CC_Base_Head", "CC_Base_L_Upperarm", "CC_Base_L_Forearm", "CC_Base_L_Hand",
+            "CC_Base_L_Mid1", "CC_Base_R_Upperarm", "CC_Base_R_Forearm", "CC_Base_R_Hand",
+            "CC_Base_R_Mid1"}),
+  };
+  return rigs;
+}
+
+RigMap read_joint_map(const std::filesystem::path& path) {
+  toml::table t;
+  try {
+    t = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    fail({path.string(), int(e.source().begin.line)}, std::string(e.description()));
+  } catch (const std::exception& e) {
+    fail({path.string()}, std::string("cannot read joint map: ") + e.what());
+  }
+  RigMap rig;
+  rig.name = path.stem().string();
+  for (auto&& [key, node] : t) {
+    int line = int(node.source().begin.line);
+    if (key == "units") {
+      auto v = node.value<double>();
+      if (!v || !(*v > 0)) fail({path.string(), line, "units"}, "expected metres per file unit (> 0)");
+      rig.metres_per_unit = *v;
+    } else if (key == "name") {
+      if (auto v = node.value<std::string>()) rig.name = *v;
+    } else if (key != "joints") {
+      fail({path.string(), line, std::string(key.str())}, "unknown key (expected units, name, [joints])");
+    }
+  }
+  const toml::table* joints = t["joints"].as_table();
+  if (!joints) fail({path.string(), 0, "joints"}, "missing [joints] table naming the 21 joints");
+  for (auto&& [key, node] : *joints) {
+    int line = int(node.source().begin.line);
+    int j = joint_index(std::string(key.str()));
+    if (j < 0) fail({path.string(), line, "joints." + std::string(key.str())}, "not one of the 21 joints (see docs/joint-maps.md)");
+    auto v = node.value<std::string>();
+    if (!v || v->empty()) fail({path.string(), line, "joints." + std::string(key.str())}, "expected a joint name string");
+    rig.sources[j] = *v;
+  }
+  std::string missing;
+  for (int j = 0; j < kJoints; ++j)
+    if (rig.sources[j].empty()) missing += std::string(missing.empty() ? "" : ", ") + kJointNames[j];
+  if (!missing.empty()) fail({path.string(), 0, "joints"}, "does not map: " + missing);
+  return rig;
+}
+
+std::vector<std::string> missing_joints(const Skeleton& skeleton, const RigMap& rig) {
+  std::vector<std::string> out;
+  for (int j = 0; j < kJoints; ++j)
+    if (resolve(skeleton, rig.sources[j]).first < 0)
+      out.push_back(std::string(kJointNames[j]) + " (" + rig.sources[j] + ")");
+  return out;
+}
+
+const RigMap& detect_rig(const Skeleton& skeleton, const std::string& file) {
+  const RigMap* best = nullptr;
+  std::vector<std::string> best_missing;
+  for (const RigMap& rig : builtin_rigs()) {
+    auto missing = missing_joints(skeleton, rig);
+    if (missing.empty()) return rig;
+    if (!best || missing.size() < best_missing.size()) {
+      best = &rig;
+      best_missing = missing;
+    }
+  }
+  std::string list;
+  for (auto& m : best_missing) list += (list.empty() ? "" : ", ") + m;
+  fail({file}, "unknown rig: could not place " + std::to_string(best_missing.size()) +
+                   " of the 21 joints (closest built-in rig '" + best->name + "' lacks " + list +
+                   "); write a joint map (docs/joint-maps.md) and pass --joint-map FILE");
+}
+
+double guess_metres_per_unit(const Skeleton& s, const RigMap& rig) {
+  if (rig.metres_per_unit > 0) return rig.metres_per_unit;
+  Clip rest;
+  rest.skeleton = s;
+  rest.add_rest_frame();
+  JointMotion m = extract_joints(rest, rig);
+  double leg = glm::length(m.at(0, kLHip) - m.at(0, kLKnee)) + glm::length(m.at(0, kLKnee) - m.at(0, kLAnkle));
+  if (!(leg > 0)) return 1.0;
+  const double candidates[] = {1.0, 0.01, 0.001, 0.0254, 0.0254 / 0.45};
+  double best = 1.0, best_err = 1e30;
+  for (double c : candidates) {
+    double err = std::abs(std::log(leg * c / 0.85));
+    if (err < best_err) {
+      best_err = err;
+      best = c;
+    }
+  }
+  return best;
+}
+
+JointMotion extract_joints(const Clip& clip, const RigMap& rig) {
+  const Skeleton& s = clip.skeleton;
+  std::array<std::pair<int, bool>, kJoints> src;
+  for (int j = 0; j < kJoints; ++j) {
+    src[j] = resolve(s, rig.sources[j]);
+    if (src[j].first < 0) fail({clip.source}, "rig '" + rig.name + "' names joint '" + rig.sources[j] + "' that the skeleton lacks");
+  }
+  // For ":end" sources: the first child, else the End Site.
+  std::array<int, kJoints> end_child;
+  for (int j = 0; j < kJoints; ++j) {
+    end_child[j] = -1;
+    if (src[j].second) {
+      auto kids = s.children(src[j].first);
+      if (!kids.empty()) end_child[j] = kids[0];
+    }
+  }
+  JointMotion out;
+  out.name = clip.name;
+  out.source = clip.source;
+  out.fps = clip.fps;
+  out.positions.resize(size_t(clip.frames()) * kJoints);
+  std::vector<Vec3> pos;
+  std::vector<Quat> glob;
+  for (int f = 0; f < clip.frames(); ++f) {
+    forward_kinematics(clip, f, pos, &glob);
+    for (int j = 0; j < kJoints; ++j) {
+      int k = src[j].first;
+      if (!src[j].second) out.at(f, j) = pos[k];
+      else if (end_child[j] >= 0) out.at(f, j) = pos[end_child[j]];
+      else out.at(f, j) = pos[k] + glob[k] * s.end_sites[k];
+    }
+  }
+  return out;
+}
+
+}  // namespace strider

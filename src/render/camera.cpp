@@ -1,0 +1,58 @@
+#include "render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace strider {
+
+Ray camera_ray(const Camera& c, int width, int height, float px, float py) {
+  glm::vec3 forward = glm::normalize(c.target - c.eye);
+  glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
+  glm::vec3 up = glm::cross(right, forward);
+  float tan_half = std::tan(glm::radians(c.vfov_deg) * 0.5f);
+  float aspect = float(width) / float(height);
+  float sx = (2.0f * px / float(width) - 1.0f) * tan_half * aspect;
+  float sy = (1.0f - 2.0f * py / float(height)) * tan_half;
+  return {c.eye, glm::normalize(forward + sx * right + sy * up)};
+}
+
+Camera frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect) {
+  Camera c;
+  glm::vec3 centre = 0.5f * (lo + hi);
+  float radius = std::max(0.5f * glm::length(hi - lo), 1.0f);
+  float fov = glm::radians(c.vfov_deg);
+  float fit = std::min(fov, 2 * std::atan(std::tan(fov / 2) * aspect));
+  float distance = radius / std::sin(fit / 2) * 1.05f;
+  // From the front-left, a little above: the conventional motion-figure view.
+  glm::vec3 dir = glm::normalize(glm::vec3(0.5f, 0.45f, 0.75f));
+  c.target = centre;
+  c.eye = centre + dir * distance;
+  return c;
+}
+
+std::vector<Camera> follow_cameras(const std::vector<glm::vec3>& targets, double fps, float distance,
+                                   float height, float azimuth_deg, float smoothing_s) {
+  std::vector<Camera> out;
+  if (targets.empty()) return out;
+  // Critically damped spring (Kelly's closed form), per axis, starting at rest on the target.
+  glm::vec3 pos = targets[0], vel(0.0f);
+  float omega = 2.0f / std::max(smoothing_s, 1e-3f);
+  float dt = float(1.0 / fps);
+  float az = glm::radians(azimuth_deg);
+  glm::vec3 offset(std::sin(az) * distance, height, std::cos(az) * distance);
+  for (const glm::vec3& t : targets) {
+    float x = omega * dt;
+    float e = 1.0f / (1.0f + x + 0.48f * x * x + 0.235f * x * x * x);
+    glm::vec3 change = pos - t;
+    glm::vec3 temp = (vel + omega * change) * dt;
+    vel = (vel - omega * temp) * e;
+    pos = t + (change + temp) * e;
+    Camera c;
+    c.target = glm::vec3(pos.x, 0.85f, pos.z);
+    c.eye = c.target + offset;
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace strider

@@ -1,0 +1,119 @@
+#include "render/embree_scene.h"
+
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+
+#include "core/error.h"
+
+namespace strider {
+namespace {
+
+void on_embree_error(void*, RTCError code, const char* message) {
+  std::fprintf(stderr, "embree error %d: %s\n", int(code), message ? message : "");
+}
+
+bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
+
+}  // namespace
+
+std::string embree_isa() { return cpu_has_avx2() ? "avx2" : "sse4.2"; }
+
+RTCDevice embree_device() {
+  static RTCDevice device = [] {
+    std::string config = "isa=" + embree_isa();
+    RTCDevice d = rtcNewDevice(config.c_str());
+    if (!d) fail("cannot create the Embree device (" + config + ")");
+    rtcSetDeviceErrorFunction(d, on_embree_error, nullptr);
+    return d;
+  }();
+  return device;
+}
+
+EmbreeScene::EmbreeScene(const SceneDesc& desc) : desc_(desc) {
+  RTCDevice device = embree_device();
+  scene_ = rtcNewScene(device);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
+
+  auto attach = [&](RTCGeometry g, Surface s) {
+    rtcCommitGeometry(g);
+    unsigned id = rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+    if (surfaces_.size() <= id) surfaces_.resize(id + 1);
+    surfaces_[id] = s;
+  };
+
+  {  // ground: y = 0 square
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    float h = desc.ground.half_size;
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
+    float verts[12] = {-h, 0, -h, h, 0, -h, h, 0, h, -h, 0, h};
+    std::copy(verts, verts + 12, v);
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 2));
+    unsigned tris[6] = {0, 2, 1, 0, 3, 2};
+    std::copy(tris, tris + 6, idx);
+    attach(g, Surface::Ground);
+  }
+  if (!desc.spheres.empty()) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), desc.spheres.size()));
+    for (size_t i = 0; i < desc.spheres.size(); ++i) {
+      const Sphere& s = desc.spheres[i];
+      v[4 * i + 0] = s.centre.x;
+      v[4 * i + 1] = s.centre.y;
+      v[4 * i + 2] = s.centre.z;
+      v[4 * i + 3] = s.radius;
+    }
+    attach(g, Surface::Sphere);
+  }
+  // Capsules and polylines share one curve geometry: a segment starts at vertex index[i].
+  std::vector<float> verts;
+  std::vector<unsigned> segments;
+  auto add_vertex = [&](const glm::vec3& p, float r) {
+    verts.insert(verts.end(), {p.x, p.y, p.z, r});
+    return unsigned(verts.size() / 4 - 1);
+  };
+  for (const Capsule& c : desc.capsules) {
+    unsigned a = add_vertex(c.a, c.radius);
+    add_vertex(c.b, c.radius);
+    segments.push_back(a);
+    curve_colours_.push_back(c.colour);
+  }
+  for (const Polyline& line : desc.curves) {
+    if (line.points.size() < 2) continue;
+    unsigned first = add_vertex(line.points[0], line.radius);
+    for (size_t i = 1; i < line.points.size(); ++i) {
+      add_vertex(line.points[i], line.radius);
+      segments.push_back(first + unsigned(i - 1));
+      curve_colours_.push_back(line.colour);
+    }
+  }
+  if (!segments.empty()) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), verts.size() / 4));
+    std::copy(verts.begin(), verts.end(), v);
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), segments.size()));
+    std::copy(segments.begin(), segments.end(), idx);
+    attach(g, Surface::Curve);
+  }
+  rtcCommitScene(scene_);
+}
+
+EmbreeScene::~EmbreeScene() {
+  if (scene_) rtcReleaseScene(scene_);
+}
+
+Colour EmbreeScene::albedo(unsigned geom_id, unsigned prim_id, const glm::vec3& p) const {
+  switch (surfaces_[geom_id]) {
+    case Surface::Ground: {
+      float s = desc_.ground.checker;
+      int parity = (int(std::floor(p.x / s)) + int(std::floor(p.z / s))) & 1;
+      return parity ? desc_.ground.a : desc_.ground.b;
+    }
+    case Surface::Sphere: return desc_.spheres[prim_id].colour;
+    case Surface::Curve: return curve_colours_[prim_id];
+  }
+  return Colour(1.0f);
+}
+
+}  // namespace strider

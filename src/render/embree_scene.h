@@ -1,0 +1,40 @@
+// An Embree 3 scene built from a SceneDesc: the ground as two triangles,
+// joints as sphere points, bones and trajectories as round linear curves
+// (Embree's own primitives, no tessellation). One device per process, with
+// its ISA pinned so images are reproducible on one kind of machine.
+#pragma once
+#include <embree3/rtcore.h>
+
+#include <string>
+
+#include "render/scene.h"
+
+namespace strider {
+
+// The shared device ("isa=avx2" where the CPU has it, else "sse4.2").
+RTCDevice embree_device();
+std::string embree_isa();
+
+enum class Surface : unsigned { Ground, Sphere, Curve };  // capsules and polylines are curves
+
+class EmbreeScene {
+ public:
+  explicit EmbreeScene(const SceneDesc& desc);
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  RTCScene handle() const { return scene_; }
+  Surface surface(unsigned geom_id) const { return surfaces_[geom_id]; }
+  // Albedo of a hit at world point p.
+  Colour albedo(unsigned geom_id, unsigned prim_id, const glm::vec3& p) const;
+  const SceneDesc& desc() const { return desc_; }
+
+ private:
+  SceneDesc desc_;
+  RTCScene scene_ = nullptr;
+  std::vector<Surface> surfaces_;       // by geometry id
+  std::vector<Colour> curve_colours_;   // by primitive id of the curve geometry
+};
+
+}  // namespace strider

@@ -1,0 +1,44 @@
+// What the renderer draws, as plain geometry: it knows nothing about motion.
+// shot/ turns joints, bones, contacts and trajectories into these.
+#pragma once
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace strider {
+
+using Colour = glm::vec3;  // linear RGB albedo in [0, 1]
+
+struct Sphere {
+  glm::vec3 centre;
+  float radius;
+  Colour colour;
+};
+
+// A bone: a round linear curve from a to b (Embree closes it with spheres).
+struct Capsule {
+  glm::vec3 a, b;
+  float radius;
+  Colour colour;
+};
+
+// A connected curve (e.g. a trajectory on the ground).
+struct Polyline {
+  std::vector<glm::vec3> points;
+  float radius;
+  Colour colour;
+};
+
+struct Ground {
+  float half_size = 100;  // metres; the plane is y = 0
+  float checker = 0.5f;   // checker square size, metres
+  Colour a{0.62f, 0.62f, 0.60f}, b{0.48f, 0.48f, 0.47f};
+};
+
+struct SceneDesc {
+  std::vector<Sphere> spheres;
+  std::vector<Capsule> capsules;
+  std::vector<Polyline> curves;
+  Ground ground;
+};
+
+}  // namespace strider

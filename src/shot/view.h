@@ -1,0 +1,36 @@
+// `strider view`: render a clip as a ray-traced skeleton into numbered PNG
+// frames plus strip.png, with progress on stderr.
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "motion/load.h"
+#include "render/renderer.h"
+
+namespace strider {
+
+enum class CameraMode { Follow, Fixed };
+
+struct ViewOptions {
+  std::filesystem::path out_dir;  // default: renders/<clip name>
+  double fps = 30;                // rendered frame rate (the motion is 60 fps)
+  int width = 640, height = 360;
+  int spp = 4;
+  CameraMode camera = CameraMode::Follow;
+  int first = 0, last = -1;       // motion frames (60 fps), inclusive; -1: to the end
+  int strip_frames = 8;
+  bool write_frames = true;
+};
+
+struct ViewResult {
+  int frames_written = 0;
+  std::filesystem::path strip;
+  double seconds = 0;
+};
+
+ViewResult render_view(const JointMotion& motion, const ViewOptions& options);
+
+// The frames view renders: every round(60 / fps)-th motion frame of [first, last].
+std::vector<int> view_frames(const JointMotion& motion, const ViewOptions& options);
+
+}  // namespace strider

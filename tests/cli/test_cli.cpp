@@ -1,0 +1,122 @@
+// The strider binary as a user runs it: outputs, exit status 2 on bad input,
+// one clear message, and nothing half written.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/npz.h"
+#include "motion/bvh.h"
+#include "motion/pose_fit.h"
+#include "motion/synthetic.h"
+#include "test_support.h"
+
+using namespace strider;
+
+namespace {
+
+std::filesystem::path walk_bvh(const test::ScratchDir& dir, const std::string& prefix = "",
+                               const std::string& name = "walk.bvh") {
+  Clip c = joints_to_clip(test::walking_motion(30));
+  for (auto& n : c.skeleton.names) n = prefix + n;
+  write_bvh(dir / name, c);
+  return dir / name;
+}
+
+int count_files(const std::filesystem::path& dir) {
+  int n = 0;
+  for (auto& e : std::filesystem::recursive_directory_iterator(dir)) n += e.is_regular_file();
+  return n;
+}
+
+}  // namespace
+
+TEST(Cli, HelpListsSubcommands) {
+  std::string out;
+  EXPECT_EQ(test::run_strider("--help", &out), 0);
+  for (const char* cmd : {"view", "features", "convert"}) EXPECT_NE(out.find(cmd), std::string::npos) << out;
+  EXPECT_EQ(test::run_strider("view --help", &out), 0);
+  EXPECT_NE(out.find("--camera"), std::string::npos);
+}
+
+TEST(Cli, ViewWritesFramesAndStrip) {
+  test::ScratchDir dir;
+  auto bvh = walk_bvh(dir);
+  std::string out;
+  int rc = test::run_strider(bvh.string() + " -o " + (dir / "r").string(), &out);
+  EXPECT_EQ(rc, 2) << "a missing subcommand is a usage error";
+  rc = test::run_strider("view " + bvh.string() + " -o " + (dir / "r").string() +
+                             " --size 64x48 --spp 1 --frames 0:10 --fps 30 --camera fixed -q", &out);
+  ASSERT_EQ(rc, 0) << out;
+  for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::filesystem::exists(dir / "r" / ("frame_0000" + std::to_string(i) + ".png"))) << i;
+  EXPECT_FALSE(std::filesystem::exists(dir / "r" / "frame_00006.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "r" / "strip.png"));
+}
+
+TEST(Cli, FeaturesNpzHasTheDocumentedArrays) {
+  test::ScratchDir dir;
+  auto bvh = walk_bvh(dir);
+  std::string out;
+  ASSERT_EQ(test::run_strider("features " + bvh.string() + " -o " + (dir / "f.npz").string(), &out), 0) << out;
+  NpzArchive a = read_npz(dir / "f.npz");
+  EXPECT_EQ(a["features"].shape, (std::vector<size_t>{30, 73}));
+  EXPECT_EQ(a["joints"].shape, (std::vector<size_t>{30, 21, 3}));
+  EXPECT_EQ(a["contacts"].shape, (std::vector<size_t>{30, 4}));
+  EXPECT_EQ(a["fps"].to_doubles("fps")[0], 60);
+  EXPECT_EQ(a["source"].to_string("source"), bvh.string());
+}
+
+TEST(Cli, ConvertWritesA21JointBvh) {
+  test::ScratchDir dir;
+  auto bvh = walk_bvh(dir);
+  std::string out;
+  ASSERT_EQ(test::run_strider("convert " + bvh.string() + " -o " + (dir / "c.bvh").string(), &out), 0) << out;
+  EXPECT_NE(out.find("joint error"), std::string::npos) << out;
+  Clip c = read_bvh(dir / "c.bvh");
+  EXPECT_EQ(c.frames(), 30);
+  EXPECT_EQ(c.skeleton.find("LeftUpLeg"), 2);
+}
+
+TEST(Cli, BadInputExitsTwoAndWritesNothing) {
+  test::ScratchDir dir;
+  auto good = walk_bvh(dir);
+  std::string text;
+  {
+    std::ifstream in(good);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  auto frames_line = text.find("Frames: 30");
+  std::string absurd = text;
+  absurd.replace(frames_line, 10, "Frames: 99999999999");
+  std::string nan_row = text;
+  size_t last_row = nan_row.rfind('\n', nan_row.size() - 2);
+  nan_row.replace(last_row + 1, 1, "nan");
+  dir.write("absurd.bvh", absurd);
+  dir.write("nan.bvh", nan_row);
+  dir.write("empty.amc", "");
+  walk_bvh(dir, "x_", "rig.bvh");
+  struct Case {
+    std::string args, expect;
+  } cases[] = {
+      {"features " + (dir / "missing.bvh").string(), "missing.bvh: no such file"},
+      {"features " + (dir / "absurd.bvh").string(), "absurd frame count"},
+      {"features " + (dir / "nan.bvh").string(), "nan.bvh:"},
+      {"features " + (dir / "rig.bvh").string(), "unknown rig"},
+      {"features " + (dir / "empty.amc").string(), "empty.asf"},
+      {"features " + (dir / "notes.txt").string(), "no such file"},
+  };
+  for (const Case& c : cases) {
+    std::filesystem::path out = dir / "out" / "x.npz";
+    std::string output;
+    int rc = test::run_strider(c.args + " -o " + out.string(), &output);
+    EXPECT_EQ(rc, 2) << c.args << "\n" << output;
+    EXPECT_NE(output.find(c.expect), std::string::npos) << output;
+    EXPECT_NE(output.find("strider: error:"), std::string::npos) << output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
+    if (std::filesystem::exists(dir / "out")) EXPECT_EQ(count_files(dir / "out"), 0);
+  }
+  std::string output;
+  EXPECT_EQ(test::run_strider("view " + good.string() + " --frames 5:900 -o " + (dir / "v").string(), &output), 2);
+  EXPECT_NE(output.find("--frames"), std::string::npos) << output;
+  EXPECT_EQ(test::run_strider("view " + good.string() + " --size 64by48", &output), 2);
+  EXPECT_NE(output.find("--size"), std::string::npos) << output;
+}

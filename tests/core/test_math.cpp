@@ -1,0 +1,57 @@
+#include <gtest/gtest.h>
+
+#include "core/math.h"
+#include "core/text.h"
+
+using namespace strider;
+
+static double quat_distance(const Quat& a, const Quat& b) {
+  return 1.0 - std::abs(glm::dot(glm::normalize(a), glm::normalize(b)));
+}
+
+TEST(Math, EulerRoundTripAllOrders) {
+  const char* orders[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"};
+  for (const char* order : orders) {
+    for (Vec3 r : {Vec3(0.3, -0.7, 1.2), Vec3(-2.0, 0.4, -0.1), Vec3(0.0, 1.3, 2.9)}) {
+      Quat q = euler_to_quat(order, r);
+      Vec3 back = quat_to_euler(order, q);
+      EXPECT_LT(quat_distance(q, euler_to_quat(order, back)), 1e-12) << order;
+      EXPECT_NEAR(back.y, r.y, 1e-9) << order;  // the middle angle is unique within (-pi/2, pi/2)
+    }
+  }
+}
+
+TEST(Math, EulerOrderIsIntrinsic) {
+  // "ZYX" with (a, b, c) is Rz(a)·Ry(b)·Rx(c).
+  Quat q = euler_to_quat("ZYX", Vec3(0.5, 0.2, -0.3));
+  Quat expect = axis_rotation('z', 0.5) * axis_rotation('y', 0.2) * axis_rotation('x', -0.3);
+  EXPECT_LT(quat_distance(q, expect), 1e-14);
+}
+
+TEST(Math, YawTurnsForwardTowardLeft) {
+  // Characters face +Z with their left at +X: a positive yaw turns left.
+  Vec3 f = yaw_rotation(kPi / 2) * Vec3(0, 0, 1);
+  EXPECT_NEAR(f.x, 1, 1e-12);
+  EXPECT_NEAR(heading_of(f), kPi / 2, 1e-12);
+  EXPECT_NEAR(wrap_angle(3 * kPi / 2), -kPi / 2, 1e-12);
+}
+
+TEST(Math, RotationBetween) {
+  Vec3 a = glm::normalize(Vec3(1, 2, 3)), b = glm::normalize(Vec3(-2, 0.5, 1));
+  Vec3 r = rotation_between(a, b) * a;
+  EXPECT_LT(glm::length(r - b), 1e-12);
+  EXPECT_LT(glm::length(rotation_between(a, -a) * a + a), 1e-12);
+}
+
+TEST(Text, StrictNumbers) {
+  EXPECT_EQ(parse_double("1e-016", {}), 1e-16);
+  EXPECT_EQ(parse_double("+2.5", {}), 2.5);
+  EXPECT_THROW(parse_double("nan", {"f.bvh", 3}), InputError);
+  EXPECT_THROW(parse_double("inf", {}), InputError);
+  EXPECT_THROW(parse_double("1.0x", {}), InputError);
+  try {
+    parse_double("abc", {"f.bvh", 12, "OFFSET"});
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "f.bvh:12: OFFSET: expected a number, found 'abc'");
+  }
+}

@@ -1,0 +1,64 @@
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/npz.h"
+#include "test_support.h"
+
+using namespace strider;
+
+TEST(Npz, RoundTripStoredAndCompressed) {
+  test::ScratchDir dir;
+  for (bool compress : {false, true}) {
+    NpzArchive a;
+    a["x"] = npy_float32({1.5f, -2.0f, 3.25f, 4.0f, 5.0f, 6.0f}, {2, 3});
+    a["n"] = npy_int32({7, -8, 9}, {3});
+    a["fps"] = npy_scalar(60.0);
+    a["name"] = npy_string("16_15");
+    auto path = dir / (compress ? "c.npz" : "s.npz");
+    write_npz(path, a, compress);
+    NpzArchive b = read_npz(path);
+    ASSERT_EQ(b.size(), 4u);
+    EXPECT_EQ(b["x"].shape, (std::vector<size_t>{2, 3}));
+    EXPECT_EQ(b["x"].to_doubles("x"), (std::vector<double>{1.5, -2, 3.25, 4, 5, 6}));
+    EXPECT_EQ(b["n"].to_doubles("n"), (std::vector<double>{7, -8, 9}));
+    EXPECT_TRUE(b["fps"].shape.empty());
+    EXPECT_EQ(b["fps"].to_doubles("fps")[0], 60.0);
+    EXPECT_EQ(b["name"].to_string("name"), "16_15");
+  }
+}
+
+TEST(Npz, HeaderIsNumpyCompatible) {
+  // numpy requires the header to pad the data offset to a multiple of 64 and end in '\n'.
+  std::string bytes = encode_npy(npy_float64({1, 2, 3}, {3}));
+  ASSERT_EQ(bytes.substr(0, 6), "\x93NUMPY");
+  size_t header_len = size_t(uint8_t(bytes[8])) | (size_t(uint8_t(bytes[9])) << 8);
+  EXPECT_EQ((10 + header_len) % 64, 0u);
+  EXPECT_EQ(bytes[10 + header_len - 1], '\n');
+  EXPECT_NE(bytes.find("'descr': '<f8'"), std::string::npos);
+  EXPECT_NE(bytes.find("'shape': (3,)"), std::string::npos);
+}
+
+TEST(Npz, BadInputNamesTheFile) {
+  test::ScratchDir dir;
+  auto junk = dir.write("junk.npz", "this is not a zip archive");
+  try {
+    read_npz(junk);
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("junk.npz"), std::string::npos);
+  }
+  EXPECT_THROW(read_npz(dir / "missing.npz"), InputError);
+  std::vector<uint8_t> truncated = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, 4, 0, '{', '}'};
+  EXPECT_THROW(decode_npy(truncated, "t"), InputError);
+}
+
+TEST(Npz, FailedWriteLeavesNothingBehind) {
+  test::ScratchDir dir;
+  std::filesystem::create_directories(dir / "out.npz");  // a folder where the file should go
+  NpzArchive a;
+  a["x"] = npy_scalar(1);
+  EXPECT_THROW(write_npz(dir / "out.npz", a), InputError);
+  int files = 0;
+  for (auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
+  EXPECT_EQ(files, 0) << "no temporary file may remain";
+}

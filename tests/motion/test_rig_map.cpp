@@ -1,0 +1,90 @@
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "motion/bvh.h"
+#include "motion/load.h"
+#include "motion/pose_fit.h"
+#include "motion/synthetic.h"
+#include "test_support.h"
+
+using namespace strider;
+
+namespace {
+
+// The synthetic walk as a BVH whose joints carry unfamiliar names, in centimetres.
+std::filesystem::path custom_rig_bvh(const test::ScratchDir& dir, const JointMotion& m) {
+  Clip c = joints_to_clip(m);
+  for (auto& n : c.skeleton.names) n = "rig_" + n;
+  scale_clip(c, 100.0);
+  write_bvh(dir / "custom.bvh", c);
+  return dir / "custom.bvh";
+}
+
+}  // namespace
+
+TEST(RigMap, UnknownRigListsTheJointsItCouldNotPlace) {
+  test::ScratchDir dir;
+  auto bvh = custom_rig_bvh(dir, test::walking_motion(30));
+  try {
+    load_motion(bvh);
+    FAIL() << "expected an unknown-rig error";
+  } catch (const InputError& e) {
+    std::string msg = e.what();
+    EXPECT_NE(msg.find("custom.bvh"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("unknown rig"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("l_knee"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("--joint-map"), std::string::npos) << msg;
+  }
+}
+
+TEST(RigMap, JointMapFilePlacesACustomRig) {
+  test::ScratchDir dir;
+  JointMotion m = test::walking_motion(60);
+  auto bvh = custom_rig_bvh(dir, m);
+  const char* names[] = {"Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg", "RightLeg",
+                         "RightFoot", "RightToeBase", "Spine", "Spine1", "Neck1", "Head", "LeftArm",
+                         "LeftForeArm", "LeftHand", "LeftHandIndex1", "RightArm", "RightForeArm", "RightHand",
+                         "RightHandIndex1"};
+  std::string map = "# test rig\nunits = 0.01\n[joints]\n";
+  for (int j = 0; j < kJoints; ++j) map += std::string(kJointNames[j]) + " = \"rig_" + names[j] + "\"\n";
+  LoadOptions o;
+  o.joint_map = dir.write("rig.toml", map).string();
+  JointMotion got = load_motion(bvh, o);
+  ASSERT_EQ(got.frames(), m.frames());
+  // Same shape as the source (the loader puts the lowest foot joint on y = 0).
+  JointMotion want = m;
+  place_on_ground(want);
+  Clip fitted = joints_to_clip(m);
+  JointMotion fitted_joints = extract_joints(fitted, detect_rig(fitted.skeleton, "fitted"));
+  place_on_ground(fitted_joints);
+  double worst = 0;
+  for (size_t i = 0; i < got.positions.size(); ++i)
+    worst = std::max(worst, glm::length(got.positions[i] - fitted_joints.positions[i]));
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(RigMap, JointMapErrorsNameFileLineAndKey) {
+  test::ScratchDir dir;
+  auto expect_error = [&](const std::string& text, const std::string& want) {
+    try {
+      read_joint_map(dir.write("bad.toml", text));
+      ADD_FAILURE() << "expected: " << want;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  };
+  expect_error("[joints]\nelbow = \"x\"\n", "bad.toml:2: joints.elbow: not one of the 21 joints");
+  expect_error("unit = 2\n[joints]\n", "bad.toml:1: unit: unknown key");
+  expect_error("units = -1\n[joints]\n", "bad.toml:1: units");
+  expect_error("[joints]\nhips = \"h\"\n", "does not map: l_hip");
+  expect_error("[joints\n", "bad.toml:1");
+}
+
+TEST(RigMap, GuessesUnitsFromLegLength) {
+  JointMotion m = test::walking_motion(5);
+  for (double unit : {1.0, 0.01, 0.0254 / 0.45}) {
+    Clip c = joints_to_clip(m);
+    scale_clip(c, 1.0 / unit);  // file units
+    EXPECT_NEAR(guess_metres_per_unit(c.skeleton, detect_rig(c.skeleton, "x")), unit, 1e-12);
+  }
+}

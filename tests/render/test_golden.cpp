@@ -1,0 +1,95 @@
+// Golden image of one skeleton frame, compared with idiff-style thresholds.
+// Regenerate on purpose only: STRIDER_UPDATE_GOLDENS=1 tools/strider test -R Golden
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cstdlib>
+
+#include "compose/compare.h"
+#include "compose/picture.h"
+#include "motion/synthetic.h"
+#include "render/renderer.h"
+#include "shot/skeleton_scene.h"
+#include "test_support.h"
+
+using namespace strider;
+
+namespace {
+
+Picture render_golden_frame() {
+  JointMotion m = test::walking_motion(40, 1.2, 0.3);
+  SceneDesc desc;
+  desc.curves.push_back({ground_path(m), 0.012f, SkeletonStyle{}.path});
+  add_skeleton(desc, m, 20, {1, 1, 0, 0});
+  EmbreeScene scene(desc);
+  RenderSettings s;
+  s.width = 160;
+  s.height = 120;
+  s.spp = 4;
+  Camera cam = frame_box(glm::vec3(0.2f, 0, -2.5f), glm::vec3(2.0f, 1.7f, -0.8f), 160.0f / 120.0f);
+  return to_picture(render_image(scene, cam, s, 20));
+}
+
+}  // namespace
+
+TEST(Golden, SkeletonFrame) {
+  std::filesystem::path golden = std::filesystem::path(STRIDER_TEST_DIR) / "golden" / "skeleton_frame.png";
+  Picture actual = render_golden_frame();
+  const char* update = std::getenv("STRIDER_UPDATE_GOLDENS");
+  if (update && std::string(update) == "1") {
+    write_picture(golden, actual);
+    GTEST_SKIP() << "updated " << golden;
+  }
+  ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing; create it with STRIDER_UPDATE_GOLDENS=1";
+  Picture expected = read_picture(golden);
+  CompareResult r = compare_pictures(expected, actual, 24, 0.002);
+  ASSERT_TRUE(r.same_size);
+  if (!r.passed) {
+    write_picture("golden_skeleton_frame_actual.png", actual);
+    write_picture("golden_skeleton_frame_diff.png", r.diff);
+  }
+  EXPECT_TRUE(r.passed) << "failing pixels " << r.failing_share * 100 << "% (max diff " << r.max_difference
+                        << "); wrote golden_skeleton_frame_{actual,diff}.png in the build folder";
+}
+
+TEST(Golden, DetectsAChangedImage) {
+  // The comparison must fail on a real change: shift the skeleton 10 cm.
+  Picture a = render_golden_frame();
+  JointMotion m = test::walking_motion(40, 1.2, 0.3);
+  for (auto& p : m.positions) p.x += 0.1;
+  SceneDesc desc;
+  add_skeleton(desc, m, 20, {1, 1, 0, 0});
+  EmbreeScene scene(desc);
+  RenderSettings s;
+  s.width = 160;
+  s.height = 120;
+  Camera cam = frame_box(glm::vec3(0.2f, 0, -2.5f), glm::vec3(2.0f, 1.7f, -0.8f), 160.0f / 120.0f);
+  Picture b = to_picture(render_image(scene, cam, s, 20));
+  EXPECT_FALSE(compare_pictures(a, b).passed);
+}
+
+TEST(Render, SameBytesOnRerenderAndAnyThreadCount) {
+  Picture first = render_golden_frame();
+  Picture second = render_golden_frame();
+  EXPECT_EQ(first.rgb, second.rgb);
+  Picture one, two;
+  tbb::task_arena(1).execute([&] { one = render_golden_frame(); });
+  tbb::task_arena(2).execute([&] { two = render_golden_frame(); });
+  EXPECT_EQ(one.rgb, first.rgb);
+  EXPECT_EQ(two.rgb, first.rgb);
+}
+
+TEST(Render, CountsEveryRay) {
+  SceneDesc desc;
+  desc.spheres.push_back({glm::vec3(0, 1, 0), 0.5f, Colour(0.8f)});
+  EmbreeScene scene(desc);
+  RenderSettings s;
+  s.width = 32;
+  s.height = 24;
+  s.spp = 2;
+  RenderStats stats;
+  std::vector<RayRecord> rays;
+  render_image(scene, Camera{}, s, 0, &stats, &rays);
+  EXPECT_EQ(stats.primary_rays, uint64_t(32 * 24 * 2));
+  EXPECT_EQ(stats.total(), rays.size());
+}

@@ -1,0 +1,29 @@
+// Helpers shared by the tests: scratch folders, small input files, and the
+// location of the shared CMU data (tests that need it skip, saying so).
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace strider::test {
+
+// A fresh empty folder under the system temp dir, removed at exit of the test.
+class ScratchDir {
+ public:
+  ScratchDir();
+  ~ScratchDir();
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  std::filesystem::path write(const std::string& name, const std::string& text) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+// ../shared/mocap/cmu beside the checkout, or empty when it is not there.
+std::filesystem::path cmu_dir();
+
+// Runs the strider binary with `args` (no shell quoting needed for simple
+// args); returns the exit status and puts stderr+stdout into `output`.
+int run_strider(const std::string& args, std::string* output = nullptr);
+
+}  // namespace strider::test

@@ -1,0 +1,140 @@
+// strider command line: parses arguments (CLI11) and calls the library.
+// Every user error exits with status 2 and one line naming what was wrong.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "motion/bvh.h"
+#include "motion/features.h"
+#include "motion/load.h"
+#include "motion/motion_npz.h"
+#include "motion/pose_fit.h"
+#include "render/embree_scene.h"
+#include "shot/view.h"
+
+using namespace strider;
+
+namespace {
+
+struct MotionArgs {
+  std::string clip;
+  LoadOptions load;
+};
+
+void add_motion_args(CLI::App* cmd, MotionArgs& a) {
+  cmd->add_option("CLIP", a.clip, "motion file: .amc (with its .asf), .bvh, or strider's motion .npz")->required();
+  cmd->add_option("--skeleton", a.load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
+  cmd->add_option("--joint-map", a.load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
+  cmd->add_option("--source-fps", a.load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120);
+  cmd->add_option("--units", a.load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)");
+}
+
+void parse_frames(const std::string& spec, ViewOptions& o) {
+  if (spec.empty()) return;
+  size_t colon = spec.find(':');
+  Where w{"", 0, "--frames"};
+  try {
+    if (colon == std::string::npos) {
+      o.first = o.last = std::stoi(spec);
+    } else {
+      std::string a = spec.substr(0, colon), b = spec.substr(colon + 1);
+      o.first = a.empty() ? 0 : std::stoi(a);
+      o.last = b.empty() ? -1 : std::stoi(b);
+    }
+  } catch (const std::exception&) {
+    fail(w, "expected A:B (motion frames at 60 fps), found '" + spec + "'");
+  }
+}
+
+void parse_size(const std::string& spec, ViewOptions& o) {
+  int w = 0, h = 0;
+  char x = 0;
+  if (std::sscanf(spec.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X'))
+    fail({"", 0, "--size"}, "expected WIDTHxHEIGHT, found '" + spec + "'");
+  o.width = w;
+  o.height = h;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"strider: control inputs to human locomotion, ray-traced with Embree.\n"
+               "Motion is 60 fps, metres, Y up; see README.md and docs/."};
+  app.require_subcommand(1);
+  app.fallthrough();  // -q works before or after the subcommand
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "no progress or info output");
+
+  MotionArgs view_args;
+  ViewOptions view;
+  std::string frames_spec, size_spec = "640x360", camera = "follow";
+  std::string out_dir;
+  auto* view_cmd = app.add_subcommand("view", "render a clip as a ray-traced skeleton: frames and strip.png");
+  add_motion_args(view_cmd, view_args);
+  view_cmd->add_option("-o,--out", out_dir, "output folder (default renders/<clip name>/)");
+  view_cmd->add_option("--fps", view.fps, "rendered frames per second of motion (motion is 60 fps)")->default_val(30);
+  view_cmd->add_option("--size", size_spec, "image size WIDTHxHEIGHT")->default_val("640x360");
+  view_cmd->add_option("--spp", view.spp, "samples per pixel")->default_val(4);
+  view_cmd->add_option("--camera", camera, "follow (damped) or fixed (frames the whole motion)")
+      ->check(CLI::IsMember({"follow", "fixed"}))->default_val("follow");
+  view_cmd->add_option("--frames", frames_spec, "motion frame range A:B at 60 fps (inclusive; A: or :B open)");
+  view_cmd->add_option("--strip", view.strip_frames, "frames in strip.png")->default_val(8);
+  bool strip_only = false;
+  view_cmd->add_flag("--strip-only", strip_only, "write strip.png only, no per-frame PNGs");
+
+  MotionArgs feat_args;
+  std::string feat_out;
+  auto* feat_cmd = app.add_subcommand("features", "export the 73-value features, world joints and contacts as .npz");
+  add_motion_args(feat_cmd, feat_args);
+  feat_cmd->add_option("-o,--out", feat_out, "output .npz")->required();
+
+  MotionArgs conv_args;
+  std::string conv_out;
+  auto* conv_cmd = app.add_subcommand("convert", "write a clip as a 21-joint CMU-style BVH (metres, 60 fps)");
+  add_motion_args(conv_cmd, conv_args);
+  conv_cmd->add_option("-o,--out", conv_out, "output .bvh")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  set_quiet(quiet);
+  try {
+    if (*view_cmd) {
+      parse_frames(frames_spec, view);
+      parse_size(size_spec, view);
+      view.camera = camera == "fixed" ? CameraMode::Fixed : CameraMode::Follow;
+      view.out_dir = out_dir;
+      view.write_frames = !strip_only;
+      JointMotion m = load_motion(view_args.clip, view_args.load);
+      ViewResult r = render_view(m, view);
+      log_info("wrote " + std::to_string(r.frames_written) + " frames and " + r.strip.string() + " in " +
+               std::to_string(r.seconds).substr(0, 5) + " s (Embree ISA " + embree_isa() + ")");
+    } else if (*feat_cmd) {
+      JointMotion m = load_motion(feat_args.clip, feat_args.load);
+      Features f = compute_features(m);
+      write_motion_npz(feat_out, m, f);
+      log_info("wrote " + feat_out + ": " + std::to_string(f.frames()) + " frames x 73 features at 60 fps");
+    } else if (*conv_cmd) {
+      JointMotion m = load_motion(conv_args.clip, conv_args.load);
+      Clip clip = joints_to_clip(m);
+      write_bvh(conv_out, clip);
+      FitError e = fit_error(clip, m);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "wrote %s: %d frames, joint error mean %.2f mm, max %.2f mm (bone-length variation)",
+                    conv_out.c_str(), clip.frames(), e.mean_m * 1000, e.max_m * 1000);
+      log_info(buf);
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "strider: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "strider: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
