@@ -5,15 +5,20 @@
 
 namespace strider {
 
-Ray camera_ray(const Camera& c, int width, int height, float px, float py) {
-  glm::vec3 forward = glm::normalize(c.target - c.eye);
-  glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
-  glm::vec3 up = glm::cross(right, forward);
+CameraRays::CameraRays(const Camera& c, int width, int height)
+    : eye(c.eye), inv_width(1.0f / float(width)), inv_height(1.0f / float(height)) {
+  forward = glm::normalize(c.target - c.eye);
+  glm::vec3 r = glm::normalize(glm::cross(forward, c.up));
+  glm::vec3 u = glm::cross(r, forward);
   float tan_half = std::tan(glm::radians(c.vfov_deg) * 0.5f);
-  float aspect = float(width) / float(height);
-  float sx = (2.0f * px / float(width) - 1.0f) * tan_half * aspect;
-  float sy = (1.0f - 2.0f * py / float(height)) * tan_half;
-  return {c.eye, glm::normalize(forward + sx * right + sy * up)};
+  right = r * (tan_half * float(width) / float(height));
+  up = u * tan_half;
+}
+
+Ray CameraRays::at(float px, float py) const {
+  float sx = 2.0f * px * inv_width - 1.0f;
+  float sy = 1.0f - 2.0f * py * inv_height;
+  return {eye, glm::normalize(forward + sx * right + sy * up)};
 }
 
 Camera frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect) {

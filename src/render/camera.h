@@ -16,8 +16,19 @@ struct Ray {
   glm::vec3 origin, direction;  // direction is unit length
 };
 
-// Ray through the image point (px, py) in pixels (0,0 top-left).
-Ray camera_ray(const Camera& camera, int width, int height, float px, float py);
+// The camera's basis precomputed for an image size, so a ray costs a few
+// multiply-adds (it is built once per frame, not once per sample).
+struct CameraRays {
+  CameraRays(const Camera& camera, int width, int height);
+  // Ray through the image point (px, py) in pixels (0,0 top-left).
+  Ray at(float px, float py) const;
+  glm::vec3 eye, forward, right, up;  // right and up scaled to the image plane at distance 1
+  float inv_width, inv_height;
+};
+
+inline Ray camera_ray(const Camera& camera, int width, int height, float px, float py) {
+  return CameraRays(camera, width, height).at(px, py);
+}
 
 // A camera looking at the box [lo, hi] (metres) from a 3/4 front view so the
 // whole box fits the frame at the given aspect.

@@ -92,6 +92,7 @@ Image render_image(const EmbreeScene& scene, const Camera& camera, const RenderS
   const float cos_sun = std::cos(glm::radians(s.sun_angle_deg));
   std::atomic<uint64_t> primary{0}, shadow{0};
   std::mutex record_mutex;
+  const CameraRays rays(camera, s.width, s.height);
   tbb::parallel_for(
       tbb::blocked_range2d<int>(0, s.height, kTile, 0, s.width, kTile),
       [&](const tbb::blocked_range2d<int>& r) {
@@ -109,7 +110,7 @@ Image render_image(const EmbreeScene& scene, const Camera& camera, const RenderS
             for (int i = 0; i < spp; ++i) {
               float px = float(x) + (float(i) + rng.uniform()) / float(spp);
               float py = float(y) + (float(perm[i]) + rng.uniform()) / float(spp);
-              sum += shade_sample(tr, s, camera_ray(camera, s.width, s.height, px, py), rng, cos_sun);
+              sum += shade_sample(tr, s, rays.at(px, py), rng, cos_sun);
             }
             float* out = image.at(x, y);
             out[0] = sum.x / float(spp);
