@@ -1,5 +1,6 @@
 // strider-bench: performance figures, printed (never asserted in tests).
 //   strider-bench render [--size 640x360] [--spp 4] [--repeat 9] [--clip FILE]
+//   strider-bench contacts [--data ../shared/mocap/cmu/asfamc]
 // Renders the skeleton scene and, in the same run, traces exactly the same
 // rays with a bare Embree loop (rtcIntersect1 / rtcOccluded1 over TBB), so the
 // ratio shows what shading, sampling and bookkeeping cost on top of Embree.
@@ -12,6 +13,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "motion/contacts.h"
 #include "motion/load.h"
 #include "render/embree_scene.h"
 #include "render/renderer.h"
@@ -114,6 +116,40 @@ int bench_render(int width, int height, int spp, int repeat, const std::string& 
   return 0;
 }
 
+// Agreement of strider's contact detector with the detector of Holden's
+// later learned-motion-matching pipeline (speed < 0.15 m/s by central
+// differences, no height gate, the same 5-frame majority filter), over every
+// AMC in a folder, plus the stance share each finds.
+int bench_contacts(const std::string& dir) {
+  ContactParams ours, lmm;
+  lmm.heel_height = lmm.toe_height = 1e9;
+  lmm.max_speed = 0.15;
+  long long frames = 0, agree = 0, on_ours = 0, on_lmm = 0;
+  int clips = 0;
+  for (auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".amc") continue;
+    LoadOptions o;
+    if (e.path().stem().string().rfind("35_", 0) == 0) o.skeleton = (e.path().parent_path() / "09.asf").string();
+    JointMotion m = load_motion(e.path(), o);
+    auto a = detect_contacts(m, ours), b = detect_contacts(m, lmm);
+    for (size_t f = 0; f < a.size(); ++f)
+      for (int k = 0; k < 4; ++k) {
+        ++frames;
+        agree += a[f][k] == b[f][k];
+        on_ours += a[f][k];
+        on_lmm += b[f][k];
+      }
+    ++clips;
+  }
+  if (frames == 0) fail({dir}, "no .amc clips found");
+  std::printf("contact detectors over %d clips, %lld foot-frames at 60 fps\n", clips, frames);
+  std::printf("  strider (heel < %.2f m, toe < %.2f m, speed < %.2f m/s): contact %.1f%% of foot-frames\n",
+              ours.heel_height, ours.toe_height, ours.max_speed, 100.0 * on_ours / frames);
+  std::printf("  LMM-style (speed < 0.15 m/s):                           contact %.1f%%\n", 100.0 * on_lmm / frames);
+  std::printf("  agreement                                               %.1f%%\n", 100.0 * agree / frames);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -126,11 +162,15 @@ int main(int argc, char** argv) {
   render->add_option("--spp", spp, "samples per pixel")->default_val(4);
   render->add_option("--repeat", repeat, "runs; the median is reported")->default_val(9);
   render->add_option("--clip", clip, "motion file to pose the skeleton from (default: a synthetic pose)");
+  std::string contacts_dir = "../shared/mocap/cmu/asfamc";
+  auto* contacts = app.add_subcommand("contacts", "agreement of the contact detector with a speed-only one on CMU clips");
+  contacts->add_option("--data", contacts_dir, "folder of .amc clips")->default_val(contacts_dir);
   CLI11_PARSE(app, argc, argv);
   try {
     int w = 0, h = 0;
     if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16) fail({"", 0, "--size"}, "expected WIDTHxHEIGHT");
     if (*render) return bench_render(w, h, std::max(spp, 1), std::max(repeat, 1), clip);
+    if (*contacts) return bench_contacts(contacts_dir);
   } catch (const InputError& e) {
     std::fprintf(stderr, "strider-bench: error: %s\n", e.what());
     return 2;
