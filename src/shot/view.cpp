@@ -63,8 +63,12 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
   std::vector<int> strip_index = evenly_spaced(0, int(frames.size()) - 1, o.strip_frames);
   std::vector<StripPanel> panels;
   ViewResult result;
-  Progress progress("rendering " + m.name, int64_t(frames.size()), "frames");
+  auto in_strip = [&](size_t i) {
+    return std::find(strip_index.begin(), strip_index.end(), int(i)) != strip_index.end();
+  };
+  Progress progress("rendering " + m.name, int64_t(o.write_frames ? frames.size() : strip_index.size()), "frames");
   for (size_t i = 0; i < frames.size(); ++i) {
+    if (!o.write_frames && !in_strip(i)) continue;  // --strip-only renders just the strip's frames
     int f = frames[i];
     SceneDesc desc;
     desc.curves.push_back({path, SkeletonStyle{}.path_radius, SkeletonStyle{}.path});
@@ -77,7 +81,7 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
       write_picture(dir / name, pic);
       ++result.frames_written;
     }
-    if (std::find(strip_index.begin(), strip_index.end(), int(i)) != strip_index.end()) {
+    if (in_strip(i)) {
       char caption[32];
       std::snprintf(caption, sizeof caption, "t = %.2f s", f / m.fps);
       panels.push_back({std::move(pic), caption});

@@ -88,3 +88,27 @@ TEST(RigMap, GuessesUnitsFromLegLength) {
     EXPECT_NEAR(guess_metres_per_unit(c.skeleton, detect_rig(c.skeleton, "x")), unit, 1e-12);
   }
 }
+
+TEST(RigMap, DetectsTheCgspeed3dsMaxNaming) {
+  // The cgspeed "3dsMax-friendly" names of the CMU skeleton, on our exported hierarchy.
+  Clip c = joints_to_clip(test::walking_motion(5));
+  const std::pair<const char*, const char*> rename[] = {
+      {"LeftUpLeg", "LeftHip"}, {"LeftLeg", "LeftKnee"}, {"LeftFoot", "LeftAnkle"}, {"LeftToeBase", "LeftToe"},
+      {"RightUpLeg", "RightHip"}, {"RightLeg", "RightKnee"}, {"RightFoot", "RightAnkle"},
+      {"RightToeBase", "RightToe"}, {"LowerBack", "lowerback"}, {"Spine", "Chest"}, {"Spine1", "Chest2"},
+      {"Neck1", "Neck"}, {"LeftShoulder", "LeftCollar"}, {"LeftArm", "LeftShoulder"},
+      {"LeftForeArm", "LeftElbow"}, {"LeftHand", "LeftWrist"}, {"LeftHandIndex1", "lhand"},
+      {"RightShoulder", "RightCollar"}, {"RightArm", "RightShoulder"}, {"RightForeArm", "RightElbow"},
+      {"RightHand", "RightWrist"}, {"RightHandIndex1", "rhand"}};
+  for (auto& name : c.skeleton.names)
+    for (auto [from, to] : rename)
+      if (name == from) {
+        name = to;
+        break;
+      }
+  const RigMap& rig = detect_rig(c.skeleton, "max.bvh");
+  EXPECT_EQ(rig.name, "cgspeed_3dsmax");
+  JointMotion m = extract_joints(c, rig);
+  // 'lhand:end' is the End Site of lhand: 5 cm past the hand joint along the arm.
+  EXPECT_NEAR(glm::length(m.at(0, kLHandTip) - m.at(0, kLWrist)), 0.10 + 0.05, 0.03);
+}
