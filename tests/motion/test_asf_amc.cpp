@@ -121,6 +121,21 @@ TEST(AsfAmc, RadiansAndDefaultRate) {
   expect_vec(p[c.skeleton.find("ltibia")], Vec3(0, 20, -10) * kM, "knee");
 }
 
+TEST(AsfAmc, RootChannelOrderFromTheAsf) {
+  // Rotations first, then translations, with the root's axis rotated: the
+  // same motion as the standard order once the values are permuted.
+  test::ScratchDir dir;
+  std::string asf_text = kAsf;
+  asf_text.replace(asf_text.find("order TX TY TZ RX RY RZ"), 23, "order RY RX RZ TX TY TZ");
+  AsfSkeleton asf = read_asf(dir.write("07.asf", asf_text));
+  EXPECT_EQ(asf.root_order, (std::vector<std::string>{"RY", "RX", "RZ", "TX", "TY", "TZ"}));
+  Clip c = read_amc(dir.write("07_04.amc", "1\nroot 90 0 0 1 20 0\nlfemur 0 0 0\nltibia 90\narm 90\n"), asf);
+  std::vector<Vec3> p;
+  forward_kinematics(c, 0, p);
+  expect_vec(p[c.skeleton.find("ltibia")], Vec3(1, 10, 0) * kM, "knee");
+  expect_vec(end_of(c, 0, c.skeleton.find("ltibia")), Vec3(-7, 10, 0) * kM, "ankle");
+}
+
 TEST(AsfAmc, BadInputNamesFileAndLine) {
   test::ScratchDir dir;
   AsfSkeleton asf = read_asf(dir.write("07.asf", kAsf));

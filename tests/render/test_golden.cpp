@@ -16,8 +16,10 @@ using namespace strider;
 
 namespace {
 
-Picture render_golden_frame() {
+// The golden scene: one frame of the synthetic walk, optionally shifted sideways.
+Picture render_golden_frame(double shift_x = 0) {
   JointMotion m = test::walking_motion(40, 1.2, 0.3);
+  for (auto& p : m.positions) p.x += shift_x;
   SceneDesc desc;
   desc.curves.push_back({ground_path(m), 0.012f, SkeletonStyle{}.path});
   add_skeleton(desc, m, 20, {1, 1, 0, 0});
@@ -54,18 +56,10 @@ TEST(Golden, SkeletonFrame) {
 
 TEST(Golden, DetectsAChangedImage) {
   // The comparison must fail on a real change: shift the skeleton 10 cm.
-  Picture a = render_golden_frame();
-  JointMotion m = test::walking_motion(40, 1.2, 0.3);
-  for (auto& p : m.positions) p.x += 0.1;
-  SceneDesc desc;
-  add_skeleton(desc, m, 20, {1, 1, 0, 0});
-  EmbreeScene scene(desc);
-  RenderSettings s;
-  s.width = 160;
-  s.height = 120;
-  Camera cam = frame_box(glm::vec3(0.2f, 0, -2.5f), glm::vec3(2.0f, 1.7f, -0.8f), 160.0f / 120.0f);
-  Picture b = to_picture(render_image(scene, cam, s, 20));
-  EXPECT_FALSE(compare_pictures(a, b).passed);
+  CompareResult r = compare_pictures(render_golden_frame(), render_golden_frame(0.1));
+  EXPECT_TRUE(r.same_size);
+  EXPECT_FALSE(r.passed);
+  EXPECT_GT(r.failing_share, 0.002);
 }
 
 TEST(Render, SameBytesOnRerenderAndAnyThreadCount) {
