@@ -16,7 +16,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(STRIDER_NATIVE)
   add_compile_options(-march=native)
 endif()
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers -Wno-restrict)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers -Wno-restrict -Wno-maybe-uninitialized)
 
 # ---- dependencies: Debian packages, see DESIGN.md "Dependencies" ----
 find_package(PkgConfig REQUIRED)
@@ -44,6 +44,9 @@ target_include_directories(strider_core PUBLIC ${GLM_INCLUDE_DIR})
 target_compile_definitions(strider_core PUBLIC GLM_FORCE_XYZW_ONLY
   STRIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 strider_stage(motion strider_core tomlplusplus::tomlplusplus)
+# nn/ is header-only so far (layers are templates over the scalar type).
+add_library(strider_nn INTERFACE)
+target_link_libraries(strider_nn INTERFACE strider_core)
 strider_stage(render strider_core embree TBB::tbb)
 strider_stage(compose strider_render PkgConfig::OIIO)
 strider_stage(shot strider_motion strider_render strider_compose)

@@ -4,7 +4,7 @@ include(GoogleTest)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 add_executable(strider_tests ${test_sources} test_support.cpp)
 target_include_directories(strider_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strider_tests PRIVATE strider_shot GTest::gtest GTest::gtest_main)
+target_link_libraries(strider_tests PRIVATE strider_shot strider_nn GTest::gtest GTest::gtest_main)
 target_compile_definitions(strider_tests PRIVATE
   STRIDER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STRIDER_BINARY="$<TARGET_FILE:strider>")

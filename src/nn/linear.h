@@ -1,0 +1,41 @@
+// Fully connected layer: y = x·Wᵀ + b.
+//   x (N, in), W (out, in), b (1, out), y (N, out)
+// backward: dW += dyᵀ·x, db += Σ_rows dy, dx = dy·W.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "nn/tensor.h"
+
+namespace strider::nn {
+
+template <typename T>
+struct Linear {
+  Param<T> weight, bias;
+
+  Linear() = default;
+  Linear(const std::string& name, int in, int out) : weight(name + ".weight", out, in), bias(name + ".bias", 1, out) {}
+
+  // PyTorch's default: U(-1/sqrt(in), 1/sqrt(in)) for weight and bias, from a seeded stream.
+  void init(std::mt19937_64& rng) {
+    T bound = T(1) / std::sqrt(T(weight.value.cols()));
+    std::uniform_real_distribution<double> u(-double(bound), double(bound));
+    for (Eigen::Index i = 0; i < weight.value.size(); ++i) weight.value.data()[i] = T(u(rng));
+    for (Eigen::Index i = 0; i < bias.value.size(); ++i) bias.value.data()[i] = T(u(rng));
+  }
+
+  void forward(const Matrix<T>& x, Matrix<T>& y) const {
+    y.noalias() = x * weight.value.transpose();
+    y.rowwise() += bias.value.row(0);
+  }
+
+  // Accumulates parameter gradients; writes dx when given.
+  void backward(const Matrix<T>& x, const Matrix<T>& dy, Matrix<T>* dx) {
+    weight.grad.noalias() += dy.transpose() * x;
+    bias.grad.row(0) += dy.colwise().sum();
+    if (dx) dx->noalias() = dy * weight.value;
+  }
+};
+
+}  // namespace strider::nn

@@ -1,0 +1,29 @@
+// Plain buffers for the network stack: row-major Eigen matrices whose rows
+// are samples (batch × time flattened) and columns features. Every layer is a
+// forward/backward pair over these, templated on the scalar so gradient
+// checks run in double and training in float. Knows nothing about motion.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+
+namespace strider::nn {
+
+template <typename T>
+using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+template <typename T>
+using Vector = Eigen::Matrix<T, 1, Eigen::Dynamic, Eigen::RowMajor>;
+
+// A trainable tensor with its gradient and Adam moments.
+template <typename T>
+struct Param {
+  std::string name;
+  Matrix<T> value, grad, m, v;
+
+  Param() = default;
+  Param(std::string n, Eigen::Index rows, Eigen::Index cols)
+      : name(std::move(n)), value(Matrix<T>::Zero(rows, cols)), grad(Matrix<T>::Zero(rows, cols)),
+        m(Matrix<T>::Zero(rows, cols)), v(Matrix<T>::Zero(rows, cols)) {}
+  void zero_grad() { grad.setZero(); }
+};
+
+}  // namespace strider::nn

@@ -1,0 +1,123 @@
+#include <gtest/gtest.h>
+
+#include "nn/activations.h"
+#include "nn/adam.h"
+#include "nn/linear.h"
+#include "nn/loss.h"
+#include "nn/gradcheck.h"
+
+using namespace strider;
+using test::MatrixD;
+
+namespace {
+// A fixed random projection turns any layer output into a scalar loss.
+double project(const MatrixD& y, const MatrixD& w) { return y.cwiseProduct(w).sum(); }
+}  // namespace
+
+TEST(NnLinear, ForwardMatchesDefinition) {
+  nn::Linear<double> lin("l", 3, 2);
+  lin.weight.value << 1, 2, 3, -1, 0, 4;
+  lin.bias.value << 0.5, -0.5;
+  MatrixD x(1, 3), y;
+  x << 1, 1, 2;
+  lin.forward(x, y);
+  EXPECT_DOUBLE_EQ(y(0, 0), 1 + 2 + 6 + 0.5);
+  EXPECT_DOUBLE_EQ(y(0, 1), -1 + 0 + 8 - 0.5);
+}
+
+TEST(NnLinear, GradientsMatchFiniteDifferences) {
+  nn::Linear<double> lin("l", 5, 4);
+  std::mt19937_64 rng(7);
+  lin.init(rng);
+  MatrixD x = test::random_matrix(6, 5, 1), w = test::random_matrix(6, 4, 2), y, dx;
+  auto loss = [&] {
+    lin.forward(x, y);
+    return project(y, w);
+  };
+  lin.weight.zero_grad();
+  lin.bias.zero_grad();
+  lin.forward(x, y);
+  lin.backward(x, w, &dx);  // d(project)/dy = w
+  EXPECT_LT(test::relative_error(dx, test::numeric_gradient(x, loss)), 1e-8);
+  EXPECT_LT(test::relative_error(lin.weight.grad, test::numeric_gradient(lin.weight.value, loss)), 1e-8);
+  EXPECT_LT(test::relative_error(lin.bias.grad, test::numeric_gradient(lin.bias.value, loss)), 1e-8);
+}
+
+TEST(NnLinear, SeededInitIsDeterministicAndBounded) {
+  nn::Linear<float> a("a", 64, 8), b("b", 64, 8);
+  std::mt19937_64 r1(42), r2(42);
+  a.init(r1);
+  b.init(r2);
+  EXPECT_EQ(a.weight.value, b.weight.value);
+  EXPECT_LE(a.weight.value.cwiseAbs().maxCoeff(), 1.0f / 8.0f);
+}
+
+TEST(NnActivations, GradientsMatchFiniteDifferences) {
+  MatrixD x = test::random_matrix(4, 7, 3), w = test::random_matrix(4, 7, 4), y, dx;
+  // Keep ReLU inputs away from its kink so central differences are valid.
+  MatrixD xr = x.unaryExpr([](double v) { return std::abs(v) < 1e-3 ? v + 0.01 : v; });
+  auto relu_loss = [&] {
+    nn::relu_forward(xr, y);
+    return project(y, w);
+  };
+  nn::relu_backward(xr, w, dx);
+  EXPECT_LT(test::relative_error(dx, test::numeric_gradient(xr, relu_loss)), 1e-8);
+  auto gelu_loss = [&] {
+    nn::gelu_forward(x, y);
+    return project(y, w);
+  };
+  nn::gelu_backward(x, w, dx);
+  EXPECT_LT(test::relative_error(dx, test::numeric_gradient(x, gelu_loss)), 1e-8);
+  MatrixD one(1, 3), out;
+  one << -1, 0, 1;
+  nn::gelu_forward(one, out);
+  EXPECT_NEAR(out(0, 2), 0.8413447460685429, 1e-12);  // 1·Φ(1)
+  EXPECT_NEAR(out(0, 0), -0.15865525393145707, 1e-12);
+}
+
+TEST(NnLoss, GradientsMatchFiniteDifferences) {
+  MatrixD y = test::random_matrix(5, 3, 5), t = test::random_matrix(5, 3, 6), dy, scratch;
+  double v = nn::mse_loss(y, t, dy);
+  EXPECT_NEAR(v, (y - t).squaredNorm() / 15, 1e-15);
+  EXPECT_LT(test::relative_error(dy, test::numeric_gradient(y, [&] { return nn::mse_loss(y, t, scratch); })), 1e-8);
+  nn::l1_loss(y, t, dy);
+  EXPECT_LT(test::relative_error(dy, test::numeric_gradient(y, [&] { return nn::l1_loss(y, t, scratch); })), 1e-8);
+  nn::Param<double> p("p", 3, 4);
+  p.value = test::random_matrix(3, 4, 8);
+  double penalty = nn::l1_penalty(p, 0.0006);
+  EXPECT_NEAR(penalty, 0.0006 * p.value.cwiseAbs().sum(), 1e-15);
+  nn::Param<double> q = p;
+  q.zero_grad();
+  auto pen = [&] {
+    nn::Param<double> tmp = q;
+    return nn::l1_penalty(tmp, 0.0006);
+  };
+  nn::l1_penalty(q, 0.0006);
+  EXPECT_LT(test::relative_error(q.grad, test::numeric_gradient(q.value, pen)), 1e-8);
+}
+
+TEST(NnAdam, FirstStepAndConvergence) {
+  nn::Param<double> p("p", 1, 2);
+  p.value << 3, -2;
+  nn::Adam<double> adam({.lr = 0.1});
+  p.grad << 6, -4;  // gradient of x² + y²
+  adam.step({&p});
+  // Adam's first step moves each coordinate by lr against the gradient's sign.
+  EXPECT_NEAR(p.value(0, 0), 2.9, 1e-6);
+  EXPECT_NEAR(p.value(0, 1), -1.9, 1e-6);
+  for (int i = 0; i < 500; ++i) {
+    p.grad = 2 * p.value;
+    adam.step({&p});
+  }
+  EXPECT_LT(p.value.norm(), 1e-2);
+}
+
+TEST(NnAdam, ClippingAndDecoupledDecay) {
+  nn::Param<double> p("p", 1, 1);
+  p.value << 1;
+  p.grad << 100;
+  nn::Adam<double> adam({.lr = 0.01, .weight_decay = 0.5, .clip_norm = 1.0});
+  EXPECT_NEAR(adam.step({&p}), 100, 1e-12);  // reports the norm before clipping
+  // decay: 1 - 0.01·0.5 = 0.995, then the Adam step of 0.01
+  EXPECT_NEAR(p.value(0, 0), 0.995 - 0.01, 1e-6);
+}
