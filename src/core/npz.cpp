@@ -30,8 +30,8 @@ NpyArray make_array(const std::vector<T>& values, std::vector<size_t> shape, con
   NpyArray a;
   a.dtype = dtype;
   a.shape = std::move(shape);
-  a.bytes.resize(values.size() * sizeof(T));
-  if (!values.empty()) std::memcpy(a.bytes.data(), values.data(), a.bytes.size());
+  const auto* src = reinterpret_cast<const uint8_t*>(values.data());
+  a.bytes.assign(src, src + values.size() * sizeof(T));
   return a;
 }
 
