@@ -86,10 +86,7 @@ int bench_render(int width, int height, int spp, int repeat, const std::string& 
   std::vector<RayRecord> rays;
   for (int i = 0; i < repeat; ++i) {
     auto t0 = Clock::now();
-    SceneDesc desc;
-    desc.curves.push_back({ground_path(m), 0.012f, SkeletonStyle{}.path});
-    add_skeleton(desc, m, frame, contacts);
-    EmbreeScene scene(desc);
+    EmbreeScene scene(skeleton_frame_scene(m, frame, contacts, ground_path(m)));
     auto t1 = Clock::now();
     RenderStats st;
     render_image(scene, cam, s, uint32_t(frame), &st);

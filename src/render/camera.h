@@ -26,9 +26,6 @@ struct CameraRays {
   float inv_width, inv_height;
 };
 
-inline Ray camera_ray(const Camera& camera, int width, int height, float px, float py) {
-  return CameraRays(camera, width, height).at(px, py);
-}
 
 // A camera looking at the box [lo, hi] (metres) from a 3/4 front view so the
 // whole box fits the frame at the given aspect.

@@ -31,4 +31,12 @@ void add_skeleton(SceneDesc& scene, const JointMotion& m, int f, const std::arra
   }
 }
 
+SceneDesc skeleton_frame_scene(const JointMotion& m, int frame, const std::array<uint8_t, 4>& contacts,
+                               const std::vector<glm::vec3>& path, const SkeletonStyle& style) {
+  SceneDesc desc;
+  if (!path.empty()) desc.curves.push_back({path, style.path_radius, style.path});
+  add_skeleton(desc, m, frame, contacts, style);
+  return desc;
+}
+
 }  // namespace strider

@@ -21,6 +21,10 @@ struct SkeletonStyle {
 // The root path (hips projected to just above the ground), every `step` frames.
 std::vector<glm::vec3> ground_path(const JointMotion& motion, int step = 2);
 
+// One frame's whole scene: the root path on the ground plus the skeleton.
+SceneDesc skeleton_frame_scene(const JointMotion& motion, int frame, const std::array<uint8_t, 4>& contacts,
+                               const std::vector<glm::vec3>& path, const SkeletonStyle& style = {});
+
 void add_skeleton(SceneDesc& scene, const JointMotion& motion, int frame,
                   const std::array<uint8_t, 4>& contacts, const SkeletonStyle& style = {});
 

@@ -70,10 +70,7 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
   for (size_t i = 0; i < frames.size(); ++i) {
     if (!o.write_frames && !in_strip(i)) continue;  // --strip-only renders just the strip's frames
     int f = frames[i];
-    SceneDesc desc;
-    desc.curves.push_back({path, SkeletonStyle{}.path_radius, SkeletonStyle{}.path});
-    add_skeleton(desc, m, f, contacts[size_t(f)]);
-    EmbreeScene scene(desc);
+    EmbreeScene scene(skeleton_frame_scene(m, f, contacts[size_t(f)], path));
     Picture pic = to_picture(render_image(scene, cameras[size_t(f)], settings, uint32_t(f)));
     if (o.write_frames) {
       char name[32];

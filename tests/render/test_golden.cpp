@@ -20,10 +20,7 @@ namespace {
 Picture render_golden_frame(double shift_x = 0) {
   JointMotion m = test::walking_motion(40, 1.2, 0.3);
   for (auto& p : m.positions) p.x += shift_x;
-  SceneDesc desc;
-  desc.curves.push_back({ground_path(m), 0.012f, SkeletonStyle{}.path});
-  add_skeleton(desc, m, 20, {1, 1, 0, 0});
-  EmbreeScene scene(desc);
+  EmbreeScene scene(skeleton_frame_scene(m, 20, {1, 1, 0, 0}, ground_path(m)));
   RenderSettings s;
   s.width = 160;
   s.height = 120;
