@@ -25,6 +25,8 @@ find_package(TBB REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 # The OpenImageIO CMake config names a missing /usr/include/opencv4 on Debian 12: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
@@ -39,21 +41,23 @@ function(strider_stage name)
   target_link_libraries(strider_${name} PUBLIC ${ARGN})
 endfunction()
 
-strider_stage(core Eigen3::Eigen PkgConfig::LIBZIP Threads::Threads)
+strider_stage(core Eigen3::Eigen PkgConfig::LIBZIP Threads::Threads nlohmann_json::nlohmann_json)
 target_include_directories(strider_core PUBLIC ${GLM_INCLUDE_DIR})
 target_compile_definitions(strider_core PUBLIC GLM_FORCE_XYZW_ONLY
   STRIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 strider_stage(motion strider_core tomlplusplus::tomlplusplus)
-# nn/ is header-only so far (layers are templates over the scalar type).
+# nn/ is header-only (layers are templates over the scalar type); OpenMP
+# threads Eigen's GEMM and the per-(batch, head) attention loops.
 add_library(strider_nn INTERFACE)
-target_link_libraries(strider_nn INTERFACE strider_core)
+target_link_libraries(strider_nn INTERFACE strider_core OpenMP::OpenMP_CXX)
+strider_stage(synth strider_motion strider_nn)
 strider_stage(render strider_core embree TBB::tbb)
 strider_stage(compose strider_render PkgConfig::OIIO)
-strider_stage(shot strider_motion strider_render strider_compose)
+strider_stage(shot strider_motion strider_synth strider_render strider_compose)
 
 # ---- executables ----
-add_executable(strider tools/strider_main.cpp)
-target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR})
+add_executable(strider tools/strider_main.cpp tools/cli_models.cpp)
+target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_shot)
 
 add_executable(strider-bench tools/strider_bench.cpp)

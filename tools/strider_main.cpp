@@ -13,6 +13,7 @@
 #include "motion/pose_fit.h"
 #include "render/embree_scene.h"
 #include "shot/view.h"
+#include "tools/cli_models.h"
 
 using namespace strider;
 
@@ -96,6 +97,8 @@ int main(int argc, char** argv) {
   add_motion_args(conv_cmd, conv_args);
   conv_cmd->add_option("-o,--out", conv_out, "output .bvh")->required();
 
+  auto run_model_command = cli::add_model_commands(app, argc, argv);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -104,7 +107,8 @@ int main(int argc, char** argv) {
   }
   set_quiet(quiet);
   try {
-    if (*view_cmd) {
+    if (run_model_command()) {
+    } else if (*view_cmd) {
       parse_frames(frames_spec, view);
       parse_size(size_spec, view);
       view.camera = camera == "fixed" ? CameraMode::Fixed : CameraMode::Follow;

@@ -50,6 +50,11 @@ void Progress::advance(int64_t n) {
   }
 }
 
+void Progress::set_status(const std::string& status) {
+  std::lock_guard lock(g_mutex);
+  status_ = status;
+}
+
 void Progress::finish() {
   std::lock_guard lock(g_mutex);
   if (finished_) return;
@@ -70,10 +75,11 @@ void Progress::draw(bool final_line) {
   if (!final_line && elapsed < 1.0) return;
   double rate = elapsed > 0 ? done_ / elapsed : 0;
   std::string eta = (rate > 0 && done_ < total_) ? " ETA " + format_seconds((total_ - done_) / rate) : "";
-  char line[256];
-  std::snprintf(line, sizeof line, "%s %lld/%lld %s (%.1f/s, %s)%s", label_.c_str(),
+  char line[384];
+  std::snprintf(line, sizeof line, "%s %lld/%lld %s (%.1f/s, %s)%s%s%s", label_.c_str(),
                 (long long)done_, (long long)total_, unit_.c_str(), rate,
-                format_seconds(elapsed).c_str(), final_line ? "" : eta.c_str());
+                format_seconds(elapsed).c_str(), final_line ? "" : eta.c_str(),
+                status_.empty() ? "" : "  ", status_.c_str());
   if (tty_) std::fprintf(stderr, "\r\033[K%s%s", line, final_line ? "\n" : "");
   else std::fprintf(stderr, "%s\n", line);
   std::fflush(stderr);

@@ -19,11 +19,13 @@ class Progress {
   Progress(std::string label, int64_t total, std::string unit = "");
   ~Progress();
   void advance(int64_t n = 1);  // thread-safe
+  // Text shown after the counts (e.g. "loss 0.0421"); thread-safe.
+  void set_status(const std::string& status);
   void finish();
 
  private:
   void draw(bool final_line);
-  std::string label_, unit_;
+  std::string label_, unit_, status_;
   int64_t total_;
   int64_t done_ = 0;
   bool finished_ = false;

@@ -39,6 +39,8 @@ class Adam {
     return norm;
   }
   long steps() const { return t_; }
+  void set_steps(long t) { t_ = t; }  // resuming from a checkpoint
+  void set_lr(double lr) { c_.lr = lr; }
 
  private:
   AdamConfig c_;

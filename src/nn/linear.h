@@ -15,7 +15,9 @@ struct Linear {
   Param<T> weight, bias;
 
   Linear() = default;
-  Linear(const std::string& name, int in, int out) : weight(name + ".weight", out, in), bias(name + ".bias", 1, out) {}
+  Linear(const std::string& name, int in, int out) : weight(name + ".weight", out, in), bias(name + ".bias", 1, out) {
+    bias.dims = {out};
+  }
 
   // PyTorch's default: U(-1/sqrt(in), 1/sqrt(in)) for weight and bias, from a seeded stream.
   void init(std::mt19937_64& rng) {

@@ -4,7 +4,9 @@
 // checks run in double and training in float. Knows nothing about motion.
 #pragma once
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace strider::nn {
 
@@ -18,12 +20,18 @@ template <typename T>
 struct Param {
   std::string name;
   Matrix<T> value, grad, m, v;
+  // The shape files and PyTorch see (e.g. a bias is (out), a Conv1d weight
+  // (out, in, K)); empty means (rows, cols).
+  std::vector<int64_t> dims;
 
   Param() = default;
   Param(std::string n, Eigen::Index rows, Eigen::Index cols)
       : name(std::move(n)), value(Matrix<T>::Zero(rows, cols)), grad(Matrix<T>::Zero(rows, cols)),
         m(Matrix<T>::Zero(rows, cols)), v(Matrix<T>::Zero(rows, cols)) {}
   void zero_grad() { grad.setZero(); }
+  std::vector<int64_t> shape() const {
+    return dims.empty() ? std::vector<int64_t>{int64_t(value.rows()), int64_t(value.cols())} : dims;
+  }
 };
 
 }  // namespace strider::nn

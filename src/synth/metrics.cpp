@@ -1,0 +1,123 @@
+#include "synth/metrics.h"
+
+#include <cmath>
+
+#include "motion/features.h"
+
+namespace strider {
+
+namespace {
+
+constexpr double kCm = 100.0;
+constexpr double kFootHeight = 0.05, kSkateSpeed = 0.5, kFps = 60.0;
+
+struct Smoothness {
+  double msd = 0, accel = 0, skate_speed = 0;
+  long frames = 0, accel_frames = 0, skate_pairs = 0, skating = 0;
+};
+
+void add_smoothness(const std::vector<Vec3>& p, int length, Smoothness& s) {
+  for (int t = 0; t + 1 < length; ++t)
+    for (int j = 0; j < kJoints; ++j) {
+      Vec3 d = p[size_t(t + 1) * kJoints + j] - p[size_t(t) * kJoints + j];
+      s.msd += glm::dot(d, d) * kCm * kCm;
+      ++s.frames;
+    }
+  for (int t = 1; t + 1 < length; ++t)
+    for (int j = 0; j < kJoints; ++j) {
+      Vec3 a = p[size_t(t + 1) * kJoints + j] - 2.0 * p[size_t(t) * kJoints + j] + p[size_t(t - 1) * kJoints + j];
+      s.accel += glm::length(a) * kCm;
+      ++s.accel_frames;
+    }
+  for (int j : kFootJoints)
+    for (int t = 0; t + 1 < length; ++t) {
+      const Vec3& a = p[size_t(t) * kJoints + j];
+      const Vec3& b = p[size_t(t + 1) * kJoints + j];
+      if (a.y >= kFootHeight || b.y >= kFootHeight) continue;
+      double speed = std::hypot(b.x - a.x, b.z - a.z) * kFps;
+      s.skate_speed += speed * kCm;
+      s.skating += speed > kSkateSpeed;
+      ++s.skate_pairs;
+    }
+}
+
+void finish_smoothness(const Smoothness& s, MotionMetrics& m) {
+  m.msd_cm2 = s.frames ? s.msd / double(s.frames) : 0;
+  m.accel_cm = s.accel_frames ? s.accel / double(s.accel_frames) : 0;
+  m.skate_cm_s = s.skate_pairs ? s.skate_speed / double(s.skate_pairs) : 0;
+  m.skate_ratio = s.skate_pairs ? double(s.skating) / double(s.skate_pairs) : 0;
+}
+
+}  // namespace
+
+std::vector<Vec3> window_world_joints(const MatrixF& window) {
+  Features f;
+  f.fps = kFps;
+  f.values.resize(size_t(window.rows()) * kFeatures);
+  for (Eigen::Index t = 0; t < window.rows(); ++t)
+    for (int k = 0; k < kFeatures; ++k) f.values[size_t(t) * kFeatures + size_t(k)] = double(window(t, k));
+  return integrate_features(f).positions;
+}
+
+MatrixF joint_errors_cm(const MatrixF& truth, const MatrixF& pred) {
+  MatrixF e(truth.rows(), kJoints);
+  for (Eigen::Index t = 0; t < truth.rows(); ++t)
+    for (int j = 0; j < kJoints; ++j) e(t, j) = float((truth.block(t, 3 + 3 * j, 1, 3) - pred.block(t, 3 + 3 * j, 1, 3)).norm() * kCm);
+  return e;
+}
+
+MotionMetrics reference_metrics(const MatrixF& truth, int length) {
+  MotionMetrics m;
+  m.has_reference = false;
+  Smoothness s;
+  for (Eigen::Index w = 0; w < truth.rows() / length; ++w)
+    add_smoothness(window_world_joints(truth.middleRows(w * length, length)), length, s);
+  finish_smoothness(s, m);
+  return m;
+}
+
+MotionMetrics motion_metrics(const MatrixF& truth, const MatrixF& pred, int length, const Normalization& norm) {
+  MotionMetrics m;
+  Smoothness s;
+  double mpjpe = 0, abs_n = 0, sq_n = 0, abs_m = 0, sq_m = 0, mac = 0;
+  long joints = 0, values_n = 0, values_m = 0, mac_count = 0;
+  for (Eigen::Index w = 0; w < truth.rows() / length; ++w) {
+    MatrixF tw = truth.middleRows(w * length, length), pw = pred.middleRows(w * length, length);
+    MatrixF e = joint_errors_cm(tw, pw);
+    mpjpe += double(e.sum());
+    joints += long(e.size());
+    for (Eigen::Index t = 0; t < length; ++t)
+      for (int k = 0; k < kFeatures; ++k) {
+        double d = double(pw(t, k) - tw(t, k));
+        double dn = d / double(norm.std[size_t(k)]);
+        abs_n += std::abs(dn);
+        sq_n += dn * dn;
+        ++values_n;
+        if (k >= 3 && k < 66) {
+          abs_m += std::abs(d) * kCm;
+          sq_m += d * d * kCm * kCm;
+          ++values_m;
+        }
+      }
+    std::vector<Vec3> tp = window_world_joints(tw), pp = window_world_joints(pw);
+    add_smoothness(pp, length, s);
+    for (int t = 1; t + 1 < length; ++t)
+      for (int j = 0; j < kJoints; ++j) {
+        auto acc = [&](const std::vector<Vec3>& p) {
+          return p[size_t(t + 1) * kJoints + j] - 2.0 * p[size_t(t) * kJoints + j] + p[size_t(t - 1) * kJoints + j];
+        };
+        mac += glm::length(acc(pp) - acc(tp)) * kCm;
+        ++mac_count;
+      }
+  }
+  m.mpjpe_cm = joints ? mpjpe / double(joints) : 0;
+  m.mae_norm = values_n ? abs_n / double(values_n) : 0;
+  m.rmse_norm = values_n ? std::sqrt(sq_n / double(values_n)) : 0;
+  m.mae_cm = values_m ? abs_m / double(values_m) : 0;
+  m.rmse_cm = values_m ? std::sqrt(sq_m / double(values_m)) : 0;
+  m.mac_cm = mac_count ? mac / double(mac_count) : 0;
+  finish_smoothness(s, m);
+  return m;
+}
+
+}  // namespace strider

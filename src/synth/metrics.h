@@ -1,0 +1,38 @@
+// Motion metrics of DESIGN.md "Metrics" (thesis §4.3.1 plus locomotion ones),
+// over 240-frame feature windows. World positions come from integrating each
+// window's root velocities from the origin, the same for ground truth and
+// reconstruction, so they share a start.
+//   mpjpe_cm     mean root-local joint position error
+//   mae/rmse     over all 73 normalized channels, and (cm) over the 63 joint channels
+//   msd_cm2      mean squared frame-to-frame world joint displacement
+//   mac_cm       mean acceleration error ‖â − a‖ vs ground truth, cm/frame²
+//   accel_cm     mean acceleration magnitude ‖a‖ (ground truth has one too)
+//   skate_cm_s   mean horizontal speed of heel and toe joints over frame pairs
+//                where the joint is below 5 cm in both frames
+//   skate_ratio  share of those pairs faster than 0.5 m/s (GMD / OmniControl)
+#pragma once
+#include <vector>
+
+#include "synth/dataset.h"
+
+namespace strider {
+
+struct MotionMetrics {
+  double mpjpe_cm = 0, mae_norm = 0, rmse_norm = 0, mae_cm = 0, rmse_cm = 0;
+  double msd_cm2 = 0, mac_cm = 0, accel_cm = 0, skate_cm_s = 0, skate_ratio = 0;
+  bool has_reference = true;  // false for ground truth itself (errors are 0 by definition)
+};
+
+// World joints (frames × 21) of one window of raw features (length × 73).
+std::vector<Vec3> window_world_joints(const MatrixF& window);
+
+// Metrics of `predicted` against `truth` (raw feature units, window-major,
+// `length` frames each). `norm` gives the normalized-unit errors.
+MotionMetrics motion_metrics(const MatrixF& truth, const MatrixF& predicted, int length, const Normalization& norm);
+// Ground truth's own smoothness and skating (the error metrics are zero).
+MotionMetrics reference_metrics(const MatrixF& truth, int length);
+
+// Per-frame, per-joint root-local error of one window, cm: (length × 21).
+MatrixF joint_errors_cm(const MatrixF& truth_window, const MatrixF& predicted_window);
+
+}  // namespace strider

@@ -1,0 +1,189 @@
+#include "synth/train.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/log.h"
+#include "motion/features.h"
+#include "nn/adam.h"
+#include "nn/loss.h"
+#include "synth/model_file.h"
+
+namespace strider {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void gather(const MatrixF& data, int length, const std::vector<int>& order, size_t first, int count, MatrixF& batch) {
+  batch.resize(Eigen::Index(count) * length, kFeatures);
+  for (int i = 0; i < count; ++i)
+    batch.middleRows(Eigen::Index(i) * length, length) = data.middleRows(Eigen::Index(order[first + size_t(i)]) * length, length);
+}
+
+std::string rng_state(const std::mt19937_64& rng) {
+  std::ostringstream s;
+  s << rng;
+  return s.str();
+}
+
+void write_log(const std::filesystem::path& path, const nlohmann::json& rows) {
+  std::string csv = "epoch,train_loss,validation_loss,lr,seconds,windows_per_second\n";
+  char buf[256];
+  for (auto& r : rows) {
+    std::snprintf(buf, sizeof buf, "%d,%.6g,%.6g,%.3g,%.1f,%.1f\n", r["epoch"].get<int>(), r["train"].get<double>(),
+                  r["validation"].get<double>(), r["lr"].get<double>(), r["seconds"].get<double>(), r["wps"].get<double>());
+    csv += buf;
+  }
+  write_file_atomic(path, csv);
+}
+
+}  // namespace
+
+double reconstruction_loss(Autoencoder& model, const WindowSet& windows, int batch) {
+  if (windows.count() == 0) return 0;
+  std::vector<int> order(size_t(windows.count()));
+  std::iota(order.begin(), order.end(), 0);
+  MatrixF x, y;
+  double sum = 0;
+  for (size_t first = 0; first < order.size(); first += size_t(batch)) {
+    int n = int(std::min<size_t>(size_t(batch), order.size() - first));
+    gather(windows.data, windows.length, order, first, n, x);
+    model.reconstruct(x, n, y);
+    sum += double((y - x).squaredNorm());
+  }
+  return sum / double(windows.data.size());
+}
+
+TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, const WindowSet& validation,
+                              const Normalization& norm) {
+  if (train.count() == 0) fail(Where{"", 0, "--data"}, "no training windows (check the split and the folder)");
+  const std::string ctx = o.out.string();
+  std::unique_ptr<Autoencoder> model = make_autoencoder(o.model, "model config");
+  model->init(o.seed);
+  std::vector<nn::Param<float>*> params = model->params();
+  nn::Adam<float> adam({o.lr, 0.9, 0.999, 1e-8, o.weight_decay, o.clip_norm});
+  std::filesystem::path ckpt = o.checkpoint.empty() ? std::filesystem::path(o.out.string() + ".ckpt.safetensors") : o.checkpoint;
+  std::filesystem::path csv = o.out;
+  csv.replace_extension(".csv");
+
+  std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 1);
+  int first_epoch = 0, best_epoch = 0, stale = 0;
+  double best = INFINITY;
+  nlohmann::json log_rows = nlohmann::json::array();
+  if (o.resume) {
+    std::error_code ec;
+    if (!std::filesystem::exists(ckpt, ec)) fail(Where{ckpt.string(), 0, "--resume"}, "no checkpoint to resume from");
+    Normalization saved;
+    nlohmann::json st = load_checkpoint(ckpt, *model, saved);
+    first_epoch = st.at("epoch").get<int>();
+    best = st.at("best").get<double>();
+    best_epoch = st.at("best_epoch").get<int>();
+    stale = st.at("stale").get<int>();
+    adam.set_steps(st.at("steps").get<long>());
+    std::istringstream(st.at("rng").get<std::string>()) >> rng;
+    log_rows = st.at("log");
+    log_info("resuming " + ckpt.string() + " after epoch " + std::to_string(first_epoch));
+  }
+
+  // Mirrored copies are made once; each window picks one of the two per epoch.
+  MatrixF mirrored;
+  if (o.mirror) {
+    mirrored = train.data;
+    norm.invert(mirrored);
+    mirror_features(mirrored);
+    norm.apply(mirrored);
+  }
+
+  const int n = train.count();
+  const int steps_per_epoch = (n + o.batch - 1) / o.batch;
+  TrainResult result;
+  result.parameters = model->parameter_count();
+  log_info("training " + model->kind() + " (" + std::to_string(result.parameters) + " parameters) on " +
+           std::to_string(n) + " windows" + (o.mirror ? " + mirrors" : "") + ", validating on " +
+           std::to_string(validation.count()) + "; epochs " + std::to_string(first_epoch + 1) + ".." +
+           std::to_string(o.epochs));
+  auto start = Clock::now();
+  double train_seconds = 0;
+  int64_t trained_windows = 0;
+  Progress progress("epoch", o.epochs - first_epoch, "epochs");
+  MatrixF x, target, z, y, dy, dz;
+  std::vector<int> order(static_cast<size_t>(n));
+  std::vector<uint8_t> flip(static_cast<size_t>(n));
+  for (int epoch = first_epoch; epoch < o.epochs; ++epoch) {
+    auto epoch_start = Clock::now();
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (auto& f : flip) f = o.mirror ? uint8_t(rng() & 1u) : 0;
+    double loss_sum = 0;
+    for (int s = 0; s < steps_per_epoch; ++s) {
+      size_t first = size_t(s) * size_t(o.batch);
+      int count = int(std::min<size_t>(size_t(o.batch), size_t(n) - first));
+      x.resize(Eigen::Index(count) * train.length, kFeatures);
+      for (int i = 0; i < count; ++i) {
+        int w = order[first + size_t(i)];
+        const MatrixF& src = flip[size_t(w)] ? mirrored : train.data;
+        x.middleRows(Eigen::Index(i) * train.length, train.length) = src.middleRows(Eigen::Index(w) * train.length, train.length);
+      }
+      model->zero_grad();
+      model->encode(x, count, z, &rng);
+      model->decode(z, count, y, &rng);
+      float loss = nn::mse_loss(y, x, dy);
+      model->decode_backward(dy, count, dz);
+      model->encode_backward(dz, count);
+      loss += model->regularize();
+      if (!std::isfinite(loss)) fail(Where{ctx, 0, "--lr"}, "training diverged (loss is not finite); lower the learning rate");
+      adam.step(params);
+      loss_sum += loss;
+      trained_windows += count;
+    }
+    double epoch_train_seconds = seconds_since(epoch_start);
+    train_seconds += epoch_train_seconds;
+    double train_loss = loss_sum / steps_per_epoch;
+    double val = validation.count() ? reconstruction_loss(*model, validation) : train_loss;
+    bool improved = val < best;
+    if (improved) {
+      best = val;
+      best_epoch = epoch + 1;
+      stale = 0;
+      nlohmann::json info = o.info;
+      info["epoch"] = best_epoch;
+      info["validation_loss"] = best;
+      save_model(o.out, *model, norm, info);
+    } else {
+      ++stale;
+    }
+    log_rows.push_back({{"epoch", epoch + 1}, {"train", train_loss}, {"validation", val}, {"lr", o.lr},
+                        {"seconds", seconds_since(start)}, {"wps", double(n) / epoch_train_seconds}});
+    write_log(csv, log_rows);
+    nlohmann::json state = {{"epoch", epoch + 1}, {"best", best}, {"best_epoch", best_epoch}, {"stale", stale},
+                            {"steps", adam.steps()}, {"rng", rng_state(rng)}, {"log", log_rows}};
+    save_checkpoint(ckpt, *model, norm, state);
+    char status[160];
+    std::snprintf(status, sizeof status, "train %.4f  val %.4f  best %.4f @%d  %.0f win/s", train_loss, val, best,
+                  best_epoch, n / epoch_train_seconds);
+    progress.set_status(status);
+    progress.advance();
+    result.epochs_run = epoch + 1;
+    if (stale >= o.patience) {
+      progress.finish();
+      log_info("early stop: validation loss has not improved for " + std::to_string(o.patience) + " epochs");
+      break;
+    }
+  }
+  progress.finish();
+  result.best_epoch = best_epoch;
+  result.best_validation = best;
+  result.seconds = seconds_since(start);
+  result.windows_per_second = train_seconds > 0 ? double(trained_windows) / train_seconds : 0;
+  return result;
+}
+
+}  // namespace strider

@@ -1,0 +1,26 @@
+// One `strider train` run end to end: read the clips, split by subject,
+// window, normalize, train, and write the self-describing weights file.
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "synth/dataset.h"
+#include "synth/train.h"
+
+namespace strider {
+
+struct TrainingRun {
+  std::filesystem::path data;
+  DatasetOptions data_options;
+  Split split;
+  TrainOptions train;
+  std::string command;  // the command line, recorded in the weights file
+  int threads = 0;
+};
+
+TrainResult run_training(const TrainingRun& run);
+
+// The clip indices of `clips` whose subject has the given role.
+std::vector<int> clips_with_role(const std::vector<DatasetClip>& clips, const Split& split, const std::string& role);
+
+}  // namespace strider

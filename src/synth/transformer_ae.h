@@ -1,0 +1,52 @@
+// The transformer autoencoder of the thesis (§3.2.2), pre-LN:
+//   encoder: x (B·T, 73) → Linear 73→d → + positional → N_enc layers → LN → Linear d→latent = z
+//   decoder: z → Linear latent→d → + positional (its own) → N_dec layers → LN → Linear d→73
+// The bottleneck is per frame (latent_stride 1). Positional encodings are
+// learned by default, sinusoidal as the Table 3.3 ablation; `encoder_attention
+// = false` turns the encoder into per-frame feed-forward blocks (§4.3.3).
+#pragma once
+#include <vector>
+
+#include "nn/linear.h"
+#include "nn/positional.h"
+#include "nn/transformer.h"
+#include "synth/autoencoder.h"
+
+namespace strider {
+
+struct TransformerAEConfig {
+  int dim = 128, heads = 4, ff = 256, encoder_layers = 2, decoder_layers = 2, latent = 64, max_time = 240;
+  bool learned_positions = true, encoder_attention = true;
+};
+
+class TransformerAE : public Autoencoder {
+ public:
+  explicit TransformerAE(TransformerAEConfig config);
+  std::string kind() const override { return "tae"; }
+  nlohmann::json config() const override;
+  void init(uint64_t seed) override;
+  std::vector<nn::Param<float>*> params() override;
+  int latent_channels() const override { return c_.latent; }
+  int latent_stride() const override { return 1; }
+  void encode(const MatrixF& x, int batch, MatrixF& z, std::mt19937_64* rng) override;
+  void decode(const MatrixF& z, int batch, MatrixF& y, std::mt19937_64* rng) override;
+  void decode_backward(const MatrixF& dy, int batch, MatrixF& dz) override;
+  void encode_backward(const MatrixF& dz, int batch) override;
+
+ private:
+  struct Stack {  // projection in, positions, layers, final LN, projection out
+    nn::Linear<float> in, out;
+    nn::PositionalEncoding<float> pos;
+    std::vector<nn::EncoderLayer<float>> layers;
+    nn::LayerNorm<float> norm;
+    std::vector<MatrixF> acts;  // acts[i] = input of layer i; acts[n] = output of the last
+    MatrixF x_in, projected, normed, grad_a, grad_b;
+    void forward(const MatrixF& x, int batch, MatrixF& y);
+    void backward(const MatrixF& dy, int batch, MatrixF* dx);
+    void params(std::vector<nn::Param<float>*>& out_params);
+  };
+  TransformerAEConfig c_;
+  Stack enc_, dec_;
+};
+
+}  // namespace strider

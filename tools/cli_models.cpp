@@ -1,0 +1,178 @@
+#include "tools/cli_models.h"
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "shot/eval_report.h"
+#include "synth/training_run.h"
+
+namespace strider::cli {
+
+namespace {
+
+struct TrainArgs {
+  std::string kind, data = "../shared/mocap/cmu", out, checkpoint, positions = "learned";
+  std::vector<std::string> skeleton_for{"35=09.asf"}, validation{"09", "35"}, test{"13", "49", "135"};
+  int epochs = 300, batch = 32, patience = 25, threads = 0, seed = 1;
+  double lr = 0, alpha = 0.0006, dropout = 0.2, weight_decay = 0, clip = 1.0;
+  int channels = 256, kernel = 25, dim = 128, heads = 4, ff = 256, enc_layers = 2, dec_layers = 2, latent = 64;
+  bool no_mirror = false, resume = false, no_encoder_attention = false;
+};
+
+std::string join_args(int argc, char** argv) {
+  std::string s = "strider";
+  for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
+  return s;
+}
+
+void run_train(const TrainArgs& a, const std::string& command) {
+  TrainingRun run;
+  run.data = a.data;
+  for (const std::string& kv : a.skeleton_for) {
+    size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
+      fail(Where{"", 0, "--skeleton-for"}, "expected SUBJECT=FILE.asf, found '" + kv + "'");
+    run.data_options.skeleton_for_subject[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  run.split.validation = {a.validation.begin(), a.validation.end()};
+  run.split.test = {a.test.begin(), a.test.end()};
+  nlohmann::json model;
+  if (a.kind == "convae") {
+    model = {{"kind", "convae"}, {"channels", a.channels}, {"kernel", a.kernel}, {"dropout", a.dropout}, {"alpha", a.alpha}};
+  } else {
+    model = {{"kind", "tae"},          {"dim", a.dim},         {"heads", a.heads},
+             {"ff", a.ff},              {"encoder_layers", a.enc_layers}, {"decoder_layers", a.dec_layers},
+             {"latent", a.latent},      {"max_time", 240},      {"positions", a.positions},
+             {"encoder_attention", !a.no_encoder_attention}};
+  }
+  run.train.model = model;
+  run.train.out = a.out;
+  if (run.train.out.extension() != ".safetensors") run.train.out += ".safetensors";
+  run.train.checkpoint = a.checkpoint;
+  run.train.epochs = a.epochs;
+  run.train.batch = a.batch;
+  run.train.patience = a.patience;
+  run.train.lr = a.lr > 0 ? a.lr : (a.kind == "convae" ? 1e-3 : 5e-4);
+  run.train.weight_decay = a.weight_decay;
+  run.train.clip_norm = a.clip;
+  run.train.seed = uint64_t(a.seed);
+  run.train.mirror = !a.no_mirror;
+  run.train.resume = a.resume;
+  run.command = command;
+  run.threads = a.threads;
+  TrainResult r = run_training(run);
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "wrote %s: best validation loss %.5f at epoch %d of %d, %.1f min, %.1f windows/s",
+                run.train.out.string().c_str(), r.best_validation, r.best_epoch, r.epochs_run, r.seconds / 60,
+                r.windows_per_second);
+  log_info(buf);
+}
+
+struct EvalArgs {
+  std::string data, models = "models", out = "renders/eval";
+  std::vector<std::string> weights, skeleton_for{"35=09.asf"}, test{"13", "49", "135"};
+  int figure_window = -1;
+};
+
+void run_eval(const EvalArgs& a) {
+  std::vector<std::filesystem::path> files;
+  for (auto& w : a.weights) files.push_back(w);
+  if (files.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(a.models, ec)) fail(Where{a.models, 0, "--models"}, "expected a folder of .safetensors weights");
+    for (auto& e : std::filesystem::directory_iterator(a.models)) {
+      std::string n = e.path().filename().string();
+      if (e.path().extension() == ".safetensors" && n.find(".ckpt.") == std::string::npos) files.push_back(e.path());
+    }
+    // ConvAE first, then the TransformerAE, as in the thesis's table.
+    std::sort(files.begin(), files.end(), [](auto& x, auto& y) {
+      bool xc = x.stem().string().rfind("convae", 0) == 0, yc = y.stem().string().rfind("convae", 0) == 0;
+      return xc != yc ? xc : x < y;
+    });
+    if (files.empty()) fail(Where{a.models, 0, "--models"}, "no .safetensors weights in this folder");
+  }
+  DatasetOptions dopt;
+  for (const std::string& kv : a.skeleton_for) {
+    size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
+      fail(Where{"", 0, "--skeleton-for"}, "expected SUBJECT=FILE.asf, found '" + kv + "'");
+    dopt.skeleton_for_subject[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  Split split;
+  split.test = {a.test.begin(), a.test.end()};
+  bool unseen = !a.data.empty();
+  EvalData data = load_eval_data(unseen ? a.data : "../shared/mocap/cmu", dopt, split, unseen);
+  std::vector<ModelEval> evals;
+  for (auto& f : files) {
+    log_info("evaluating " + f.string() + " on " + std::to_string(data.windows.count()) + " windows");
+    evals.push_back(evaluate_model(f, data.windows));
+  }
+  EvalReport r = write_eval_report(data, evals, a.out, a.figure_window);
+  std::printf("%s", r.markdown.c_str());
+  std::string list;
+  for (auto& f : r.files) list += " " + f.string();
+  log_info("wrote" + list);
+}
+
+}  // namespace
+
+std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
+  auto a = std::make_shared<TrainArgs>();
+  auto* t = app.add_subcommand("train", "train a motion autoencoder (ConvAE or TransformerAE) on a folder of clips");
+  t->add_option("MODEL", a->kind, "convae or tae")->required()->check(CLI::IsMember({"convae", "tae"}));
+  t->add_option("--data", a->data, "folder of clips (.amc/.bvh/.npz, recursive)")->default_val(a->data);
+  t->add_option("--out", a->out, "weights file (.safetensors is added); the CSV log goes beside it")->required();
+  t->add_option("--checkpoint", a->checkpoint, "checkpoint file (default OUT.ckpt.safetensors)");
+  t->add_flag("--resume", a->resume, "continue from the checkpoint");
+  t->add_option("--epochs", a->epochs, "maximum epochs")->default_val(a->epochs)->check(CLI::PositiveNumber);
+  t->add_option("--batch", a->batch, "windows per batch")->default_val(a->batch)->check(CLI::PositiveNumber);
+  t->add_option("--lr", a->lr, "Adam learning rate (default 1e-3 ConvAE, 5e-4 TAE)")->check(CLI::PositiveNumber);
+  t->add_option("--patience", a->patience, "early stop after this many epochs without a better validation loss")
+      ->default_val(a->patience)->check(CLI::PositiveNumber);
+  t->add_option("--weight-decay", a->weight_decay, "AdamW decoupled weight decay")->default_val(0.0)->check(CLI::NonNegativeNumber);
+  t->add_option("--clip", a->clip, "gradient norm clip (0: off)")->default_val(1.0)->check(CLI::NonNegativeNumber);
+  t->add_option("--seed", a->seed, "seed for init, shuffling, dropout")->default_val(1);
+  t->add_option("--threads", a->threads, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  t->add_flag("--no-mirror", a->no_mirror, "no left/right mirror augmentation");
+  t->add_option("--skeleton-for", a->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")
+      ->default_str("35=09.asf");
+  t->add_option("--validation-subjects", a->validation, "subjects held out for early stopping")->default_str("09 35");
+  t->add_option("--test-subjects", a->test, "subjects never trained on (strider eval)")->default_str("13 49 135");
+  auto* conv = t->add_option_group("ConvAE");
+  conv->add_option("--alpha", a->alpha, "L1 weight penalty α (per weight, mean)")->default_val(a->alpha)->check(CLI::NonNegativeNumber);
+  conv->add_option("--channels", a->channels, "hidden channels")->default_val(a->channels)->check(CLI::PositiveNumber);
+  conv->add_option("--kernel", a->kernel, "temporal filter width")->default_val(a->kernel)->check(CLI::PositiveNumber);
+  conv->add_option("--dropout", a->dropout, "input dropout")->default_val(a->dropout)->check(CLI::Range(0.0, 0.95));
+  auto* tae = t->add_option_group("TransformerAE");
+  tae->add_option("--dim", a->dim, "model width d")->default_val(a->dim)->check(CLI::PositiveNumber);
+  tae->add_option("--heads", a->heads, "attention heads")->default_val(a->heads)->check(CLI::PositiveNumber);
+  tae->add_option("--ff", a->ff, "feed-forward hidden width")->default_val(a->ff)->check(CLI::PositiveNumber);
+  tae->add_option("--encoder-layers", a->enc_layers, "encoder layers")->default_val(a->enc_layers)->check(CLI::PositiveNumber);
+  tae->add_option("--decoder-layers", a->dec_layers, "decoder layers")->default_val(a->dec_layers)->check(CLI::PositiveNumber);
+  tae->add_option("--latent", a->latent, "per-frame latent size")->default_val(a->latent)->check(CLI::PositiveNumber);
+  tae->add_option("--positions", a->positions, "positional encoding: learned or sinusoidal")
+      ->default_val(a->positions)->check(CLI::IsMember({"learned", "sinusoidal"}));
+  tae->add_flag("--no-encoder-attention", a->no_encoder_attention, "ablation: per-frame feed-forward encoder");
+  auto e = std::make_shared<EvalArgs>();
+  auto* ev = app.add_subcommand("eval", "score trained autoencoders on held-out clips: Table 4.2 metrics, CSV and figures");
+  ev->add_option("--data", e->data, "evaluate every clip in this folder, treated as unseen (default: the test "
+                                    "subjects of ../shared/mocap/cmu)");
+  ev->add_option("--models", e->models, "folder of weights (.safetensors)")->default_val(e->models);
+  ev->add_option("--weights", e->weights, "weights files to evaluate instead of --models");
+  ev->add_option("-o,--out", e->out, "output folder for eval.md, eval.csv and the figures")->default_val(e->out);
+  ev->add_option("--test-subjects", e->test, "subjects of the test split")->default_str("13 49 135");
+  ev->add_option("--skeleton-for", e->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")
+      ->default_str("35=09.asf");
+  ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one)");
+  std::string command = join_args(argc, argv);
+  return [a, t, e, ev, command]() {
+    if (*t) run_train(*a, command);
+    else if (*ev) run_eval(*e);
+    else return false;
+    return true;
+  };
+}
+
+}  // namespace strider::cli
