@@ -8,10 +8,15 @@ target_link_libraries(strider_tests PRIVATE strider_shot strider_nn GTest::gtest
 target_compile_definitions(strider_tests PRIVATE
   STRIDER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STRIDER_BINARY="$<TARGET_FILE:strider>")
-add_dependencies(strider_tests strider)
+add_dependencies(strider_tests strider strider-bench)
 gtest_discover_tests(strider_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # numpy cross-check of the motion .npz (skips, exit 77, when Debian's python3-numpy is absent).
 add_test(NAME NumpyCrossCheck.MotionNpz
   COMMAND sh -c "test -f ${CMAKE_SOURCE_DIR}/../shared/mocap/cmu/asfamc/16_15.amc || { echo no shared CMU data: skipping; exit 77; } && $<TARGET_FILE:strider> features ${CMAKE_SOURCE_DIR}/../shared/mocap/cmu/asfamc/16_15.amc -o npz_check.npz -q && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_npz.py npz_check.npz")
 set_tests_properties(NumpyCrossCheck.MotionNpz PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# PyTorch cross-check of every layer and both models (skips, exit 77, without Debian's python3-torch).
+add_test(NAME TorchCrossCheck.LayersAndModels
+  COMMAND sh -c "$<TARGET_FILE:strider-bench> nn-dump torch_dump && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/torch_check.py check torch_dump")
+set_tests_properties(TorchCrossCheck.LayersAndModels PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

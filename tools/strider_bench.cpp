@@ -1,6 +1,8 @@
 // strider-bench: performance figures, printed (never asserted in tests).
 //   strider-bench render [--size 640x360] [--spp 4] [--repeat 9] [--clip FILE]
 //   strider-bench contacts [--data ../shared/mocap/cmu/asfamc]
+//   strider-bench nn [--batch 32] [--no-torch]   network speed (and PyTorch's)
+//   strider-bench nn-dump DIR                   tensors for tools/torch_check.py
 // Renders the skeleton scene and, in the same run, traces exactly the same
 // rays with a bare Embree loop (rtcIntersect1 / rtcOccluded1 over TBB), so the
 // ratio shows what shading, sampling and bookkeeping cost on top of Embree.
@@ -13,6 +15,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "tools/bench_nn.h"
 #include "motion/contacts.h"
 #include "motion/load.h"
 #include "render/embree_scene.h"
@@ -162,12 +165,23 @@ int main(int argc, char** argv) {
   std::string contacts_dir = "../shared/mocap/cmu/asfamc";
   auto* contacts = app.add_subcommand("contacts", "agreement of the contact detector with a speed-only one on CMU clips");
   contacts->add_option("--data", contacts_dir, "folder of .amc clips")->default_val(contacts_dir);
+  int batch = 32;
+  bool no_torch = false;
+  auto* nn = app.add_subcommand("nn", "TransformerAE/ConvAE forward ms, GFLOP/s, training windows/s (vs PyTorch)");
+  nn->add_option("--batch", batch, "training batch")->default_val(32)->check(CLI::PositiveNumber);
+  nn->add_option("--repeat", repeat, "timed runs; the median is reported")->default_val(9);
+  nn->add_flag("--no-torch", no_torch, "skip the PyTorch comparison");
+  std::string dump_dir;
+  auto* dump = app.add_subcommand("nn-dump", "write layer/model tensors for tools/torch_check.py");
+  dump->add_option("DIR", dump_dir, "output folder")->required();
   CLI11_PARSE(app, argc, argv);
   try {
     int w = 0, h = 0;
     if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16) fail({"", 0, "--size"}, "expected WIDTHxHEIGHT");
     if (*render) return bench_render(w, h, std::max(spp, 1), std::max(repeat, 1), clip);
     if (*contacts) return bench_contacts(contacts_dir);
+    if (*nn) return bench::bench_nn(batch, std::max(repeat, 1), !no_torch);
+    if (*dump) return bench::dump_nn(dump_dir);
   } catch (const InputError& e) {
     std::fprintf(stderr, "strider-bench: error: %s\n", e.what());
     return 2;

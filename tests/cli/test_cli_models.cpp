@@ -1,0 +1,85 @@
+// `strider train` and `strider eval` as a user runs them, on clips the test
+// writes itself: weights, logs, tables, figures, resume, and clear errors.
+#include <gtest/gtest.h>
+
+#include "core/files.h"
+#include "motion/features.h"
+#include "motion/motion_npz.h"
+#include "motion/synthetic.h"
+#include "synth/model_file.h"
+#include "test_support.h"
+
+using namespace strider;
+
+namespace {
+// Subjects 01 and 02 train, 09 validates, 13 is the test subject.
+void write_clips(const test::ScratchDir& dir) {
+  int i = 0;
+  for (const char* name : {"01_01", "01_02", "02_01", "09_01", "13_01"}) {
+    JointMotion m = test::walking_motion(300 + 40 * i, 0.8 + 0.2 * i, 0.3 * (i % 3 - 1));
+    write_motion_npz(dir / "clips" / (std::string(name) + ".npz"), m, compute_features(m));
+    ++i;
+  }
+}
+const char* kTinyTae = " --dim 16 --ff 32 --latent 8 --heads 2 --encoder-layers 1 --decoder-layers 1 --batch 2";
+}  // namespace
+
+TEST(CliModels, TrainWritesWeightsLogAndCheckpointThenResumes) {
+  test::ScratchDir dir;
+  write_clips(dir);
+  std::string out;
+  std::string args = "train tae -q --data " + (dir / "clips").string() + " --out " + (dir / "m" / "tae").string() +
+                     kTinyTae + " --epochs 2";
+  ASSERT_EQ(test::run_strider(args, &out), 0) << out;
+  ModelFile mf = load_model(dir / "m" / "tae.safetensors");
+  EXPECT_EQ(mf.model->kind(), "tae");
+  EXPECT_EQ(mf.info["clips"]["test"], 1);
+  EXPECT_EQ(mf.info["subjects"]["validation"][0], "09");
+  EXPECT_NE(mf.info["command"].get<std::string>().find("train tae"), std::string::npos);
+  std::string csv = read_file(dir / "m" / "tae.csv");
+  EXPECT_EQ(csv.rfind("epoch,train_loss,validation_loss", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  ASSERT_EQ(test::run_strider(args.substr(0, args.size() - 1) + "3 --resume", &out), 0) << out;
+  csv = read_file(dir / "m" / "tae.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << "resume continues the log at epoch 3";
+}
+
+TEST(CliModels, EvalPrintsTheTableAndWritesCsvAndFigures) {
+  test::ScratchDir dir;
+  write_clips(dir);
+  std::string out;
+  ASSERT_EQ(test::run_strider("train convae -q --channels 16 --kernel 5 --epochs 1 --data " + (dir / "clips").string() +
+                                  " --out " + (dir / "m" / "convae").string(), &out), 0) << out;
+  ASSERT_EQ(test::run_strider("train tae -q --epochs 1 --data " + (dir / "clips").string() + " --out " +
+                                  (dir / "m" / "tae").string() + kTinyTae, &out), 0) << out;
+  // --data: every clip of the folder counts as unseen.
+  ASSERT_EQ(test::run_strider("eval -q --data " + (dir / "clips").string() + " --models " + (dir / "m").string() +
+                                  " -o " + (dir / "eval").string(), &out), 0) << out;
+  EXPECT_NE(out.find("| ground truth |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| ConvAE"), std::string::npos) << out;
+  EXPECT_LT(out.find("| ConvAE"), out.find("| TransformerAE")) << "ConvAE first, as in Table 4.2";
+  std::string csv = read_file(dir / "eval" / "eval.csv");
+  EXPECT_EQ(csv.rfind("model,kind,mpjpe_cm,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header, ground truth, two models
+  EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "mpjpe_heatmap.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "spine_height.png"));
+}
+
+TEST(CliModels, BadInputsExitTwoWithAClearMessage) {
+  test::ScratchDir dir;
+  write_clips(dir);
+  std::string out;
+  EXPECT_EQ(test::run_strider("train tae --data " + (dir / "nowhere").string() + " --out " + (dir / "x").string(), &out), 2);
+  EXPECT_NE(out.find("nowhere"), std::string::npos) << out;
+  EXPECT_EQ(test::run_strider("train rnn --out " + (dir / "x").string(), &out), 2);
+  EXPECT_EQ(test::run_strider("train tae --dim 30 --heads 4 --data " + (dir / "clips").string() + " --out " +
+                                  (dir / "x").string(), &out), 2);
+  EXPECT_NE(out.find("heads"), std::string::npos) << out;
+  EXPECT_EQ(test::run_strider("train tae --resume --data " + (dir / "clips").string() + " --out " + (dir / "x").string(), &out), 2);
+  EXPECT_NE(out.find("no checkpoint"), std::string::npos) << out;
+  write_file_atomic(dir / "m" / "broken.safetensors", "not a weights file");
+  EXPECT_EQ(test::run_strider("eval --data " + (dir / "clips").string() + " --models " + (dir / "m").string(), &out), 2);
+  EXPECT_NE(out.find("broken.safetensors"), std::string::npos) << out;
+  EXPECT_EQ(test::run_strider("eval --data " + (dir / "clips").string() + " --models " + (dir / "empty").string(), &out), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.safetensors")) << "no weights after a failed run";
+}

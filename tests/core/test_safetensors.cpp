@@ -1,0 +1,60 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/safetensors.h"
+#include "test_support.h"
+
+using namespace strider;
+
+TEST(Safetensors, RoundTripKeepsTensorsAndMetadata) {
+  test::ScratchDir dir;
+  SafeTensors st;
+  st.tensors["a.weight"] = st_float32(std::vector<float>{1, 2, 3, 4, 5, 6}, {2, 3});
+  st.tensors["b"] = st_float32(std::vector<float>{-1.5f}, {1});
+  st.metadata["config"] = "{\"kind\":\"tae\"}";
+  write_safetensors(dir / "m.safetensors", st);
+  std::string raw = read_file(dir / "m.safetensors");
+  uint64_t n = 0;
+  for (int i = 0; i < 8; ++i) n |= uint64_t(uint8_t(raw[size_t(i)])) << (8 * i);
+  EXPECT_EQ((8 + n) % 8, 0u) << "data section is 8-byte aligned";
+  EXPECT_EQ(raw.size(), 8 + n + 7 * 4);
+  SafeTensors back = read_safetensors(dir / "m.safetensors");
+  EXPECT_EQ(back.metadata.at("config"), st.metadata.at("config"));
+  EXPECT_EQ(back.floats("a.weight", "t", {2, 3}), (std::vector<float>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(back.floats("b", "t"), std::vector<float>{-1.5f});
+}
+
+TEST(Safetensors, BadFilesNameTheProblem) {
+  test::ScratchDir dir;
+  auto expect_error = [&](const std::string& bytes, const std::string& needle) {
+    auto p = dir / "bad.safetensors";
+    write_file_atomic(p, bytes);
+    try {
+      read_safetensors(p);
+      ADD_FAILURE() << "accepted a bad file, expected: " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.safetensors"), std::string::npos) << e.what();
+    }
+  };
+  auto with_header = [](const std::string& json, size_t data) {
+    std::string s(8, '\0');
+    for (int i = 0; i < 8; ++i) s[size_t(i)] = char((json.size() >> (8 * i)) & 0xff);
+    return s + json + std::string(data, '\0');
+  };
+  expect_error("abc", "shorter than");
+  expect_error(with_header("{\"x\": ", 0), "invalid JSON");
+  expect_error(with_header("{\"x\":{\"dtype\":\"F32\",\"shape\":[2],\"data_offsets\":[0,4]}}", 4), "does not match");
+  expect_error(with_header("{\"x\":{\"dtype\":\"F32\",\"shape\":[1],\"data_offsets\":[0,8]}}", 4), "outside");
+  expect_error(with_header("{\"x\":{\"dtype\":\"Q9\",\"shape\":[1],\"data_offsets\":[0,4]}}", 4), "unknown dtype");
+  expect_error(with_header("{\"x\":{\"dtype\":\"F32\",\"shape\":[1],\"data_offsets\":[0,4]}}", 8), "tile");
+  std::string big(8, '\xff');
+  expect_error(big, "exceeds");
+  SafeTensors ok;
+  ok.tensors["w"] = st_float32(std::vector<float>{1, 2}, {2});
+  EXPECT_THROW(ok.floats("w", "ctx", {3}), InputError);
+  EXPECT_THROW(ok.floats("missing", "ctx"), InputError);
+}

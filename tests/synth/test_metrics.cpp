@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include "motion/features.h"
+#include "motion/synthetic.h"
+#include "synth/metrics.h"
+
+using namespace strider;
+
+namespace {
+MatrixF window_of(const JointMotion& m) {
+  Features f = compute_features(m);
+  MatrixF w(f.frames(), kFeatures);
+  for (int t = 0; t < f.frames(); ++t)
+    for (int k = 0; k < kFeatures; ++k) w(t, k) = float(f.row(t)[k]);
+  return w;
+}
+Normalization unit_norm() {
+  Normalization n;
+  n.mean.assign(kFeatures, 0.f);
+  n.std.assign(kFeatures, 1.f);
+  return n;
+}
+}  // namespace
+
+TEST(Metrics, IdenticalMotionHasZeroErrorAndTheTruthsSmoothness) {
+  MatrixF w = window_of(test::walking_motion(240, 1.2, 0.4));
+  MotionMetrics m = motion_metrics(w, w, 240, unit_norm()), r = reference_metrics(w, 240);
+  EXPECT_NEAR(m.mpjpe_cm, 0, 1e-9);
+  EXPECT_NEAR(m.mac_cm, 0, 1e-6);
+  EXPECT_NEAR(m.msd_cm2, r.msd_cm2, 1e-9);
+  EXPECT_GT(r.msd_cm2, 1.0) << "a 1.2 m/s walk moves 2 cm a frame";
+  EXPECT_FALSE(r.has_reference);
+}
+
+TEST(Metrics, AConstantJointOffsetIsItsMpjpe) {
+  MatrixF w = window_of(test::walking_motion(240));
+  MatrixF p = w;
+  p.col(3 + 3 * kHead).array() += 0.03f;  // 3 cm to the left on one joint of 21
+  p.col(4 + 3 * kHead).array() += 0.04f;  // and 4 cm up: 5 cm in all
+  MotionMetrics m = motion_metrics(w, p, 240, unit_norm());
+  EXPECT_NEAR(m.mpjpe_cm, 5.0 / kJoints, 1e-4);
+  EXPECT_NEAR(m.mae_cm, 7.0 / 63, 1e-4);
+  EXPECT_NEAR(m.mac_cm, 0, 1e-4) << "a constant offset has no acceleration";
+}
+
+TEST(Metrics, ASlidingPlantedFootSkates) {
+  JointMotion m = test::walking_motion(240, 0.0, 0.0);  // walking in place
+  JointMotion slide = m;
+  for (int f = 0; f < slide.frames(); ++f) {
+    slide.at(f, kLToe).y = 0.01;
+    slide.at(f, kLToe).x += f * (1.0 / 60);  // 1 m/s sideways while below 5 cm
+  }
+  MotionMetrics still = reference_metrics(window_of(m), 240), sliding = reference_metrics(window_of(slide), 240);
+  EXPECT_GT(sliding.skate_ratio, still.skate_ratio);
+  EXPECT_GT(sliding.skate_cm_s, still.skate_cm_s + 20);
+}

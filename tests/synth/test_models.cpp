@@ -1,0 +1,135 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/error.h"
+#include "core/safetensors.h"
+#include "nn/loss.h"
+#include "synth/conv_ae.h"
+#include "synth/model_file.h"
+#include "synth/train.h"
+#include "synth/transformer_ae.h"
+#include "test_support.h"
+
+using namespace strider;
+
+namespace {
+MatrixF noise(int rows, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> n(0.f, 1.f);
+  MatrixF x(rows, kFeatures);
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = n(rng);
+  return x;
+}
+TransformerAEConfig small_tae() {
+  TransformerAEConfig c;
+  c.dim = 32;
+  c.ff = 64;
+  c.latent = 16;
+  c.encoder_layers = c.decoder_layers = 1;
+  return c;
+}
+Normalization fake_norm() {
+  Normalization n;
+  for (int k = 0; k < kFeatures; ++k) n.mean.push_back(0.1f * k), n.std.push_back(1.0f + k);
+  return n;
+}
+}  // namespace
+
+TEST(Models, SaveLoadGivesIdenticalOutputs) {
+  test::ScratchDir dir;
+  std::vector<std::unique_ptr<Autoencoder>> models;
+  models.push_back(std::make_unique<TransformerAE>(small_tae()));
+  models.push_back(std::make_unique<ConvAE>(ConvAEConfig{32, 5, 0.2, 0.0006}));
+  for (auto& m : models) {
+    m->init(3);
+    MatrixF x = noise(2 * 240, 4), y, y2;
+    m->reconstruct(x, 2, y);
+    auto path = dir / (m->kind() + ".safetensors");
+    save_model(path, *m, fake_norm(), {{"note", "test"}});
+    ModelFile back = load_model(path);
+    EXPECT_EQ(back.model->kind(), m->kind());
+    EXPECT_EQ(back.model->config(), m->config());
+    EXPECT_EQ(back.norm.std, fake_norm().std);
+    EXPECT_EQ(back.info["note"], "test");
+    back.model->reconstruct(x, 2, y2);
+    EXPECT_EQ(y, y2) << m->kind() << " must reproduce bit for bit";
+  }
+}
+
+TEST(Models, InferenceIsDeterministicAndTrainingModeIsNot) {
+  ConvAE m(ConvAEConfig{32, 5, 0.2, 0.0006});
+  m.init(1);
+  MatrixF x = noise(240, 2), a, b, z;
+  m.reconstruct(x, 1, a);
+  m.reconstruct(x, 1, b);
+  EXPECT_EQ(a, b);
+  std::mt19937_64 rng(5);
+  m.encode(x, 1, z, &rng);
+  m.decode(z, 1, b, &rng);
+  EXPECT_NE(a, b) << "dropout and random inverse pooling act in training";
+}
+
+TEST(Models, LoadRejectsOtherFilesAndBadConfigs) {
+  test::ScratchDir dir;
+  SafeTensors st;
+  st.tensors["w"] = st_float32(std::vector<float>{1}, {1});
+  write_safetensors(dir / "other.safetensors", st);
+  EXPECT_THROW(load_model(dir / "other.safetensors"), InputError);
+  EXPECT_THROW(make_autoencoder({{"kind", "rnn"}}, "cfg"), InputError);
+  EXPECT_THROW(make_autoencoder({{"kind", "tae"}, {"dim", 30}, {"heads", 4}}, "cfg"), InputError);
+  EXPECT_THROW(make_autoencoder({{"kind", "tae"}, {"positions", "rotary"}}, "cfg"), InputError);
+}
+
+// A few epochs on a tiny set: the loss falls, the same seed gives the same
+// weights bit for bit, and a resumed run ends where an uninterrupted one does.
+TEST(Models, TrainingLearnsRepeatsPerSeedAndResumesExactly) {
+  test::ScratchDir dir;
+  WindowSet train, val;
+  train.data = noise(6 * 240, 7) * 0.5f;
+  for (int i = 0; i < 6; ++i) train.clip.push_back(0), train.start.push_back(0);
+  val.data = noise(2 * 240, 8) * 0.5f;
+  val.clip = {0, 0};
+  val.start = {0, 0};
+  Normalization norm;
+  norm.mean.assign(kFeatures, 0.f);
+  norm.std.assign(kFeatures, 1.f);
+  TrainOptions o;
+  o.model = {{"kind", "tae"}, {"dim", 32}, {"ff", 64}, {"latent", 16}, {"encoder_layers", 1}, {"decoder_layers", 1}};
+  o.batch = 3;
+  o.epochs = 4;
+  o.lr = 2e-3;
+  o.mirror = true;
+  o.out = dir / "a.safetensors";
+  TrainResult a = train_autoencoder(o, train, val, norm);
+  EXPECT_EQ(a.epochs_run, 4);
+  o.out = dir / "b.safetensors";
+  train_autoencoder(o, train, val, norm);
+  ModelFile ma = load_model(dir / "a.safetensors"), mb = load_model(dir / "b.safetensors");
+  auto pa = ma.model->params(), pb = mb.model->params();
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_EQ(pa[i]->value, pb[i]->value) << pa[i]->name;
+
+  // Untrained vs trained validation loss.
+  auto fresh = make_autoencoder(o.model, "t");
+  fresh->init(o.seed);
+  EXPECT_LT(reconstruction_loss(*ma.model, val), reconstruction_loss(*fresh, val));
+  EXPECT_TRUE(std::filesystem::exists(dir / "a.csv"));
+
+  // Two epochs, then resume to four: the same weights as four in one go.
+  o.out = dir / "c.safetensors";
+  o.epochs = 2;
+  o.patience = 100;
+  train_autoencoder(o, train, val, norm);
+  o.epochs = 4;
+  o.resume = true;
+  train_autoencoder(o, train, val, norm);
+  std::unique_ptr<Autoencoder> resumed = make_autoencoder(o.model, "t"), straight = make_autoencoder(o.model, "t");
+  Normalization n1, n2;
+  o.out = dir / "d.safetensors";
+  o.resume = false;
+  train_autoencoder(o, train, val, norm);
+  load_checkpoint(dir / "c.safetensors.ckpt.safetensors", *resumed, n1);
+  load_checkpoint(dir / "d.safetensors.ckpt.safetensors", *straight, n2);
+  auto pr = resumed->params(), ps = straight->params();
+  for (size_t i = 0; i < pr.size(); ++i) EXPECT_EQ(pr[i]->value, ps[i]->value) << pr[i]->name;
+}
