@@ -12,9 +12,13 @@ namespace strider::cli {
 
 namespace {
 
+const Split kDefaultSplit;  // one object: its sets' iterators must come from the same set
+
 struct TrainArgs {
   std::string kind, data = "../shared/mocap/cmu", out, checkpoint, positions = "learned";
-  std::vector<std::string> skeleton_for{"35=09.asf"}, validation{"09", "35"}, test{"13", "49", "135"};
+  std::vector<std::string> skeleton_for{"35=09.asf"};
+  std::vector<std::string> validation{kDefaultSplit.validation.begin(), kDefaultSplit.validation.end()};
+  std::vector<std::string> test{kDefaultSplit.test.begin(), kDefaultSplit.test.end()};
   int epochs = 300, batch = 32, patience = 25, threads = 0, seed = 1;
   double lr = 0, alpha = 0.0006, dropout = 0.2, weight_decay = 0, clip = 1.0;
   int channels = 256, kernel = 25, dim = 128, heads = 4, ff = 256, enc_layers = 2, dec_layers = 2, latent = 64;
@@ -72,7 +76,8 @@ void run_train(const TrainArgs& a, const std::string& command) {
 
 struct EvalArgs {
   std::string data, models = "models", out = "renders/eval";
-  std::vector<std::string> weights, skeleton_for{"35=09.asf"}, test{"13", "49", "135"};
+  std::vector<std::string> weights, skeleton_for{"35=09.asf"};
+  std::vector<std::string> test{kDefaultSplit.test.begin(), kDefaultSplit.test.end()};
   int figure_window = -1;
 };
 
@@ -138,8 +143,8 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   t->add_flag("--no-mirror", a->no_mirror, "no left/right mirror augmentation");
   t->add_option("--skeleton-for", a->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")
       ->default_str("35=09.asf");
-  t->add_option("--validation-subjects", a->validation, "subjects held out for early stopping")->default_str("09 35");
-  t->add_option("--test-subjects", a->test, "subjects never trained on (strider eval)")->default_str("13 49 135");
+  t->add_option("--validation-subjects", a->validation, "subjects held out for early stopping")->default_str("13 49");
+  t->add_option("--test-subjects", a->test, "subjects never trained on (strider eval)")->default_str("09 35");
   auto* conv = t->add_option_group("ConvAE");
   conv->add_option("--alpha", a->alpha, "L1 weight penalty α (per weight, mean)")->default_val(a->alpha)->check(CLI::NonNegativeNumber);
   conv->add_option("--channels", a->channels, "hidden channels")->default_val(a->channels)->check(CLI::PositiveNumber);
@@ -162,7 +167,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   ev->add_option("--models", e->models, "folder of weights (.safetensors)")->default_val(e->models);
   ev->add_option("--weights", e->weights, "weights files to evaluate instead of --models");
   ev->add_option("-o,--out", e->out, "output folder for eval.md, eval.csv and the figures")->default_val(e->out);
-  ev->add_option("--test-subjects", e->test, "subjects of the test split")->default_str("13 49 135");
+  ev->add_option("--test-subjects", e->test, "subjects of the test split")->default_str("09 35");
   ev->add_option("--skeleton-for", e->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")
       ->default_str("35=09.asf");
   ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one)");

@@ -35,10 +35,11 @@ std::string subject_of(const std::filesystem::path& path);
 // Every .amc / .bvh / motion .npz under `dir` (recursively), sorted by path.
 std::vector<DatasetClip> load_clips(const std::filesystem::path& dir, const DatasetOptions& options = {});
 
-// Subjects per split. The default, for ../shared/mocap/cmu: test 13, 49, 135;
-// validation 09, 35; everything else trains (docs/models.md explains why).
+// Subjects per split. The default, for ../shared/mocap/cmu: test 09 and 35
+// (runs and walks), validation 13 and 49 (jumps, hops, leaps); everything
+// else trains (docs/models.md explains why).
 struct Split {
-  std::set<std::string> validation{"09", "35"}, test{"13", "49", "135"};
+  std::set<std::string> validation{"13", "49"}, test{"09", "35"};
   std::string role(const std::string& subject) const;  // "train" | "validation" | "test"
 };
 

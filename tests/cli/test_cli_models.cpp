@@ -12,10 +12,10 @@
 using namespace strider;
 
 namespace {
-// Subjects 01 and 02 train, 09 validates, 13 is the test subject.
+// Subjects 01 and 02 train, 13 validates, 09 is the test subject.
 void write_clips(const test::ScratchDir& dir) {
   int i = 0;
-  for (const char* name : {"01_01", "01_02", "02_01", "09_01", "13_01"}) {
+  for (const char* name : {"01_01", "01_02", "02_01", "13_01", "09_01"}) {
     JointMotion m = test::walking_motion(300 + 40 * i, 0.8 + 0.2 * i, 0.3 * (i % 3 - 1));
     write_motion_npz(dir / "clips" / (std::string(name) + ".npz"), m, compute_features(m));
     ++i;
@@ -34,7 +34,8 @@ TEST(CliModels, TrainWritesWeightsLogAndCheckpointThenResumes) {
   ModelFile mf = load_model(dir / "m" / "tae.safetensors");
   EXPECT_EQ(mf.model->kind(), "tae");
   EXPECT_EQ(mf.info["clips"]["test"], 1);
-  EXPECT_EQ(mf.info["subjects"]["validation"][0], "09");
+  EXPECT_EQ(mf.info["subjects"]["validation"][0], "13");
+  EXPECT_EQ(mf.info["subjects"]["test"][0], "09");
   EXPECT_NE(mf.info["command"].get<std::string>().find("train tae"), std::string::npos);
   std::string csv = read_file(dir / "m" / "tae.csv");
   EXPECT_EQ(csv.rfind("epoch,train_loss,validation_loss", 0), 0u);

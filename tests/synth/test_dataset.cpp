@@ -14,8 +14,9 @@ TEST(Dataset, SubjectAndSplitRoles) {
   EXPECT_EQ(subject_of("105_03.bvh"), "105");
   EXPECT_EQ(subject_of("walk.npz"), "walk");
   Split s;
-  EXPECT_EQ(s.role("13"), "test");
-  EXPECT_EQ(s.role("09"), "validation");
+  EXPECT_EQ(s.role("09"), "test");
+  EXPECT_EQ(s.role("35"), "test");
+  EXPECT_EQ(s.role("13"), "validation");
   EXPECT_EQ(s.role("16"), "train");
 }
 
