@@ -25,6 +25,18 @@ struct TrainArgs {
   bool no_mirror = false, resume = false, no_encoder_attention = false;
 };
 
+// --skeleton-for SUBJECT=FILE.asf pairs.
+DatasetOptions dataset_options(const std::vector<std::string>& skeleton_for) {
+  DatasetOptions o;
+  for (const std::string& kv : skeleton_for) {
+    size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
+      fail(Where{"", 0, "--skeleton-for"}, "expected SUBJECT=FILE.asf, found '" + kv + "'");
+    o.skeleton_for_subject[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  return o;
+}
+
 std::string join_args(int argc, char** argv) {
   std::string s = "strider";
   for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
@@ -34,12 +46,7 @@ std::string join_args(int argc, char** argv) {
 void run_train(const TrainArgs& a, const std::string& command) {
   TrainingRun run;
   run.data = a.data;
-  for (const std::string& kv : a.skeleton_for) {
-    size_t eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
-      fail(Where{"", 0, "--skeleton-for"}, "expected SUBJECT=FILE.asf, found '" + kv + "'");
-    run.data_options.skeleton_for_subject[kv.substr(0, eq)] = kv.substr(eq + 1);
-  }
+  run.data_options = dataset_options(a.skeleton_for);
   run.split.validation = {a.validation.begin(), a.validation.end()};
   run.split.test = {a.test.begin(), a.test.end()};
   nlohmann::json model;
@@ -98,13 +105,7 @@ void run_eval(const EvalArgs& a) {
     });
     if (files.empty()) fail(Where{a.models, 0, "--models"}, "no .safetensors weights in this folder");
   }
-  DatasetOptions dopt;
-  for (const std::string& kv : a.skeleton_for) {
-    size_t eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
-      fail(Where{"", 0, "--skeleton-for"}, "expected SUBJECT=FILE.asf, found '" + kv + "'");
-    dopt.skeleton_for_subject[kv.substr(0, eq)] = kv.substr(eq + 1);
-  }
+  DatasetOptions dopt = dataset_options(a.skeleton_for);
   Split split;
   split.test = {a.test.begin(), a.test.end()};
   bool unseen = !a.data.empty();

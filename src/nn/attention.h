@@ -35,6 +35,9 @@ struct SelfAttention {
     proj.init(rng);
   }
 
+  // The (T, dh) block of sequence b starting at column `col`.
+  static auto head(const Matrix<T>& m, int b, int col, int time, int dh) { return m.block(Eigen::Index(b) * time, col, time, dh); }
+
   void forward(const Matrix<T>& x, int batch, Matrix<T>& y) {
     const int time = int(x.rows()) / batch, dh = dim / heads;
     const T scale = T(1) / std::sqrt(T(dh));
@@ -44,9 +47,8 @@ struct SelfAttention {
 #pragma omp parallel for schedule(static)
     for (int bh = 0; bh < batch * heads; ++bh) {
       const int b = bh / heads, h = bh % heads;
-      auto q = qkv_out.block(b * time, h * dh, time, dh);
-      auto k = qkv_out.block(b * time, dim + h * dh, time, dh);
-      auto v = qkv_out.block(b * time, 2 * dim + h * dh, time, dh);
+      auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
+      auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
       auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
       p.noalias() = (q * k.transpose()) * scale;
       if (mask) p += *mask;
@@ -71,9 +73,8 @@ struct SelfAttention {
 #pragma omp parallel for schedule(static)
     for (int bh = 0; bh < batch * heads; ++bh) {
       const int b = bh / heads, h = bh % heads;
-      auto q = qkv_out.block(b * time, h * dh, time, dh);
-      auto k = qkv_out.block(b * time, dim + h * dh, time, dh);
-      auto v = qkv_out.block(b * time, 2 * dim + h * dh, time, dh);
+      auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
+      auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
       auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
       auto dout = datt.block(b * time, h * dh, time, dh);
       dqkv.block(b * time, 2 * dim + h * dh, time, dh).noalias() = p.transpose() * dout;
