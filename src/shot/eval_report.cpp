@@ -1,11 +1,14 @@
 #include "shot/eval_report.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 
 #include "compose/plot.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/text.h"
 #include "motion/features.h"
 
 namespace strider {
@@ -38,6 +41,25 @@ std::vector<float> transpose_errors(const MatrixF& e) {  // (T × 21) → rows =
   for (Eigen::Index t = 0; t < e.rows(); ++t)
     for (Eigen::Index j = 0; j < e.cols(); ++j) v[size_t(j * e.rows() + t)] = e(t, j);
   return v;
+}
+
+// Train and validation loss per epoch from the CSV log beside a weights file
+// (NAME.csv); empty when there is none.
+std::vector<std::array<double, 2>> read_training_log(const std::filesystem::path& weights) {
+  std::filesystem::path csv = weights;
+  csv.replace_extension(".csv");
+  std::vector<std::array<double, 2>> rows;
+  std::error_code ec;
+  if (!std::filesystem::exists(csv, ec)) return rows;
+  LineReader lines(read_file(csv), csv.string());
+  std::string_view line;
+  lines.next(line);  // header
+  while (lines.next(line)) {
+    auto cols = split_tokens(line, true);
+    if (cols.size() < 3) continue;
+    rows.push_back({parse_double(cols[1], lines.where("train_loss")), parse_double(cols[2], lines.where("validation_loss"))});
+  }
+  return rows;
 }
 
 }  // namespace
@@ -130,6 +152,31 @@ EvalReport write_eval_report(const EvalData& data, const std::vector<ModelEval>&
   ls.x_scale = 1.0 / 60;
   write_picture(out_dir / "spine_height.png", line_plot(series, ls));
   r.files.push_back(out_dir / "spine_height.png");
+
+  // Training curves, when the models' CSV logs are beside their weights.
+  std::vector<Series> curves;
+  for (size_t i = 0; i < models.size(); ++i) {
+    auto log = read_training_log(models[i].path);
+    if (log.empty()) continue;
+    const uint8_t* c = palette[1 + i % 3];
+    Series train{model_label(models[i]) + " train", {}, {uint8_t(c[0] / 2 + 127), uint8_t(c[1] / 2 + 127), uint8_t(c[2] / 2 + 127)}};
+    Series val{model_label(models[i]) + " validation", {}, {c[0], c[1], c[2]}};
+    for (auto& row : log) {
+      train.y.push_back(std::log10(std::max(1e-9, row[0])));
+      val.y.push_back(std::log10(std::max(1e-9, row[1])));
+    }
+    curves.push_back(val);
+    curves.push_back(train);
+  }
+  if (!curves.empty()) {
+    LinePlotSpec cs;
+    cs.title = "Reconstruction loss per epoch (normalized MSE)";
+    cs.x_label = "epoch";
+    cs.y_label = "log10 loss";
+    cs.x_scale = 1;
+    write_picture(out_dir / "training_curves.png", line_plot(curves, cs));
+    r.files.push_back(out_dir / "training_curves.png");
+  }
   return r;
 }
 

@@ -64,6 +64,7 @@ TEST(CliModels, EvalPrintsTheTableAndWritesCsvAndFigures) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header, ground truth, two models
   EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "mpjpe_heatmap.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "spine_height.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "training_curves.png")) << "from the CSV logs beside the weights";
 }
 
 TEST(CliModels, BadInputsExitTwoWithAClearMessage) {
