@@ -71,7 +71,7 @@ std::string metrics_csv(const std::vector<ModelEval>& models, const MotionMetric
 }
 
 std::string metrics_markdown(const EvalData& data, const std::vector<ModelEval>& models) {
-  MotionMetrics truth = reference_metrics(data.windows.data, data.windows.length);
+  MotionMetrics truth = reference_metrics(data.windows);
   std::string md = "Reconstruction of " + std::to_string(data.windows.count()) + " windows of 240 frames (" +
                    std::to_string(data.clips.size()) + " clips read; " + data.description + ").\n\n";
   md += "| model | MPJPE cm | MAE cm | RMSE cm | MAE norm | RMSE norm | MSD cm² | MAC cm/f² | accel cm/f² | skate cm/s | skate ratio |\n";
@@ -93,7 +93,7 @@ EvalReport write_eval_report(const EvalData& data, const std::vector<ModelEval>&
   EvalReport r;
   r.markdown = metrics_markdown(data, models);
   write_file_atomic(out_dir / "eval.md", r.markdown);
-  write_file_atomic(out_dir / "eval.csv", metrics_csv(models, reference_metrics(data.windows.data, data.windows.length)));
+  write_file_atomic(out_dir / "eval.csv", metrics_csv(models, reference_metrics(data.windows)));
   r.files = {out_dir / "eval.md", out_dir / "eval.csv"};
   if (models.empty()) return r;
 

@@ -69,6 +69,7 @@ WindowSet make_windows(const std::vector<DatasetClip>& clips, const std::vector<
     for (int s = 0;; s += stride) {
       w.clip.push_back(c);
       w.start.push_back(s);
+      w.valid.push_back(std::min(length, n - s));
       if (s + length >= n) break;
     }
   }

@@ -47,6 +47,7 @@ struct WindowSet {
   int length = 240;
   MatrixF data;                   // (windows · length, 73), window-major
   std::vector<int> clip, start;   // per window: index into the clip list, first frame
+  std::vector<int> valid;         // per window: frames of real motion (the rest is padding)
   int count() const { return int(clip.size()); }
 };
 

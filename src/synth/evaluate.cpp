@@ -48,7 +48,7 @@ ModelEval evaluate_model(const std::filesystem::path& weights, const WindowSet& 
   e.ms_per_window = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
                     windows.count();
   mf.norm.invert(e.reconstruction);
-  e.metrics = motion_metrics(windows.data, e.reconstruction, length, mf.norm);
+  e.metrics = motion_metrics(windows, e.reconstruction, mf.norm);
   return e;
 }
 

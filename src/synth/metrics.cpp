@@ -10,6 +10,10 @@ namespace {
 
 constexpr double kCm = 100.0;
 constexpr double kFootHeight = 0.05, kSkateSpeed = 0.5, kFps = 60.0;
+// Skating is measured between frames 1/20 s apart: GMD and OmniControl score
+// it on HumanML3D at 20 fps, and at 60 fps marker jitter alone triples the
+// per-frame speed of a planted toe.
+constexpr int kSkateStep = 3;
 
 struct Smoothness {
   double msd = 0, accel = 0, skate_speed = 0;
@@ -30,11 +34,11 @@ void add_smoothness(const std::vector<Vec3>& p, int length, Smoothness& s) {
       ++s.accel_frames;
     }
   for (int j : kFootJoints)
-    for (int t = 0; t + 1 < length; ++t) {
+    for (int t = 0; t + kSkateStep < length; ++t) {
       const Vec3& a = p[size_t(t) * kJoints + j];
-      const Vec3& b = p[size_t(t + 1) * kJoints + j];
+      const Vec3& b = p[size_t(t + kSkateStep) * kJoints + j];
       if (a.y >= kFootHeight || b.y >= kFootHeight) continue;
-      double speed = std::hypot(b.x - a.x, b.z - a.z) * kFps;
+      double speed = std::hypot(b.x - a.x, b.z - a.z) * kFps / kSkateStep;
       s.skate_speed += speed * kCm;
       s.skating += speed > kSkateSpeed;
       ++s.skate_pairs;
@@ -66,23 +70,27 @@ MatrixF joint_errors_cm(const MatrixF& truth, const MatrixF& pred) {
   return e;
 }
 
-MotionMetrics reference_metrics(const MatrixF& truth, int length) {
+MotionMetrics reference_metrics(const WindowSet& truth) {
   MotionMetrics m;
   m.has_reference = false;
   Smoothness s;
-  for (Eigen::Index w = 0; w < truth.rows() / length; ++w)
-    add_smoothness(window_world_joints(truth.middleRows(w * length, length)), length, s);
+  for (int w = 0; w < truth.count(); ++w) {
+    const int length = truth.valid[size_t(w)];
+    add_smoothness(window_world_joints(truth.data.middleRows(Eigen::Index(w) * truth.length, length)), length, s);
+  }
   finish_smoothness(s, m);
   return m;
 }
 
-MotionMetrics motion_metrics(const MatrixF& truth, const MatrixF& pred, int length, const Normalization& norm) {
+MotionMetrics motion_metrics(const WindowSet& truth, const MatrixF& pred, const Normalization& norm) {
   MotionMetrics m;
   Smoothness s;
   double mpjpe = 0, abs_n = 0, sq_n = 0, abs_m = 0, sq_m = 0, mac = 0;
   long joints = 0, values_n = 0, values_m = 0, mac_count = 0;
-  for (Eigen::Index w = 0; w < truth.rows() / length; ++w) {
-    MatrixF tw = truth.middleRows(w * length, length), pw = pred.middleRows(w * length, length);
+  for (int w = 0; w < truth.count(); ++w) {
+    const int length = truth.valid[size_t(w)];
+    const Eigen::Index first = Eigen::Index(w) * truth.length;
+    MatrixF tw = truth.data.middleRows(first, length), pw = pred.middleRows(first, length);
     MatrixF e = joint_errors_cm(tw, pw);
     mpjpe += double(e.sum());
     joints += long(e.size());

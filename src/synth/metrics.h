@@ -8,8 +8,9 @@
 //   mac_cm       mean acceleration error ‖â − a‖ vs ground truth, cm/frame²
 //   accel_cm     mean acceleration magnitude ‖a‖ (ground truth has one too)
 //   skate_cm_s   mean horizontal speed of heel and toe joints over frame pairs
-//                where the joint is below 5 cm in both frames
-//   skate_ratio  share of those pairs faster than 0.5 m/s (GMD / OmniControl)
+//                1/20 s apart where the joint is below 5 cm in both frames
+//   skate_ratio  share of those pairs faster than 0.5 m/s (GMD / OmniControl, at
+//                their 20 fps)
 #pragma once
 #include <vector>
 
@@ -26,11 +27,12 @@ struct MotionMetrics {
 // World joints (frames × 21) of one window of raw features (length × 73).
 std::vector<Vec3> window_world_joints(const MatrixF& window);
 
-// Metrics of `predicted` against `truth` (raw feature units, window-major,
-// `length` frames each). `norm` gives the normalized-unit errors.
-MotionMetrics motion_metrics(const MatrixF& truth, const MatrixF& predicted, int length, const Normalization& norm);
+// Metrics of `predicted` (raw feature units, laid out like truth.data)
+// against the windows of `truth`, over each window's real frames only (the
+// padding of short clips is left out). `norm` gives the normalized-unit errors.
+MotionMetrics motion_metrics(const WindowSet& truth, const MatrixF& predicted, const Normalization& norm);
 // Ground truth's own smoothness and skating (the error metrics are zero).
-MotionMetrics reference_metrics(const MatrixF& truth, int length);
+MotionMetrics reference_metrics(const WindowSet& truth);
 
 // Per-frame, per-joint root-local error of one window, cm: (length × 21).
 MatrixF joint_errors_cm(const MatrixF& truth_window, const MatrixF& predicted_window);

@@ -27,6 +27,7 @@ TEST(Dataset, WindowsStrideAndPadTheTailWithTheEndPose) {
   WindowSet w = make_windows(clips, {0}, 240, 120);
   ASSERT_EQ(w.count(), 2);  // starts 0 and 120; the second runs past frame 299 and is padded
   EXPECT_EQ(w.start[1], 120);
+  EXPECT_EQ(w.valid, (std::vector<int>{240, 180}));
   const int last = c.features.frames() - 1;
   for (int k = 0; k < kFeatures; ++k) {
     EXPECT_FLOAT_EQ(w.data(240 + 200, k), float(c.features.row(last)[k]));

@@ -7,11 +7,16 @@
 using namespace strider;
 
 namespace {
-MatrixF window_of(const JointMotion& m) {
+WindowSet window_of(const JointMotion& m) {
   Features f = compute_features(m);
-  MatrixF w(f.frames(), kFeatures);
+  WindowSet w;
+  w.length = f.frames();
+  w.data.resize(f.frames(), kFeatures);
   for (int t = 0; t < f.frames(); ++t)
-    for (int k = 0; k < kFeatures; ++k) w(t, k) = float(f.row(t)[k]);
+    for (int k = 0; k < kFeatures; ++k) w.data(t, k) = float(f.row(t)[k]);
+  w.clip = {0};
+  w.start = {0};
+  w.valid = {f.frames()};
   return w;
 }
 Normalization unit_norm() {
@@ -23,8 +28,8 @@ Normalization unit_norm() {
 }  // namespace
 
 TEST(Metrics, IdenticalMotionHasZeroErrorAndTheTruthsSmoothness) {
-  MatrixF w = window_of(test::walking_motion(240, 1.2, 0.4));
-  MotionMetrics m = motion_metrics(w, w, 240, unit_norm()), r = reference_metrics(w, 240);
+  WindowSet w = window_of(test::walking_motion(240, 1.2, 0.4));
+  MotionMetrics m = motion_metrics(w, w.data, unit_norm()), r = reference_metrics(w);
   EXPECT_NEAR(m.mpjpe_cm, 0, 1e-9);
   EXPECT_NEAR(m.mac_cm, 0, 1e-6);
   EXPECT_NEAR(m.msd_cm2, r.msd_cm2, 1e-9);
@@ -33,11 +38,11 @@ TEST(Metrics, IdenticalMotionHasZeroErrorAndTheTruthsSmoothness) {
 }
 
 TEST(Metrics, AConstantJointOffsetIsItsMpjpe) {
-  MatrixF w = window_of(test::walking_motion(240));
-  MatrixF p = w;
+  WindowSet w = window_of(test::walking_motion(240));
+  MatrixF p = w.data;
   p.col(3 + 3 * kHead).array() += 0.03f;  // 3 cm to the left on one joint of 21
   p.col(4 + 3 * kHead).array() += 0.04f;  // and 4 cm up: 5 cm in all
-  MotionMetrics m = motion_metrics(w, p, 240, unit_norm());
+  MotionMetrics m = motion_metrics(w, p, unit_norm());
   EXPECT_NEAR(m.mpjpe_cm, 5.0 / kJoints, 1e-4);
   EXPECT_NEAR(m.mae_cm, 7.0 / 63, 1e-4);
   EXPECT_NEAR(m.mac_cm, 0, 1e-4) << "a constant offset has no acceleration";
@@ -50,7 +55,24 @@ TEST(Metrics, ASlidingPlantedFootSkates) {
     slide.at(f, kLToe).y = 0.01;
     slide.at(f, kLToe).x += f * (1.0 / 60);  // 1 m/s sideways while below 5 cm
   }
-  MotionMetrics still = reference_metrics(window_of(m), 240), sliding = reference_metrics(window_of(slide), 240);
+  MotionMetrics still = reference_metrics(window_of(m)), sliding = reference_metrics(window_of(slide));
   EXPECT_GT(sliding.skate_ratio, still.skate_ratio);
   EXPECT_GT(sliding.skate_cm_s, still.skate_cm_s + 20);
+}
+
+// Short clips are padded to a window by repeating the end frame, velocity
+// included: a sliding statue. The metrics must only see the real frames.
+TEST(Metrics, PaddingOfShortClipsIsLeftOut) {
+  DatasetClip c;
+  c.features = compute_features(test::walking_motion(100, 1.5));
+  std::vector<DatasetClip> clips{c};
+  WindowSet padded = make_windows(clips, {0});
+  ASSERT_EQ(padded.valid, std::vector<int>{100});
+  WindowSet real = window_of(test::walking_motion(100, 1.5));
+  MotionMetrics a = reference_metrics(padded), b = reference_metrics(real);
+  EXPECT_NEAR(a.skate_ratio, b.skate_ratio, 1e-9);
+  EXPECT_NEAR(a.msd_cm2, b.msd_cm2, 1e-6);
+  MatrixF p = padded.data;
+  p.bottomRows(140).array() += 1.0f;  // garbage in the padding does not count
+  EXPECT_NEAR(motion_metrics(padded, p, unit_norm()).mpjpe_cm, 0, 1e-9);
 }
