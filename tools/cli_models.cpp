@@ -171,7 +171,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   ev->add_option("--test-subjects", e->test, "subjects of the test split")->default_str("09 35");
   ev->add_option("--skeleton-for", e->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")
       ->default_str("35=09.asf");
-  ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one)");
+  ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one without padding)");
   std::string command = join_args(argc, argv);
   return [a, t, e, ev, command]() {
     if (*t) run_train(*a, command);

@@ -98,7 +98,11 @@ EvalReport write_eval_report(const EvalData& data, const std::vector<ModelEval>&
   if (models.empty()) return r;
 
   const int length = data.windows.length, count = data.windows.count();
-  int w = figure_window < 0 ? count / 2 : figure_window;
+  // Default: the middle one of the windows that hold no padding.
+  std::vector<int> full;
+  for (int i = 0; i < count; ++i)
+    if (data.windows.valid[size_t(i)] == length) full.push_back(i);
+  int w = figure_window >= 0 ? figure_window : full.empty() ? count / 2 : full[full.size() / 2];
   if (w >= count) fail(Where{"", 0, "--figure-window"}, "expected a window below " + std::to_string(count));
   const DatasetClip& clip = data.clips[size_t(data.windows.clip[size_t(w)])];
   std::string where = clip.name + ", frames " + std::to_string(data.windows.start[size_t(w)]) + "-" +

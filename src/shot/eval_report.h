@@ -17,7 +17,8 @@ struct EvalReport {
   std::vector<std::filesystem::path> files;  // eval.md, eval.csv, figures
 };
 
-// `figure_window` picks the window the figures show (-1: the middle one).
+// `figure_window` picks the window the figures show (-1: the middle one of
+// those without padding).
 EvalReport write_eval_report(const EvalData& data, const std::vector<ModelEval>& models,
                              const std::filesystem::path& out_dir, int figure_window = -1);
 
