@@ -45,7 +45,8 @@ strider_stage(core Eigen3::Eigen PkgConfig::LIBZIP Threads::Threads nlohmann_jso
 target_include_directories(strider_core PUBLIC ${GLM_INCLUDE_DIR})
 target_compile_definitions(strider_core PUBLIC GLM_FORCE_XYZW_ONLY
   STRIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-strider_stage(motion strider_core tomlplusplus::tomlplusplus)
+strider_stage(control strider_core tomlplusplus::tomlplusplus)
+strider_stage(motion strider_control tomlplusplus::tomlplusplus)
 # nn/ is header-only (layers are templates over the scalar type); OpenMP
 # threads Eigen's GEMM and the per-(batch, head) attention loops.
 add_library(strider_nn INTERFACE)
@@ -56,7 +57,7 @@ strider_stage(compose strider_render PkgConfig::OIIO)
 strider_stage(shot strider_motion strider_synth strider_render strider_compose)
 
 # ---- executables ----
-add_executable(strider tools/strider_main.cpp tools/cli_models.cpp)
+add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_control.cpp)
 target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_shot)
 

@@ -13,6 +13,7 @@
 #include "motion/pose_fit.h"
 #include "render/embree_scene.h"
 #include "shot/view.h"
+#include "tools/cli_control.h"
 #include "tools/cli_models.h"
 
 using namespace strider;
@@ -98,6 +99,7 @@ int main(int argc, char** argv) {
   conv_cmd->add_option("-o,--out", conv_out, "output .bvh")->required();
 
   auto run_model_command = cli::add_model_commands(app, argc, argv);
+  auto run_control_command = cli::add_control_command(app);
 
   try {
     app.parse(argc, argv);
@@ -107,7 +109,7 @@ int main(int argc, char** argv) {
   }
   set_quiet(quiet);
   try {
-    if (run_model_command()) {
+    if (run_model_command() || run_control_command()) {
     } else if (*view_cmd) {
       parse_frames(frames_spec, view);
       parse_size(size_spec, view);

@@ -11,6 +11,7 @@ namespace {
 const uint8_t kBlack[3] = {20, 20, 20}, kGrey[3] = {150, 150, 150};
 
 std::string format_number(double v) {
+  if (std::abs(v) < 1e-9) v = 0;  // no "-0" labels
   char buf[32];
   if (std::abs(v) >= 100 || v == std::floor(v)) std::snprintf(buf, sizeof buf, "%.0f", v);
   else if (std::abs(v) >= 10) std::snprintf(buf, sizeof buf, "%.1f", v);
@@ -136,6 +137,39 @@ Picture line_plot(const std::vector<Series>& series, const LinePlotSpec& s) {
     int ly = top + 14 + int(k) * 16;
     fill_rect(p, legend_x - 150, ly - 6, 18, 4, se.rgb.data());
     draw_text(p, legend_x - 126, ly, se.label, 12, kBlack);
+  }
+  return p;
+}
+
+Picture path_plot(const std::vector<PathSeries>& paths, const std::string& title, int size) {
+  const int margin = 40, top = 34;
+  Picture p(size, size + top - margin / 2, 255);
+  draw_text(p, 10, 22, title, 16, kBlack);
+  double x0 = INFINITY, x1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
+  for (auto& s : paths)
+    for (auto& q : s.xz) x0 = std::min(x0, q[0]), x1 = std::max(x1, q[0]), z0 = std::min(z0, q[1]), z1 = std::max(z1, q[1]);
+  if (!(x1 >= x0)) return p;
+  double span = std::max({x1 - x0, z1 - z0, 1.0}), cx = (x0 + x1) / 2, cz = (z0 + z1) / 2;
+  const int area = size - 2 * margin;
+  auto px = [&](double x) { return margin + (0.5 - (x - cx) / span) * area; };  // +x to the left
+  auto py = [&](double z) { return top + (0.5 - (z - cz) / span) * area; };    // +z up
+  double step = tick_step(span, 5);
+  for (double v = std::floor((cz - span / 2) / step) * step; v <= cz + span / 2; v += step) {
+    int y = int(std::lround(py(v)));
+    if (y >= top && y < p.height) fill_rect(p, margin, y, area, 1, kGrey);
+  }
+  for (double v = std::floor((cx - span / 2) / step) * step; v <= cx + span / 2; v += step) {
+    int x = int(std::lround(px(v)));
+    if (x >= margin && x < margin + area) fill_rect(p, x, top, 1, area, kGrey);
+  }
+  draw_text(p, margin, p.height - 6, "grid " + format_number(step) + " m, +z up, +x left", 11, kBlack);
+  for (size_t k = 0; k < paths.size(); ++k) {
+    const auto& s = paths[k];
+    for (size_t i = 1; i < s.xz.size(); ++i)
+      draw_line(p, px(s.xz[i - 1][0]), py(s.xz[i - 1][1]), px(s.xz[i][0]), py(s.xz[i][1]), s.rgb.data(), 1);
+    if (!s.xz.empty()) plot_point(p, int(px(s.xz[0][0])), int(py(s.xz[0][1])), s.rgb.data(), 4);
+    fill_rect(p, size - 150, top + 10 + int(k) * 16, 18, 4, s.rgb.data());
+    draw_text(p, size - 126, top + 16 + int(k) * 16, s.label, 12, kBlack);
   }
   return p;
 }

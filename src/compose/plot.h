@@ -35,6 +35,15 @@ struct LinePlotSpec {
 };
 Picture line_plot(const std::vector<Series>& series, const LinePlotSpec& spec);
 
+// A top view of ground paths (x, z in metres) with equal axes; +x drawn to
+// the left so the picture matches a camera looking down the +z direction.
+struct PathSeries {
+  std::string label;
+  std::vector<std::array<double, 2>> xz;
+  std::array<uint8_t, 3> rgb{0, 0, 0};
+};
+Picture path_plot(const std::vector<PathSeries>& paths, const std::string& title, int size = 420);
+
 // Stacks pictures top to bottom on white, `gap` pixels apart.
 Picture stack_vertically(const std::vector<Picture>& parts, int gap = 8);
 

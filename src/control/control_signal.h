@@ -1,0 +1,35 @@
+// The control signal C of the thesis (§3.3), per frame at 60 fps, in the
+// units users think in: sideways and forward speed in m/s (local x is left,
+// z forward) and turn rate in deg/s (positive = turning left). The model
+// features carry the same three values per frame in m/frame and rad/frame
+// (DESIGN.md features [66:69]); to_feature_units converts.
+#pragma once
+#include <array>
+#include <vector>
+
+namespace strider {
+
+struct ControlFrame {
+  double sideways = 0, forward = 0, turn = 0;  // m/s, m/s, deg/s
+};
+
+struct ControlSignal {
+  double fps = 60;
+  std::vector<ControlFrame> frames;
+  // Where the character starts (ground x, z in metres) and its heading
+  // (radians, atan2(x, z)); a waypoint path or a replayed clip sets them.
+  double start_x = 0, start_z = 0, start_heading = 0;
+
+  int size() const { return int(frames.size()); }
+  double seconds() const { return frames.size() / fps; }
+};
+
+// (sideways m/frame, forward m/frame, yaw rad/frame) of one frame.
+std::array<double, 3> to_feature_units(const ControlFrame& c, double fps = 60);
+ControlFrame from_feature_units(double vx, double vz, double yaw, double fps = 60);
+
+// The ground path the signal drives: (x, z) per frame from the start pose,
+// integrating like DESIGN.md's root integration (rotate, then advance).
+std::vector<std::array<double, 2>> integrate_path(const ControlSignal& signal);
+
+}  // namespace strider

@@ -1,0 +1,39 @@
+// Control scripts (TOML): the control over time as a list of parts played
+// one after another in file order, any mix of
+//   [[segment]]    duration, forward, sideways (m/s), turn (deg/s), ease (s)
+//   [[keyframes]]  points = [{time, forward, sideways, turn}, ...], smooth in between
+//   [[path]]       points = [[x, z], ...] on the ground, speed, max_turn: steer along it, stop at the end
+//   [[trace]]      file = "pad.csv" (time, stick_x, stick_y, turn) with the stick mapping
+//   [[replay]]     clip = "clip.amc": the control signal of a mocap clip
+// or a top-level `replay = "clip.amc"`. docs/control.md documents every key.
+// Errors name the file, the line and the key.
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "control/control_signal.h"
+
+namespace strider {
+
+// Turns a clip into its control signal; the caller provides it (control/
+// sits below motion/ and cannot read clips itself). `line` is for errors.
+using ReplayLoader = std::function<ControlSignal(const std::filesystem::path& clip, int line)>;
+
+struct ControlScriptInfo {
+  int parts = 0;
+  std::vector<std::string> warnings;  // already printed with log_warn
+};
+
+ControlSignal read_control_script(const std::filesystem::path& path, const ReplayLoader& replay,
+                                  ControlScriptInfo* info = nullptr);
+// The same from TOML text (`name` stands for the file in errors; relative
+// paths in it resolve against `base_dir`).
+ControlSignal parse_control_script(const std::string& text, const std::string& name,
+                                   const std::filesystem::path& base_dir, const ReplayLoader& replay,
+                                   ControlScriptInfo* info = nullptr);
+
+// Smooth 0→1 ramp with zero slope at both ends (smoothstep), t clamped to [0, 1].
+double ease_in_out(double t);
+
+}  // namespace strider

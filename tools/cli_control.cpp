@@ -1,0 +1,42 @@
+#include "tools/cli_control.h"
+
+#include <memory>
+
+#include "compose/picture.h"
+#include "control/script.h"
+#include "core/files.h"
+#include "core/log.h"
+#include "motion/replay_control.h"
+#include "shot/control_report.h"
+
+namespace strider::cli {
+
+std::function<bool()> add_control_command(CLI::App& app) {
+  struct Args {
+    std::string script, plot, csv;
+  };
+  auto a = std::make_shared<Args>();
+  auto* c = app.add_subcommand("control", "read a control script (docs/control.md): summary, plot of the signals, CSV");
+  c->add_option("SCRIPT", a->script, "control script (.toml)")->required();
+  c->add_option("--plot", a->plot, "write a PNG of forward/sideways speed, turn rate and the ground path");
+  c->add_option("-o,--out", a->csv, "write the per-frame signal as CSV");
+  return [a, c]() {
+    if (!*c) return false;
+    ReplayLoader replay = [](const std::filesystem::path& clip, int) { return replay_control(clip); };
+    ControlScriptInfo info;
+    ControlSignal s = read_control_script(a->script, replay, &info);
+    std::printf("%s: %d parts; %s\n", a->script.c_str(), info.parts, control_summary(s).c_str());
+    std::fflush(stdout);
+    if (!a->plot.empty()) {
+      write_picture(a->plot, control_plot(s, std::filesystem::path(a->script).filename().string()));
+      log_info("wrote " + a->plot);
+    }
+    if (!a->csv.empty()) {
+      write_file_atomic(a->csv, control_csv(s));
+      log_info("wrote " + a->csv);
+    }
+    return true;
+  };
+}
+
+}  // namespace strider::cli
