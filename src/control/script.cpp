@@ -146,6 +146,7 @@ void add_path(const Ctx& c, const toml::table& t, const std::string& part, Contr
   if (s.frames.empty()) s.start_x = x, s.start_z = z, s.start_heading = h;
   double v = last_or_rest(s).forward;
   size_t target = 1;
+  double turn_prev = last_or_rest(s).turn * kPi / 180;
   for (int guard = 0; guard < int(3600 * kFps); ++guard) {
     double dx = p[target][0] - x, dz = p[target][1] - z, dist = std::hypot(dx, dz);
     bool last = target + 1 == p.size();
@@ -155,7 +156,11 @@ void add_path(const Ctx& c, const toml::table& t, const std::string& part, Contr
     }
     if (last && dist < 0.05 && v < 0.05) break;
     double err = std::remainder(std::atan2(dx, dz) - h, 2 * kPi);
+    // Turn rate toward the target, limited in size and in how fast it may
+    // change (6 rad/s², about 340 deg/s²), so a new waypoint never makes a step.
     double turn = std::clamp(4.0 * err, -max_turn, max_turn);
+    turn = std::clamp(turn, turn_prev - 6.0 * dt, turn_prev + 6.0 * dt);
+    turn_prev = turn;
     double want = speed * std::clamp(std::cos(err), 0.2, 1.0);
     if (last) want = std::min(want, std::sqrt(2 * decel * std::max(0.0, dist - 0.02)));
     v += std::clamp(want - v, -decel * dt * 2, decel * dt * 2);
