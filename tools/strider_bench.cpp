@@ -2,6 +2,7 @@
 //   strider-bench render [--size 640x360] [--spp 4] [--repeat 9] [--clip FILE]
 //   strider-bench contacts [--data ../shared/mocap/cmu/asfamc]
 //   strider-bench nn [--batch 32] [--no-torch]   network speed (and PyTorch's)
+//   strider-bench footsteps [--data ../shared/mocap/cmu]  square-wave contact agreement
 //   strider-bench nn-dump DIR                   tensors for tools/torch_check.py
 // Renders the skeleton scene and, in the same run, traces exactly the same
 // rays with a bare Embree loop (rtcIntersect1 / rtcOccluded1 over TBB), so the
@@ -15,6 +16,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "tools/bench_footsteps.h"
 #include "tools/bench_nn.h"
 #include "motion/contacts.h"
 #include "motion/load.h"
@@ -174,6 +176,9 @@ int main(int argc, char** argv) {
   std::string dump_dir;
   auto* dump = app.add_subcommand("nn-dump", "write layer/model tensors for tools/torch_check.py");
   dump->add_option("DIR", dump_dir, "output folder")->required();
+  std::string steps_dir = "../shared/mocap/cmu";
+  auto* steps = app.add_subcommand("footsteps", "square-wave contacts from footstep parameters vs detected contacts");
+  steps->add_option("--data", steps_dir, "folder of clips")->default_val(steps_dir);
   CLI11_PARSE(app, argc, argv);
   try {
     int w = 0, h = 0;
@@ -182,6 +187,7 @@ int main(int argc, char** argv) {
     if (*contacts) return bench_contacts(contacts_dir);
     if (*nn) return bench::bench_nn(batch, std::max(repeat, 1), !no_torch);
     if (*dump) return bench::dump_nn(dump_dir);
+    if (*steps) return bench::bench_footsteps(steps_dir);
   } catch (const InputError& e) {
     std::fprintf(stderr, "strider-bench: error: %s\n", e.what());
     return 2;
