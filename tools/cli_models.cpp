@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "shot/eval_report.h"
+#include "synth/footstep_net.h"
 #include "synth/training_run.h"
 
 namespace strider::cli {
@@ -21,6 +22,7 @@ struct TrainArgs {
   std::vector<std::string> test{kDefaultSplit.test.begin(), kDefaultSplit.test.end()};
   int epochs = 300, batch = 32, patience = 25, threads = 0, seed = 1;
   double lr = 0, alpha = 0.0006, dropout = 0.2, weight_decay = 0, clip = 1.0;
+  int hidden = 64, width1 = 5, width2 = 3;
   int channels = 256, kernel = 25, dim = 128, heads = 4, ff = 256, enc_layers = 2, dec_layers = 2, latent = 64;
   bool no_mirror = false, resume = false, no_encoder_attention = false;
 };
@@ -43,7 +45,44 @@ std::string join_args(int argc, char** argv) {
   return s;
 }
 
+void run_train_footsteps(const TrainArgs& a, const std::string& command) {
+  std::vector<DatasetClip> clips = load_clips(a.data, dataset_options(a.skeleton_for));
+  Split split;
+  split.validation = {a.validation.begin(), a.validation.end()};
+  split.test = {a.test.begin(), a.test.end()};
+  FootstepTraining t;
+  t.config = {a.hidden, a.width1, a.width2};
+  t.epochs = a.epochs;
+  t.batch = a.batch;
+  t.patience = a.patience;
+  t.lr = a.lr > 0 ? a.lr : 1e-3;
+  t.seed = uint64_t(a.seed);
+  t.out = a.out;
+  if (t.out.extension() != ".safetensors") t.out += ".safetensors";
+  t.info = {{"data", a.data}, {"command", command}, {"seed", a.seed}};
+  FootstepTrainResult r = train_footstep_net(clips, split, t);
+  FootstepNet net = load_footstep_net(t.out);
+  nlohmann::json info = t.info;
+  info["epoch"] = r.best_epoch;
+  info["validation_loss"] = r.best_validation;
+  info["training_seconds"] = r.seconds;
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "wrote %s: best validation loss %.4f at epoch %d of %d, %.1f s; contacts from its square waves agree with the detected ones on",
+                t.out.string().c_str(), r.best_validation, r.best_epoch, r.epochs_run, r.seconds);
+  std::string line = buf;
+  for (const char* role : {"train", "validation", "test"}) {
+    long frames = 0;
+    double agree = footstep_net_agreement(net, clips, split, role, &frames);
+    info["agreement"][role] = agree;
+    std::snprintf(buf, sizeof buf, " %s %.1f %%", role, 100 * agree);
+    line += buf;
+  }
+  save_footstep_net(t.out, net, info);
+  log_info(line);
+}
+
 void run_train(const TrainArgs& a, const std::string& command) {
+  if (a.kind == "footsteps") return run_train_footsteps(a, command);
   TrainingRun run;
   run.data = a.data;
   run.data_options = dataset_options(a.skeleton_for);
@@ -127,7 +166,7 @@ void run_eval(const EvalArgs& a) {
 std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   auto a = std::make_shared<TrainArgs>();
   auto* t = app.add_subcommand("train", "train a motion autoencoder (ConvAE or TransformerAE) on a folder of clips");
-  t->add_option("MODEL", a->kind, "convae or tae")->required()->check(CLI::IsMember({"convae", "tae"}));
+  t->add_option("MODEL", a->kind, "convae, tae, or footsteps (FootstepNet)")->required()->check(CLI::IsMember({"convae", "tae", "footsteps"}));
   t->add_option("--data", a->data, "folder of clips (.amc/.bvh/.npz, recursive)")->default_val(a->data);
   t->add_option("--out", a->out, "weights file (.safetensors is added); the CSV log goes beside it")->required();
   t->add_option("--checkpoint", a->checkpoint, "checkpoint file (default OUT.ckpt.safetensors)");
@@ -151,6 +190,10 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   conv->add_option("--channels", a->channels, "hidden channels")->default_val(a->channels)->check(CLI::PositiveNumber);
   conv->add_option("--kernel", a->kernel, "temporal filter width")->default_val(a->kernel)->check(CLI::PositiveNumber);
   conv->add_option("--dropout", a->dropout, "input dropout")->default_val(a->dropout)->check(CLI::Range(0.0, 0.95));
+  auto* steps = t->add_option_group("FootstepNet");
+  steps->add_option("--hidden", a->hidden, "hidden channels")->default_val(a->hidden)->check(CLI::PositiveNumber);
+  steps->add_option("--width1", a->width1, "first convolution's width (thesis 5, Holden 65)")->default_val(a->width1)->check(CLI::PositiveNumber);
+  steps->add_option("--width2", a->width2, "second convolution's width (thesis 3, Holden 45)")->default_val(a->width2)->check(CLI::PositiveNumber);
   auto* tae = t->add_option_group("TransformerAE");
   tae->add_option("--dim", a->dim, "model width d")->default_val(a->dim)->check(CLI::PositiveNumber);
   tae->add_option("--heads", a->heads, "attention heads")->default_val(a->heads)->check(CLI::PositiveNumber);

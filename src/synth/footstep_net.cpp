@@ -1,0 +1,255 @@
+#include "synth/footstep_net.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/log.h"
+#include "core/safetensors.h"
+#include "nn/activations.h"
+#include "nn/adam.h"
+#include "nn/loss.h"
+
+namespace strider {
+
+namespace {
+constexpr const char* kFormat = "strider-footstepnet-1";
+constexpr int kWindow = 240, kStride = 120;
+
+// Stacks per-clip rows into windows of kWindow frames (tails padded with the last row).
+MatrixF windows_of(const std::vector<MatrixF>& clips, int* count) {
+  std::vector<std::pair<size_t, int>> starts;
+  for (size_t c = 0; c < clips.size(); ++c)
+    for (int s = 0;; s += kStride) {
+      starts.push_back({c, s});
+      if (s + kWindow >= clips[c].rows()) break;
+    }
+  *count = int(starts.size());
+  if (clips.empty()) return MatrixF();
+  MatrixF out(Eigen::Index(starts.size()) * kWindow, clips[0].cols());
+  for (size_t w = 0; w < starts.size(); ++w)
+    for (int t = 0; t < kWindow; ++t) {
+      const MatrixF& m = clips[starts[w].first];
+      out.row(Eigen::Index(w) * kWindow + t) = m.row(std::min<Eigen::Index>(starts[w].second + t, m.rows() - 1));
+    }
+  return out;
+}
+}  // namespace
+
+void ChannelNorm::fit(const MatrixF& rows) {
+  mean.resize(size_t(rows.cols()));
+  std.resize(size_t(rows.cols()));
+  for (Eigen::Index k = 0; k < rows.cols(); ++k) {
+    double m = rows.col(k).cast<double>().mean();
+    double v = (rows.col(k).cast<double>().array() - m).square().mean();
+    mean[size_t(k)] = float(m);
+    std[size_t(k)] = v > 1e-12 ? float(std::sqrt(v)) : 1.f;
+  }
+}
+void ChannelNorm::apply(MatrixF& r) const {
+  for (Eigen::Index k = 0; k < r.cols(); ++k) r.col(k) = (r.col(k).array() - mean[size_t(k)]) / std[size_t(k)];
+}
+void ChannelNorm::invert(MatrixF& r) const {
+  for (Eigen::Index k = 0; k < r.cols(); ++k) r.col(k) = r.col(k).array() * std[size_t(k)] + mean[size_t(k)];
+}
+
+FootstepNet::FootstepNet(FootstepNetConfig c)
+    : c_(c), c1_("conv1", 3, c.hidden, c.width1), c2_("conv2", c.hidden, 5, c.width2) {}
+
+void FootstepNet::init(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  c1_.init(rng);
+  c2_.init(rng);
+}
+
+nlohmann::json FootstepNet::config() const {
+  return {{"kind", "footstepnet"}, {"hidden", c_.hidden}, {"width1", c_.width1}, {"width2", c_.width2}};
+}
+
+void FootstepNet::forward(const MatrixF& x, int batch, MatrixF& y) {
+  c1_.forward(x, batch, h_);
+  nn::relu_forward(h_, a_);
+  c2_.forward(a_, batch, y);
+}
+
+void FootstepNet::backward(const MatrixF& dy, int batch) {
+  MatrixF da;
+  c2_.backward(dy, batch, &da);
+  nn::relu_backward(h_, da, dh_);
+  c1_.backward(dh_, batch, nullptr);
+}
+
+FootstepParams FootstepNet::predict(const MatrixF& control) {
+  MatrixF x = control, y;
+  in_norm.apply(x);
+  forward(x, 1, y);
+  out_norm.invert(y);
+  FootstepParams p;
+  p.frames.resize(size_t(y.rows()));
+  for (Eigen::Index t = 0; t < y.rows(); ++t)
+    for (int k = 0; k < 5; ++k) p.frames[size_t(t)][size_t(k)] = double(y(t, k));
+  for (auto& f : p.frames) f[4] = std::max(0.0, f[4]);  // the phase never runs backward
+  return p;
+}
+
+MatrixF control_rows(const Features& f) {
+  MatrixF m(f.frames(), 3);
+  for (int t = 0; t < f.frames(); ++t)
+    for (int k = 0; k < 3; ++k) m(t, k) = float(f.row(t)[kFeatVelX + k]);
+  return m;
+}
+
+MatrixF footstep_rows(const Features& f, const FootstepOptions& o) {
+  Contacts c(static_cast<size_t>(f.frames()));
+  for (int t = 0; t < f.frames(); ++t)
+    for (int j = 0; j < 4; ++j) c[size_t(t)][size_t(j)] = f.row(t)[kFeatContacts + j] > 0.5;
+  FootstepParams p = footstep_params(c, o);
+  MatrixF m(f.frames(), 5);
+  for (int t = 0; t < f.frames(); ++t)
+    for (int k = 0; k < 5; ++k) m(t, k) = float(p.frames[size_t(t)][size_t(k)]);
+  return m;
+}
+
+double footstep_net_agreement(FootstepNet& net, const std::vector<DatasetClip>& clips, const Split& split,
+                              const std::string& role, long* frames) {
+  double same = 0;
+  long total = 0;
+  for (auto& clip : clips) {
+    if (split.role(clip.subject) != role) continue;
+    const Features& f = clip.features;
+    Contacts c(static_cast<size_t>(f.frames()));
+    for (int t = 0; t < f.frames(); ++t)
+      for (int j = 0; j < 4; ++j) c[size_t(t)][size_t(j)] = f.row(t)[kFeatContacts + j] > 0.5;
+    FootstepParams p = net.predict(control_rows(f));
+    same += contact_agreement(square_wave_contacts(p, best_phase(p, c)), c) * double(c.size());
+    total += long(c.size());
+  }
+  if (frames) *frames = total;
+  return total ? same / double(total) : 0;
+}
+
+void save_footstep_net(const std::filesystem::path& path, FootstepNet& net, const nlohmann::json& info) {
+  SafeTensors st;
+  for (auto* p : net.params()) st.tensors[p->name] = st_float32(p->value.data(), p->shape());
+  st.tensors["norm.control.mean"] = st_float32(net.in_norm.mean, {3});
+  st.tensors["norm.control.std"] = st_float32(net.in_norm.std, {3});
+  st.tensors["norm.footsteps.mean"] = st_float32(net.out_norm.mean, {5});
+  st.tensors["norm.footsteps.std"] = st_float32(net.out_norm.std, {5});
+  st.metadata["format"] = kFormat;
+  st.metadata["config"] = net.config().dump();
+  st.metadata["info"] = info.dump();
+  write_safetensors(path, st);
+}
+
+FootstepNet load_footstep_net(const std::filesystem::path& path) {
+  const std::string ctx = path.string();
+  SafeTensors st = read_safetensors(path);
+  if (st.metadata["format"] != kFormat) fail(Where{ctx, 0, "__metadata__.format"}, std::string("expected ") + kFormat);
+  nlohmann::json c;
+  try {
+    c = nlohmann::json::parse(st.meta("config", ctx));
+  } catch (const nlohmann::json::exception& e) {
+    fail(Where{ctx, 0, "__metadata__.config"}, e.what());
+  }
+  FootstepNet net({c.value("hidden", 64), c.value("width1", 5), c.value("width2", 3)});
+  for (auto* p : net.params()) {
+    std::vector<float> v = st.floats(p->name, ctx, p->shape());
+    std::copy(v.begin(), v.end(), p->value.data());
+  }
+  net.in_norm = {st.floats("norm.control.mean", ctx, {3}), st.floats("norm.control.std", ctx, {3})};
+  net.out_norm = {st.floats("norm.footsteps.mean", ctx, {5}), st.floats("norm.footsteps.std", ctx, {5})};
+  return net;
+}
+
+FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, const Split& split, const FootstepTraining& t) {
+  std::vector<MatrixF> xs[2], ys[2];  // 0 train, 1 validation
+  for (auto& clip : clips) {
+    std::string role = split.role(clip.subject);
+    if (role == "test" || clip.features.frames() < 60) continue;
+    int k = role == "train" ? 0 : 1;
+    xs[k].push_back(control_rows(clip.features));
+    ys[k].push_back(footstep_rows(clip.features));
+  }
+  int n[2], n_check;
+  MatrixF x[2], y[2];
+  for (int k = 0; k < 2; ++k) {
+    x[k] = windows_of(xs[k], &n[k]);
+    y[k] = windows_of(ys[k], &n_check);
+  }
+  if (n[0] == 0) fail(Where{"", 0, "--data"}, "no training clips for the footstep network");
+  FootstepNet net(t.config);
+  net.init(t.seed);
+  net.in_norm.fit(x[0]);
+  net.out_norm.fit(y[0]);
+  for (int k = 0; k < 2; ++k) {
+    if (n[k] == 0) continue;
+    net.in_norm.apply(x[k]);
+    net.out_norm.apply(y[k]);
+  }
+  nn::Adam<float> adam({t.lr, 0.9, 0.999, 1e-8, 0, 1.0});
+  std::mt19937_64 rng(t.seed + 17);
+  std::vector<int> order(static_cast<size_t>(n[0]));
+  auto start = std::chrono::steady_clock::now();
+  FootstepTrainResult r;
+  double best = INFINITY;
+  int stale = 0;
+  std::string csv = "epoch,train_loss,validation_loss\n";
+  Progress progress("footstep epoch", t.epochs, "epochs");
+  MatrixF xb, yb, pred, dy;
+  auto gather = [&](const MatrixF& src, size_t first, int count, MatrixF& dst) {
+    dst.resize(Eigen::Index(count) * kWindow, src.cols());
+    for (int i = 0; i < count; ++i)
+      dst.middleRows(Eigen::Index(i) * kWindow, kWindow) = src.middleRows(Eigen::Index(order[first + size_t(i)]) * kWindow, kWindow);
+  };
+  for (int epoch = 0; epoch < t.epochs; ++epoch) {
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    double sum = 0;
+    int steps = 0;
+    for (size_t first = 0; first < order.size(); first += size_t(t.batch), ++steps) {
+      int count = int(std::min<size_t>(size_t(t.batch), order.size() - first));
+      gather(x[0], first, count, xb);
+      gather(y[0], first, count, yb);
+      for (auto* p : net.params()) p->zero_grad();
+      net.forward(xb, count, pred);
+      sum += nn::mse_loss(pred, yb, dy);
+      net.backward(dy, count);
+      adam.step(net.params());
+    }
+    double val = sum / steps;
+    if (n[1] > 0) {
+      net.forward(x[1], n[1], pred);
+      val = double((pred - y[1]).squaredNorm()) / double(pred.size());
+    }
+    csv += std::to_string(epoch + 1) + "," + std::to_string(sum / steps) + "," + std::to_string(val) + "\n";
+    r.epochs_run = epoch + 1;
+    if (val < best) {
+      best = val;
+      r.best_epoch = epoch + 1;
+      stale = 0;
+      nlohmann::json info = t.info;
+      info["epoch"] = r.best_epoch;
+      info["validation_loss"] = best;
+      info["windows"] = {{"train", n[0]}, {"validation", n[1]}};
+      save_footstep_net(t.out, net, info);
+    } else if (++stale >= t.patience) {
+      break;
+    }
+    char status[96];
+    std::snprintf(status, sizeof status, "train %.4f  val %.4f  best %.4f @%d", sum / steps, val, best, r.best_epoch);
+    progress.set_status(status);
+    progress.advance();
+  }
+  progress.finish();
+  std::filesystem::path log = t.out;
+  log.replace_extension(".csv");
+  write_file_atomic(log, csv);
+  r.best_validation = best;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace strider
