@@ -8,18 +8,21 @@
 #include "core/log.h"
 #include "motion/replay_control.h"
 #include "shot/control_report.h"
+#include "synth/control_range.h"
 
 namespace strider::cli {
 
 std::function<bool()> add_control_command(CLI::App& app) {
   struct Args {
-    std::string script, plot, csv;
+    std::string script, plot, csv, models = "models/tae.safetensors";
   };
   auto a = std::make_shared<Args>();
   auto* c = app.add_subcommand("control", "read a control script (docs/control.md): summary, plot of the signals, CSV");
   c->add_option("SCRIPT", a->script, "control script (.toml)")->required();
   c->add_option("--plot", a->plot, "write a PNG of forward/sideways speed, turn rate and the ground path");
   c->add_option("-o,--out", a->csv, "write the per-frame signal as CSV");
+  c->add_option("--model", a->models, "warn where the script leaves the control range this model was trained on "
+                                      "(\"\" to skip)")->default_val(a->models);
   return [a, c]() {
     if (!*c) return false;
     ReplayLoader replay = [](const std::filesystem::path& clip, int) { return replay_control(clip); };
@@ -27,6 +30,18 @@ std::function<bool()> add_control_command(CLI::App& app) {
     ControlSignal s = read_control_script(a->script, replay, &info);
     std::printf("%s: %d parts; %s\n", a->script.c_str(), info.parts, control_summary(s).c_str());
     std::fflush(stdout);
+    std::error_code ec;
+    if (!a->models.empty() && std::filesystem::exists(a->models, ec)) {
+      DatasetOptions d;
+      d.skeleton_for_subject["35"] = "09.asf";
+      ControlRange range;
+      std::string why;
+      if (trained_control_range(a->models, d, range, why)) {
+        for (const std::string& w : range_warnings(s, range, a->script, a->models)) log_warn(w);
+      } else {
+        log_info("trained control range unknown: " + why);
+      }
+    }
     if (!a->plot.empty()) {
       write_picture(a->plot, control_plot(s, std::filesystem::path(a->script).filename().string()));
       log_info("wrote " + a->plot);

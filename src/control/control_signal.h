@@ -5,6 +5,7 @@
 // (DESIGN.md features [66:69]); to_feature_units converts.
 #pragma once
 #include <array>
+#include <string>
 #include <vector>
 
 namespace strider {
@@ -13,9 +14,17 @@ struct ControlFrame {
   double sideways = 0, forward = 0, turn = 0;  // m/s, m/s, deg/s
 };
 
+// Which part of a script made a run of frames, for messages that point at it.
+struct ControlPart {
+  int first = 0, count = 0;  // frames
+  int line = 0;              // in the script
+  std::string label;         // "segment[2]", "replay"
+};
+
 struct ControlSignal {
   double fps = 60;
   std::vector<ControlFrame> frames;
+  std::vector<ControlPart> parts;
   // Where the character starts (ground x, z in metres) and its heading
   // (radians, atan2(x, z)); a waypoint path or a replayed clip sets them.
   double start_x = 0, start_z = 0, start_heading = 0;
@@ -27,6 +36,17 @@ struct ControlSignal {
 // (sideways m/frame, forward m/frame, yaw rad/frame) of one frame.
 std::array<double, 3> to_feature_units(const ControlFrame& c, double fps = 60);
 ControlFrame from_feature_units(double vx, double vz, double yaw, double fps = 60);
+
+// The range of each control channel (m/s, m/s, deg/s), e.g. what a model
+// was trained on.
+struct ControlRange {
+  ControlFrame lo{-1e9, -1e9, -1e9}, hi{1e9, 1e9, 1e9};
+};
+
+// One line per part and channel that leaves `range`: "FILE:LINE: segment[2].forward:
+// reaches 4.50 m/s, beyond the trained range -0.95..3.80 m/s (SOURCE)".
+std::vector<std::string> range_warnings(const ControlSignal& signal, const ControlRange& range,
+                                        const std::string& file, const std::string& source);
 
 // The ground path the signal drives: (x, z) per frame from the start pose,
 // integrating like DESIGN.md's root integration (rotate, then advance).

@@ -268,8 +268,10 @@ ControlSignal parse_control_script(const std::string& text_in, const std::string
   ControlSignal s;
   for (const Part& p : parts) {
     std::string label = p.kind + (p.index >= 0 ? "[" + std::to_string(p.index) + "]" : "");
+    s.parts.push_back({s.size(), 0, p.line, label});
     if (p.kind == "replay" && p.index < 0) {
       add_replay(c, *p.node, *p.node->value<std::string>(), replay, s);
+      s.parts.back().count = s.size() - s.parts.back().first;
       continue;
     }
     const toml::table& tab = *p.node->as_table();
@@ -281,6 +283,7 @@ ControlSignal parse_control_script(const std::string& text_in, const std::string
       check_keys(c, tab, label, {"clip"});
       add_replay(c, tab, text(c, tab, tab, label, "clip"), replay, s);
     }
+    s.parts.back().count = s.size() - s.parts.back().first;
   }
   if (info) info->parts = int(parts.size());
   if (s.frames.empty()) fail(Where{name, 0, "script"}, "the script describes no motion (zero duration)");

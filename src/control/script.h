@@ -22,7 +22,6 @@ using ReplayLoader = std::function<ControlSignal(const std::filesystem::path& cl
 
 struct ControlScriptInfo {
   int parts = 0;
-  std::vector<std::string> warnings;  // already printed with log_warn
 };
 
 ControlSignal read_control_script(const std::filesystem::path& path, const ReplayLoader& replay,

@@ -137,3 +137,18 @@ TEST(ControlScript, BadScriptsNameTheLineAndKey) {
   expect("segment = 3\n", "script.toml:1: segment", "expected [[segment]]");
   expect("[[segment]\n", "script.toml:1", "");
 }
+
+TEST(ControlScript, RangeWarningsNameThePartAndTheRange) {
+  ControlSignal s = parse("[[segment]]\nduration = 1\nforward = 1\n[[segment]]\nduration = 1\nforward = 5\nease = 0\n");
+  ASSERT_EQ(s.parts.size(), 2u);
+  EXPECT_EQ(s.parts[1].first, 60);
+  EXPECT_EQ(s.parts[1].line, 4);
+  ControlRange r;
+  r.lo = {-0.5, -0.4, -180};
+  r.hi = {0.5, 3.8, 180};
+  auto w = range_warnings(s, r, "walk.toml", "models/tae.safetensors");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("walk.toml:4: segment[1].forward: reaches 5.00 m/s, beyond the trained range -0.40..3.80 m/s"),
+            std::string::npos) << w[0];
+  EXPECT_TRUE(range_warnings(parse("[[segment]]\nduration = 1\nforward = 1\n"), r, "a", "b").empty());
+}
