@@ -10,13 +10,6 @@ namespace strider::bench {
 
 namespace {
 
-Contacts contacts_of(const Features& f) {
-  Contacts c(static_cast<size_t>(f.frames()));
-  for (int t = 0; t < f.frames(); ++t)
-    for (int j = 0; j < 4; ++j) c[size_t(t)][size_t(j)] = f.row(t)[kFeatContacts + j] > 0.5;
-  return c;
-}
-
 // Agreement over all foot-joint frames of the clips with the given role.
 double agreement(const std::vector<DatasetClip>& clips, const Split& split, const std::string& role,
                  const FootstepOptions& o, long* frames) {
@@ -24,7 +17,7 @@ double agreement(const std::vector<DatasetClip>& clips, const Split& split, cons
   long n = 0;
   for (auto& clip : clips) {
     if (split.role(clip.subject) != role) continue;
-    Contacts c = contacts_of(clip.features);
+    Contacts c = feature_contacts(clip.features);
     FootstepParams p = footstep_params(c, o);
     Contacts r = square_wave_contacts(p, best_phase(p, c, o), o);
     same += contact_agreement(r, c) * double(c.size());

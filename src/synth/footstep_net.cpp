@@ -103,10 +103,7 @@ MatrixF control_rows(const Features& f) {
 }
 
 MatrixF footstep_rows(const Features& f, const FootstepOptions& o) {
-  Contacts c(static_cast<size_t>(f.frames()));
-  for (int t = 0; t < f.frames(); ++t)
-    for (int j = 0; j < 4; ++j) c[size_t(t)][size_t(j)] = f.row(t)[kFeatContacts + j] > 0.5;
-  FootstepParams p = footstep_params(c, o);
+  FootstepParams p = footstep_params(feature_contacts(f), o);
   MatrixF m(f.frames(), 5);
   for (int t = 0; t < f.frames(); ++t)
     for (int k = 0; k < 5; ++k) m(t, k) = float(p.frames[size_t(t)][size_t(k)]);
@@ -119,11 +116,8 @@ double footstep_net_agreement(FootstepNet& net, const std::vector<DatasetClip>& 
   long total = 0;
   for (auto& clip : clips) {
     if (split.role(clip.subject) != role) continue;
-    const Features& f = clip.features;
-    Contacts c(static_cast<size_t>(f.frames()));
-    for (int t = 0; t < f.frames(); ++t)
-      for (int j = 0; j < 4; ++j) c[size_t(t)][size_t(j)] = f.row(t)[kFeatContacts + j] > 0.5;
-    FootstepParams p = net.predict(control_rows(f));
+    Contacts c = feature_contacts(clip.features);
+    FootstepParams p = net.predict(control_rows(clip.features));
     same += contact_agreement(square_wave_contacts(p, best_phase(p, c)), c) * double(c.size());
     total += long(c.size());
   }

@@ -5,8 +5,11 @@
 
 namespace strider {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
+Contacts feature_contacts(const Features& f) {
+  Contacts c(static_cast<size_t>(f.frames()));
+  for (int t = 0; t < f.frames(); ++t)
+    for (int j = 0; j < 4; ++j) c[size_t(t)][size_t(j)] = f.row(t)[kFeatContacts + j] > 0.5;
+  return c;
 }
 
 FootstepParams footstep_params(const Contacts& c, const FootstepOptions& o) {

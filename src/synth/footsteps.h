@@ -16,9 +16,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "motion/features.h"
+
 namespace strider {
 
 using Contacts = std::vector<std::array<uint8_t, 4>>;  // l_heel, l_toe, r_heel, r_toe per frame
+
+// The contact channels [69:73] of features, as 0/1 per foot joint.
+Contacts feature_contacts(const Features& features);
 
 struct FootstepOptions {
   int min_half_cycle = 10, max_half_cycle = 60;  // frames at 60 fps
