@@ -103,9 +103,10 @@ void mirror_features(MatrixF& rows) {
 }
 
 void Normalization::fit(const MatrixF& rows) {
-  mean.assign(kFeatures, 0.f);
-  std.assign(kFeatures, 1.f);
-  for (int k = 0; k < kFeatures; ++k) {
+  const Eigen::Index channels = rows.cols();
+  mean.assign(size_t(channels), 0.f);
+  std.assign(size_t(channels), 1.f);
+  for (Eigen::Index k = 0; k < channels; ++k) {
     double m = rows.col(k).cast<double>().mean();
     double var = (rows.col(k).cast<double>().array() - m).square().mean();
     mean[size_t(k)] = float(m);
@@ -114,11 +115,11 @@ void Normalization::fit(const MatrixF& rows) {
 }
 
 void Normalization::apply(MatrixF& rows) const {
-  for (int k = 0; k < kFeatures; ++k) rows.col(k) = (rows.col(k).array() - mean[size_t(k)]) / std[size_t(k)];
+  for (Eigen::Index k = 0; k < rows.cols(); ++k) rows.col(k) = (rows.col(k).array() - mean[size_t(k)]) / std[size_t(k)];
 }
 
 void Normalization::invert(MatrixF& rows) const {
-  for (int k = 0; k < kFeatures; ++k) rows.col(k) = rows.col(k).array() * std[size_t(k)] + mean[size_t(k)];
+  for (Eigen::Index k = 0; k < rows.cols(); ++k) rows.col(k) = rows.col(k).array() * std[size_t(k)] + mean[size_t(k)];
 }
 
 }  // namespace strider

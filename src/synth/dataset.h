@@ -61,7 +61,8 @@ WindowSet make_windows(const std::vector<DatasetClip>& clips, const std::vector<
 // flips; sideways velocity and yaw rate change sign; contacts swap feet.
 void mirror_features(MatrixF& rows);
 
-// Per-channel mean and std over training rows; std below 1e-4 keeps 1.
+// Per-channel mean and std over training rows (any channel count: the 73
+// features, or a network's own inputs and outputs); std below 1e-4 keeps 1.
 struct Normalization {
   std::vector<float> mean, std;
   void fit(const MatrixF& rows);

@@ -39,23 +39,6 @@ MatrixF windows_of(const std::vector<MatrixF>& clips, int* count) {
 }
 }  // namespace
 
-void ChannelNorm::fit(const MatrixF& rows) {
-  mean.resize(size_t(rows.cols()));
-  std.resize(size_t(rows.cols()));
-  for (Eigen::Index k = 0; k < rows.cols(); ++k) {
-    double m = rows.col(k).cast<double>().mean();
-    double v = (rows.col(k).cast<double>().array() - m).square().mean();
-    mean[size_t(k)] = float(m);
-    std[size_t(k)] = v > 1e-12 ? float(std::sqrt(v)) : 1.f;
-  }
-}
-void ChannelNorm::apply(MatrixF& r) const {
-  for (Eigen::Index k = 0; k < r.cols(); ++k) r.col(k) = (r.col(k).array() - mean[size_t(k)]) / std[size_t(k)];
-}
-void ChannelNorm::invert(MatrixF& r) const {
-  for (Eigen::Index k = 0; k < r.cols(); ++k) r.col(k) = r.col(k).array() * std[size_t(k)] + mean[size_t(k)];
-}
-
 FootstepNet::FootstepNet(FootstepNetConfig c)
     : c_(c), c1_("conv1", 3, c.hidden, c.width1), c2_("conv2", c.hidden, 5, c.width2) {}
 

@@ -18,13 +18,6 @@ struct FootstepNetConfig {
   int hidden = 64, width1 = 5, width2 = 3;
 };
 
-struct ChannelNorm {  // per-channel mean and std (std below 1e-6 keeps 1)
-  std::vector<float> mean, std;
-  void fit(const MatrixF& rows);
-  void apply(MatrixF& rows) const;
-  void invert(MatrixF& rows) const;
-};
-
 class FootstepNet {
  public:
   explicit FootstepNet(FootstepNetConfig config);
@@ -37,7 +30,7 @@ class FootstepNet {
   // Raw control (m/frame, m/frame, rad/frame) of one clip → Γ per frame.
   FootstepParams predict(const MatrixF& control);
 
-  ChannelNorm in_norm, out_norm;
+  Normalization in_norm, out_norm;  // control (3) and Γ (5)
 
  private:
   FootstepNetConfig c_;
