@@ -57,7 +57,7 @@ strider_stage(compose strider_render PkgConfig::OIIO)
 strider_stage(shot strider_motion strider_synth strider_render strider_compose)
 
 # ---- executables ----
-add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_control.cpp)
+add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp)
 target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_shot)
 

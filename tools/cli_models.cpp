@@ -1,12 +1,20 @@
 #include "tools/cli_models.h"
 
+#include <omp.h>
+
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/log.h"
+#include "motion/features.h"
 #include "shot/eval_report.h"
+#include "shot/synthesis_report.h"
+#include "synth/model_file.h"
+#include "synth/synthesizer.h"
+#include "synth/control_mapper_file.h"
 #include "synth/footstep_net.h"
+#include "synth/mapper_training.h"
 #include "synth/training_run.h"
 
 namespace strider::cli {
@@ -23,6 +31,9 @@ struct TrainArgs {
   int epochs = 300, batch = 32, patience = 25, threads = 0, seed = 1;
   double lr = 0, alpha = 0.0006, dropout = 0.2, weight_decay = 0, clip = 1.0;
   int hidden = 64, width1 = 5, width2 = 3;
+  std::string autoencoder;
+  int context = 12;
+  double l2 = 1e-4;
   int channels = 256, kernel = 25, dim = 128, heads = 4, ff = 256, enc_layers = 2, dec_layers = 2, latent = 64;
   bool no_mirror = false, resume = false, no_encoder_attention = false;
 };
@@ -81,8 +92,44 @@ void run_train_footsteps(const TrainArgs& a, const std::string& command) {
   log_info(line);
 }
 
+void run_train_mapper(const TrainArgs& a, const std::string& command) {
+  if (a.autoencoder.empty()) fail(Where{"", 0, "--autoencoder"}, "train mapper needs the frozen autoencoder's weights");
+  std::vector<DatasetClip> clips = load_clips(a.data, dataset_options(a.skeleton_for));
+  Split split;
+  split.validation = {a.validation.begin(), a.validation.end()};
+  split.test = {a.test.begin(), a.test.end()};
+  MapperTraining t;
+  t.autoencoder = a.autoencoder;
+  t.out = a.out;
+  if (t.out.extension() != ".safetensors") t.out += ".safetensors";
+  t.context = a.context;
+  t.epochs = a.epochs;
+  t.batch = a.batch;
+  t.patience = a.patience;
+  t.lr = a.lr > 0 ? a.lr : 1e-4;
+  t.weight_decay = a.l2;
+  t.clip_norm = a.clip;
+  t.seed = uint64_t(a.seed);
+  t.mirror = !a.no_mirror;
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+  t.info = {{"data", a.data}, {"command", command}, {"seed", a.seed}, {"lr", t.lr}, {"l2", t.weight_decay},
+            {"threads", omp_get_max_threads()},
+            {"subjects", {{"validation", a.validation}, {"test", a.test}}}};
+  MapperTrainResult r = train_control_mapper(clips, split, t);
+  MapperFile f = load_control_mapper(t.out);
+  f.info["training_seconds"] = r.seconds;
+  f.info["epochs_run"] = r.epochs_run;
+  f.info["windows_per_second"] = r.windows_per_second;
+  save_control_mapper(t.out, f.mapper, f.autoencoder, f.info);
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "wrote %s: best validation loss %.5f at epoch %d of %d, %.1f min, %.1f windows/s",
+                t.out.string().c_str(), r.best_validation, r.best_epoch, r.epochs_run, r.seconds / 60, r.windows_per_second);
+  log_info(buf);
+}
+
 void run_train(const TrainArgs& a, const std::string& command) {
   if (a.kind == "footsteps") return run_train_footsteps(a, command);
+  if (a.kind == "mapper") return run_train_mapper(a, command);
   TrainingRun run;
   run.data = a.data;
   run.data_options = dataset_options(a.skeleton_for);
@@ -124,8 +171,44 @@ struct EvalArgs {
   std::string data, models = "models", out = "renders/eval";
   std::vector<std::string> weights, skeleton_for{"35=09.asf"};
   std::vector<std::string> test{kDefaultSplit.test.begin(), kDefaultSplit.test.end()};
-  int figure_window = -1;
+  int figure_window = -1, figure_clip = -1;
+  std::string synthesis = "auto";
+  std::string data_for_nn = "../shared/mocap/cmu";
 };
+
+// Control → motion on the same clips: every pipeline whose files are in
+// --models, and motion matching over the training subjects.
+void run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
+  SynthesizerPaths paths;
+  paths.models = a.models;
+  paths.data = a.data_for_nn;
+  paths.data_options = dataset_options(a.skeleton_for);
+  paths.split.test = {a.test.begin(), a.test.end()};
+  std::error_code ec;
+  if (!std::filesystem::exists(paths.models / "footsteps.safetensors", ec)) {
+    if (a.synthesis == "on") fail(Where{(paths.models / "footsteps.safetensors").string(), 0, "--synthesis"}, "no FootstepNet here");
+    log_info("no " + (paths.models / "footsteps.safetensors").string() + ": skipping the control → motion evaluation");
+    return;
+  }
+  std::vector<DatasetClip> clips;
+  for (int i : data.evaluated)
+    if (data.clips[size_t(i)].features.frames() >= 60) clips.push_back(data.clips[size_t(i)]);
+  std::vector<SynthesisEval> evals;
+  // Normalized-unit errors are not in this table: unit statistics will do.
+  Normalization norm{std::vector<float>(kFeatures, 0.f), std::vector<float>(kFeatures, 1.f)};
+  for (const char* kind : {"tae", "convae", "nn"}) {
+    std::string k = kind;
+    if (k != "nn" && !std::filesystem::exists(paths.models / (k + "_mapper.safetensors"), ec)) continue;
+    Synthesizer s(k, paths);
+    log_info("synthesizing " + std::to_string(clips.size()) + " clips with " + s.label());
+    evals.push_back(evaluate_synthesizer(s, clips, norm));
+  }
+  SynthesisReport r = write_synthesis_report(clips, evaluate_truth(clips), evals, a.out, a.figure_clip);
+  std::printf("\n%s", r.markdown.c_str());
+  std::string list;
+  for (auto& f : r.files) list += " " + f.string();
+  log_info("wrote" + list);
+}
 
 void run_eval(const EvalArgs& a) {
   std::vector<std::filesystem::path> files;
@@ -135,14 +218,15 @@ void run_eval(const EvalArgs& a) {
     if (!std::filesystem::is_directory(a.models, ec)) fail(Where{a.models, 0, "--models"}, "expected a folder of .safetensors weights");
     for (auto& e : std::filesystem::directory_iterator(a.models)) {
       std::string n = e.path().filename().string();
-      if (e.path().extension() == ".safetensors" && n.find(".ckpt.") == std::string::npos) files.push_back(e.path());
+      if (e.path().extension() == ".safetensors" && n.find(".ckpt.") == std::string::npos && is_autoencoder_file(e.path()))
+        files.push_back(e.path());
     }
     // ConvAE first, then the TransformerAE, as in the thesis's table.
     std::sort(files.begin(), files.end(), [](auto& x, auto& y) {
       bool xc = x.stem().string().rfind("convae", 0) == 0, yc = y.stem().string().rfind("convae", 0) == 0;
       return xc != yc ? xc : x < y;
     });
-    if (files.empty()) fail(Where{a.models, 0, "--models"}, "no .safetensors weights in this folder");
+    if (files.empty() && a.synthesis != "only") fail(Where{a.models, 0, "--models"}, "no autoencoder weights (.safetensors) in this folder");
   }
   DatasetOptions dopt = dataset_options(a.skeleton_for);
   Split split;
@@ -151,14 +235,18 @@ void run_eval(const EvalArgs& a) {
   EvalData data = load_eval_data(unseen ? a.data : "../shared/mocap/cmu", dopt, split, unseen);
   std::vector<ModelEval> evals;
   for (auto& f : files) {
+    if (a.synthesis == "only") break;
     log_info("evaluating " + f.string() + " on " + std::to_string(data.windows.count()) + " windows");
     evals.push_back(evaluate_model(f, data.windows));
   }
-  EvalReport r = write_eval_report(data, evals, a.out, a.figure_window);
-  std::printf("%s", r.markdown.c_str());
-  std::string list;
-  for (auto& f : r.files) list += " " + f.string();
-  log_info("wrote" + list);
+  if (a.synthesis != "only") {
+    EvalReport r = write_eval_report(data, evals, a.out, a.figure_window);
+    std::printf("%s", r.markdown.c_str());
+    std::string list;
+    for (auto& f : r.files) list += " " + f.string();
+    log_info("wrote" + list);
+  }
+  if (a.synthesis != "off") run_synthesis_eval(a, data);
 }
 
 }  // namespace
@@ -166,7 +254,8 @@ void run_eval(const EvalArgs& a) {
 std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   auto a = std::make_shared<TrainArgs>();
   auto* t = app.add_subcommand("train", "train a motion autoencoder (ConvAE or TransformerAE) on a folder of clips");
-  t->add_option("MODEL", a->kind, "convae, tae, or footsteps (FootstepNet)")->required()->check(CLI::IsMember({"convae", "tae", "footsteps"}));
+  t->add_option("MODEL", a->kind, "convae, tae, footsteps (FootstepNet) or mapper (ControlMapper for --autoencoder)")
+      ->required()->check(CLI::IsMember({"convae", "tae", "footsteps", "mapper"}));
   t->add_option("--data", a->data, "folder of clips (.amc/.bvh/.npz, recursive)")->default_val(a->data);
   t->add_option("--out", a->out, "weights file (.safetensors is added); the CSV log goes beside it")->required();
   t->add_option("--checkpoint", a->checkpoint, "checkpoint file (default OUT.ckpt.safetensors)");
@@ -194,6 +283,12 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   steps->add_option("--hidden", a->hidden, "hidden channels")->default_val(a->hidden)->check(CLI::PositiveNumber);
   steps->add_option("--width1", a->width1, "first convolution's width (thesis 5, Holden 65)")->default_val(a->width1)->check(CLI::PositiveNumber);
   steps->add_option("--width2", a->width2, "second convolution's width (thesis 3, Holden 45)")->default_val(a->width2)->check(CLI::PositiveNumber);
+  auto* map = t->add_option_group("ControlMapper");
+  map->add_option("--autoencoder", a->autoencoder, "the frozen, pretrained autoencoder (models/tae.safetensors)");
+  map->add_option("--context", a->context, "control frames on each side of a latent step")->default_val(a->context)
+      ->check(CLI::NonNegativeNumber);
+  map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")->default_val(a->l2)
+      ->check(CLI::NonNegativeNumber);
   auto* tae = t->add_option_group("TransformerAE");
   tae->add_option("--dim", a->dim, "model width d")->default_val(a->dim)->check(CLI::PositiveNumber);
   tae->add_option("--heads", a->heads, "attention heads")->default_val(a->heads)->check(CLI::PositiveNumber);
@@ -214,6 +309,12 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   ev->add_option("--test-subjects", e->test, "subjects of the test split")->default_str("09 35");
   ev->add_option("--skeleton-for", e->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")
       ->default_str("35=09.asf");
+  ev->add_option("--synthesis", e->synthesis, "control → motion table: auto (when --models has the pipeline files), "
+                                             "on, off, only")->default_val(e->synthesis)
+      ->check(CLI::IsMember({"auto", "on", "off", "only"}));
+  ev->add_option("--nn-data", e->data_for_nn, "clips whose training subjects form the motion-matching database")
+      ->default_val(e->data_for_nn);
+  ev->add_option("--figure-clip", e->figure_clip, "clip index the control figure shows (default: the longest)");
   ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one without padding)");
   std::string command = join_args(argc, argv);
   return [a, t, e, ev, command]() {

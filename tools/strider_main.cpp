@@ -15,6 +15,7 @@
 #include "shot/view.h"
 #include "tools/cli_control.h"
 #include "tools/cli_models.h"
+#include "tools/cli_synth.h"
 
 using namespace strider;
 
@@ -100,6 +101,7 @@ int main(int argc, char** argv) {
 
   auto run_model_command = cli::add_model_commands(app, argc, argv);
   auto run_control_command = cli::add_control_command(app);
+  auto run_synth_command = cli::add_synth_command(app);
 
   try {
     app.parse(argc, argv);
@@ -109,7 +111,7 @@ int main(int argc, char** argv) {
   }
   set_quiet(quiet);
   try {
-    if (run_model_command() || run_control_command()) {
+    if (run_model_command() || run_control_command() || run_synth_command()) {
     } else if (*view_cmd) {
       parse_frames(frames_spec, view);
       parse_size(size_spec, view);

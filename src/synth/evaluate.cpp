@@ -23,6 +23,7 @@ EvalData load_eval_data(const std::filesystem::path& dir, const DatasetOptions& 
     d.description = "test subjects " + subjects + " of " + dir.string();
     if (ids.empty()) fail(Where{dir.string()}, "no clips of the test subjects (" + subjects + ") here; use --data to evaluate every clip of a folder");
   }
+  d.evaluated = ids;
   d.windows = make_windows(d.clips, ids);
   if (d.windows.count() == 0) fail(Where{dir.string()}, "no clip is long enough for a window (60 frames at least)");
   return d;

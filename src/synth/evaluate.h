@@ -14,6 +14,7 @@ namespace strider {
 
 struct EvalData {
   std::vector<DatasetClip> clips;
+  std::vector<int> evaluated;  // indices into `clips` of the clips evaluated
   WindowSet windows;       // raw features (not normalized)
   std::string description; // "test subjects 13, 49, 135 of DIR" or "every clip in DIR"
 };

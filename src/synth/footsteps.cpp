@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
+
 namespace strider {
 
 Contacts feature_contacts(const Features& f) {
@@ -10,6 +12,18 @@ Contacts feature_contacts(const Features& f) {
   for (int t = 0; t < f.frames(); ++t)
     for (int j = 0; j < 4; ++j) c[size_t(t)][size_t(j)] = f.row(t)[kFeatContacts + j] > 0.5;
   return c;
+}
+
+void set_feature_contacts(Features& f, const Contacts& c) {
+  if (int(c.size()) != f.frames()) fail(Where{"", 0, "contacts"}, "contact frames do not match the features");
+  for (int t = 0; t < f.frames(); ++t)
+    for (int j = 0; j < 4; ++j) f.row(t)[kFeatContacts + j] = c[size_t(t)][size_t(j)];
+}
+
+Contacts regenerated_contacts(const Features& f, const FootstepOptions& o) {
+  Contacts detected = feature_contacts(f);
+  FootstepParams p = footstep_params(detected, o);
+  return square_wave_contacts(p, best_phase(p, detected, o), o);
 }
 
 FootstepParams footstep_params(const Contacts& c, const FootstepOptions& o) {

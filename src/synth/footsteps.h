@@ -24,6 +24,8 @@ using Contacts = std::vector<std::array<uint8_t, 4>>;  // l_heel, l_toe, r_heel,
 
 // The contact channels [69:73] of features, as 0/1 per foot joint.
 Contacts feature_contacts(const Features& features);
+// Writes `contacts` into the channels [69:73] (sizes must match).
+void set_feature_contacts(Features& features, const Contacts& contacts);
 
 struct FootstepOptions {
   int min_half_cycle = 10, max_half_cycle = 60;  // frames at 60 fps
@@ -45,6 +47,11 @@ Contacts square_wave_contacts(const FootstepParams& params, double phase0, const
 // The ω_0 (of 128 tried over [0, 2π)) whose waves agree best with `contacts`:
 // Γ carries only phase increments, so regeneration is aligned once per clip.
 double best_phase(const FootstepParams& params, const Contacts& contacts, const FootstepOptions& options = {});
+
+// The square waves of a clip's own Γ, phase aligned to its detected contacts:
+// what the synthesis pipeline feeds the ControlMapper, so training sees the
+// same kind of contacts.
+Contacts regenerated_contacts(const Features& features, const FootstepOptions& options = {});
 
 // Share of foot-joint frames on which two contact sequences agree.
 double contact_agreement(const Contacts& a, const Contacts& b);

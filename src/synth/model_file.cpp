@@ -55,6 +55,12 @@ int get_int(const nlohmann::json& c, const char* key, int fallback, const std::s
 
 }  // namespace
 
+bool is_autoencoder_file(const std::filesystem::path& path) {
+  SafeTensors st = read_safetensors(path);
+  auto it = st.metadata.find("format");
+  return it != st.metadata.end() && it->second == kFormat && !st.metadata.count("state");
+}
+
 std::unique_ptr<Autoencoder> make_autoencoder(const nlohmann::json& c, const std::string& ctx) {
   std::string kind = c.value("kind", "");
   if (kind == "convae") {

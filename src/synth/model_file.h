@@ -23,6 +23,9 @@ struct ModelFile {
 void save_model(const std::filesystem::path& path, Autoencoder& model, const Normalization& norm,
                 const nlohmann::json& info);
 ModelFile load_model(const std::filesystem::path& path);
+// Whether a .safetensors file holds autoencoder weights (format strider-model-1),
+// as opposed to a FootstepNet, a ControlMapper or a checkpoint.
+bool is_autoencoder_file(const std::filesystem::path& path);
 
 // Training state beside the weights: Adam's moments (`adam.m.NAME`,
 // `adam.v.NAME`) and `state` metadata (epoch, step, rng, best loss...).

@@ -1,0 +1,118 @@
+#include "shot/synthesis_report.h"
+
+#include <cstdio>
+
+#include "compose/picture.h"
+#include "compose/plot.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "synth/footstep_net.h"
+
+namespace strider {
+
+namespace {
+
+std::string fmt(double v, const char* f = "%.3f") {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+const std::array<uint8_t, 3> kPalette[] = {{20, 20, 20}, {214, 39, 40}, {31, 119, 180}, {44, 160, 44}, {148, 103, 189}};
+
+}  // namespace
+
+std::string synthesis_markdown(const std::vector<DatasetClip>& clips, const SynthesisEval& truth,
+                               const std::vector<SynthesisEval>& evals) {
+  long frames = 0;
+  for (auto& c : clips) frames += c.features.frames();
+  std::string md = "Control → motion on " + std::to_string(clips.size()) + " held-out clips (" + std::to_string(frames) +
+                   " frames, " + fmt(frames / 60.0, "%.0f") +
+                   " s): each clip's own control replayed through each synthesizer, scored against the clip.\n\n";
+  md += "| synthesizer | MPJPE cm | MSD cm² | MAC cm/f² | accel cm/f² | skate cm/s | skate ratio | sideways RMSE cm/s "
+        "| forward RMSE cm/s | turn RMSE deg/s | seam accel ratio | seam MSD ratio | ms per 10 s |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto row = [&](const SynthesisEval& e, bool reference) {
+    auto err = [&](double v, const char* f = "%.2f") { return reference ? std::string("–") : fmt(v, f); };
+    auto seam = [&](double v) { return e.has_seams && v > 0 ? fmt(v) : std::string("–"); };
+    md += "| " + e.label + " | " + err(e.motion.mpjpe_cm) + " | " + fmt(e.motion.msd_cm2) + " | " + err(e.motion.mac_cm, "%.3f") +
+          " | " + fmt(e.motion.accel_cm) + " | " + fmt(e.motion.skate_cm_s, "%.2f") + " | " + fmt(e.motion.skate_ratio) + " | " +
+          err(e.control.sideways_cm_s, "%.1f") + " | " + err(e.control.forward_cm_s, "%.1f") + " | " +
+          err(e.control.turn_deg_s, "%.1f") + " | " + seam(e.seams.accel) + " | " + seam(e.seams.msd) + " | " +
+          err(e.ms_per_10s, "%.1f") + " |\n";
+  };
+  row(truth, true);
+  for (auto& e : evals) row(e, false);
+  md += "\nSeam ratios: the mean root-local joint acceleration (and squared frame-to-frame displacement) over the "
+        "frames where two decoder windows mix, divided by the same over all other frames, in one long synthesis from all "
+        "the clips' controls in a row (1: no seam shows). Control RMSE re-derives the root from the synthesized joints "
+        "(hips projection and smoothed facing, as for mocap); ground truth's is zero by construction.\n";
+  return md;
+}
+
+std::string synthesis_csv(const SynthesisEval& truth, const std::vector<SynthesisEval>& evals) {
+  std::string csv =
+      "synthesizer,mpjpe_cm,msd_cm2,mac_cm,accel_cm,skate_cm_s,skate_ratio,sideways_rmse_cm_s,forward_rmse_cm_s,"
+      "turn_rmse_deg_s,seam_accel_ratio,seam_msd_ratio,ms_per_10s\n";
+  auto row = [&](const SynthesisEval& e, bool reference) {
+    auto v = [&](double x) { return reference ? std::string("") : fmt(x, "%.6g"); };
+    csv += e.name + "," + v(e.motion.mpjpe_cm) + "," + fmt(e.motion.msd_cm2, "%.6g") + "," + v(e.motion.mac_cm) + "," +
+           fmt(e.motion.accel_cm, "%.6g") + "," + fmt(e.motion.skate_cm_s, "%.6g") + "," + fmt(e.motion.skate_ratio, "%.6g") +
+           "," + v(e.control.sideways_cm_s) + "," + v(e.control.forward_cm_s) + "," + v(e.control.turn_deg_s) + "," +
+           (e.has_seams ? fmt(e.seams.accel, "%.6g") : "") + "," + (e.has_seams ? fmt(e.seams.msd, "%.6g") : "") + "," +
+           v(e.ms_per_10s) + "\n";
+  };
+  row(truth, true);
+  for (auto& e : evals) row(e, false);
+  return csv;
+}
+
+SynthesisReport write_synthesis_report(const std::vector<DatasetClip>& clips, const SynthesisEval& truth,
+                                       const std::vector<SynthesisEval>& evals, const std::filesystem::path& out_dir,
+                                       int figure_clip) {
+  ensure_directory(out_dir);
+  SynthesisReport r;
+  r.markdown = synthesis_markdown(clips, truth, evals);
+  write_file_atomic(out_dir / "synthesis.md", r.markdown);
+  write_file_atomic(out_dir / "synthesis.csv", synthesis_csv(truth, evals));
+  r.files = {out_dir / "synthesis.md", out_dir / "synthesis.csv"};
+  if (clips.empty() || evals.empty()) return r;
+  int c = figure_clip;
+  if (c < 0) {
+    c = 0;
+    for (size_t i = 0; i < clips.size(); ++i)
+      if (clips[i].features.frames() > clips[size_t(c)].features.frames()) c = int(i);
+  }
+  if (c >= int(clips.size())) fail(Where{"", 0, "--figure-clip"}, "expected a clip index below " + std::to_string(clips.size()));
+
+  // Requested (the clip's control) vs achieved, one plot per channel.
+  const char* names[3] = {"sideways speed", "forward speed", "turn rate"};
+  const char* units[3] = {"m/s", "m/s", "deg/s"};
+  const double scale[3] = {60.0, 60.0, 60.0 * 180.0 / 3.14159265358979323846};
+  MatrixF requested = control_rows(clips[size_t(c)].features);
+  std::vector<MatrixF> achieved;
+  for (auto& e : evals) achieved.push_back(achieved_control(e.clips[size_t(c)]));
+  std::vector<Picture> plots;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<Series> series;
+    auto column = [&](const MatrixF& m) {
+      std::vector<double> y(size_t(m.rows()));
+      for (Eigen::Index t = 0; t < m.rows(); ++t) y[size_t(t)] = double(m(t, k)) * scale[k];
+      return y;
+    };
+    series.push_back({"requested", column(requested), kPalette[0]});
+    for (size_t i = 0; i < evals.size(); ++i) series.push_back({evals[i].label + " achieved", column(achieved[i]), kPalette[1 + i % 4]});
+    LinePlotSpec spec;
+    spec.title = std::string(names[k]) + ", " + clips[size_t(c)].name + " replayed";
+    spec.x_label = "time (s)";
+    spec.y_label = units[k];
+    spec.x_scale = 1.0 / 60;
+    spec.height = 300;
+    plots.push_back(line_plot(series, spec));
+  }
+  write_picture(out_dir / "synthesis_control.png", stack_vertically(plots));
+  r.files.push_back(out_dir / "synthesis_control.png");
+  return r;
+}
+
+}  // namespace strider

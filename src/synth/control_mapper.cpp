@@ -1,0 +1,95 @@
+#include "synth/control_mapper.h"
+
+#include <algorithm>
+#include <random>
+#include <string>
+
+#include "core/error.h"
+#include "nn/activations.h"
+
+namespace strider {
+
+ControlMapperConfig mapper_config_for(Autoencoder& model, int context) {
+  ControlMapperConfig c;
+  c.latent = model.latent_channels();
+  c.stride = model.latent_stride();
+  c.context = context;
+  c.relu_output = model.kind() == "convae";
+  return c;
+}
+
+ControlMapper::ControlMapper(ControlMapperConfig config) : c_(std::move(config)) {
+  int in = c_.inputs();
+  for (size_t i = 0; i <= c_.hidden.size(); ++i) {
+    int out = i < c_.hidden.size() ? c_.hidden[i] : c_.latent;
+    layers_.emplace_back("mlp." + std::to_string(i), in, out);
+    in = out;
+  }
+  acts_.resize(layers_.size());
+  pre_.resize(layers_.size());
+}
+
+void ControlMapper::init(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  for (auto& l : layers_) l.init(rng);
+}
+
+nlohmann::json ControlMapper::config_json() const {
+  return {{"kind", "controlmapper"}, {"latent", c_.latent},   {"stride", c_.stride},
+          {"context", c_.context},   {"hidden", c_.hidden},   {"relu_output", c_.relu_output}};
+}
+
+std::vector<nn::Param<float>*> ControlMapper::params() {
+  std::vector<nn::Param<float>*> out;
+  for (auto& l : layers_) {
+    out.push_back(&l.weight);
+    out.push_back(&l.bias);
+  }
+  return out;
+}
+
+void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z) {
+  const int time = int(x.rows()) / batch, steps = time / c_.stride, frames = c_.frames();
+  if (x.cols() != kMapperChannels || time * batch != x.rows() || steps * c_.stride != time)
+    fail(Where{"", 0, "ControlMapper"}, "input must be (batch·T, 7) with T a multiple of " + std::to_string(c_.stride));
+  // Gather each step's frames and context: row b·S + s.
+  MatrixF& in = acts_[0];
+  in.resize(Eigen::Index(batch) * steps, c_.inputs());
+  for (int b = 0; b < batch; ++b)
+    for (int s = 0; s < steps; ++s) {
+      float* row = in.row(Eigen::Index(b) * steps + s).data();
+      for (int f = 0; f < frames; ++f) {
+        int t = std::clamp(s * c_.stride - c_.context + f, 0, time - 1);
+        const float* src = x.row(Eigen::Index(b) * time + t).data();
+        std::copy(src, src + kMapperChannels, row + f * kMapperChannels);
+      }
+    }
+  for (size_t i = 0; i < layers_.size(); ++i) {
+    layers_[i].forward(acts_[i], pre_[i]);
+    bool last = i + 1 == layers_.size();
+    MatrixF& out = last ? z : acts_[i + 1];
+    if (!last || c_.relu_output)
+      nn::relu_forward(pre_[i], out);
+    else
+      out = pre_[i];
+  }
+}
+
+void ControlMapper::backward(const MatrixF& dz) {
+  grad_ = dz;
+  for (size_t i = layers_.size(); i-- > 0;) {
+    bool last = i + 1 == layers_.size();
+    if (!last || c_.relu_output) {
+      nn::relu_backward(pre_[i], grad_, grad_in_);
+      grad_.swap(grad_in_);
+    }
+    layers_[i].backward(acts_[i], grad_, i > 0 ? &grad_in_ : nullptr);
+    if (i > 0) grad_.swap(grad_in_);
+  }
+}
+
+MatrixF mapper_inputs(const MatrixF& normalized_features) {
+  return normalized_features.middleCols(kMapperFirstChannel, kMapperChannels);
+}
+
+}  // namespace strider

@@ -1,0 +1,62 @@
+// ControlMapper (thesis §3.3.3, eq. 3.6–3.8): an MLP from the control signal
+// and the foot contacts to the latent sequence of a frozen, pretrained
+// autoencoder, so the decoder turns control into motion.
+//   input per latent step s: the normalized features [66:73] (sideways,
+//     forward, yaw rate, 4 contacts) of the `stride` frames that step covers
+//     plus `context` frames on each side (clamped at the sequence ends),
+//     flattened: (stride + 2·context) · 7 values
+//   h₁ = ReLU(W₁x + b₁) 512,  h₂ = ReLU(W₂h₁ + b₂) 256,  h₃ = ReLU(W₃h₂ + b₃) 128,
+//   z = W₄h₃ + b₄ (latent; ReLU'd for the ConvAE, whose latent is non-negative)
+// The mapper is local in time, so a sequence of any length maps in one call;
+// only the decoder works in 240-frame windows (synth/synthesize.h).
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "nn/linear.h"
+#include "synth/autoencoder.h"
+
+namespace strider {
+
+constexpr int kMapperChannels = 7;     // features [66:73]
+constexpr int kMapperFirstChannel = 66;
+
+struct ControlMapperConfig {
+  int latent = 64, stride = 1, context = 12;
+  std::vector<int> hidden{512, 256, 128};
+  bool relu_output = false;
+  int frames() const { return stride + 2 * context; }
+  int inputs() const { return kMapperChannels * frames(); }
+};
+
+// The mapper shape that fits an autoencoder (its latent size and stride).
+ControlMapperConfig mapper_config_for(Autoencoder& model, int context = 12);
+
+class ControlMapper {
+ public:
+  explicit ControlMapper(ControlMapperConfig config);
+  void init(uint64_t seed);
+  const ControlMapperConfig& config() const { return c_; }
+  nlohmann::json config_json() const;
+  std::vector<nn::Param<float>*> params();
+
+  // x (B·T, 7) normalized control + contacts, T a multiple of the stride →
+  // z (B·T/stride, latent).
+  void forward(const MatrixF& x, int batch, MatrixF& z);
+  // After forward: dz → parameter gradients.
+  void backward(const MatrixF& dz);
+
+ private:
+  ControlMapperConfig c_;
+  std::vector<nn::Linear<float>> layers_;
+  std::vector<MatrixF> acts_;  // acts_[0] = gathered input, acts_[i] = input of layer i
+  std::vector<MatrixF> pre_;   // pre-activations of each layer
+  MatrixF grad_, grad_in_;
+};
+
+// Copies the mapper's input channels [66:73] out of normalized feature rows.
+MatrixF mapper_inputs(const MatrixF& normalized_features);
+
+}  // namespace strider

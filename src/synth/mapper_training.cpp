@@ -1,0 +1,164 @@
+#include "synth/mapper_training.h"
+
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/log.h"
+#include "nn/adam.h"
+#include "nn/loss.h"
+#include "synth/control_mapper_file.h"
+#include "synth/footsteps.h"
+#include "synth/model_file.h"
+#include "synth/training_run.h"
+
+namespace strider {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Inputs (the mapper's 7 channels, with regenerated contacts) and targets
+// (all 73) of the clips with `role`, normalized, plus their mirrors.
+struct MapperData {
+  MatrixF inputs, targets;
+  int windows = 0, length = 240;
+};
+
+MapperData mapper_data(const std::vector<DatasetClip>& clips, const std::vector<DatasetClip>& regenerated,
+                       const std::vector<int>& ids, const Normalization& norm, bool mirror) {
+  WindowSet truth = make_windows(clips, ids), fed = make_windows(regenerated, ids);
+  MapperData d;
+  d.windows = truth.count() * (mirror ? 2 : 1);
+  d.targets.resize(Eigen::Index(d.windows) * truth.length, kFeatures);
+  MatrixF in(d.targets.rows(), kFeatures);
+  d.targets.topRows(truth.data.rows()) = truth.data;
+  in.topRows(truth.data.rows()) = fed.data;
+  if (mirror) {
+    mirror_features(truth.data);
+    mirror_features(fed.data);
+    d.targets.bottomRows(truth.data.rows()) = truth.data;
+    in.bottomRows(truth.data.rows()) = fed.data;
+  }
+  norm.apply(d.targets);
+  norm.apply(in);
+  d.inputs = mapper_inputs(in);
+  return d;
+}
+
+void gather(const MatrixF& src, int length, const std::vector<int>& order, size_t first, int count, MatrixF& dst) {
+  dst.resize(Eigen::Index(count) * length, src.cols());
+  for (int i = 0; i < count; ++i)
+    dst.middleRows(Eigen::Index(i) * length, length) = src.middleRows(Eigen::Index(order[first + size_t(i)]) * length, length);
+}
+
+double validation_loss(ControlMapper& mapper, Autoencoder& ae, const MapperData& d, int batch) {
+  if (d.windows == 0) return 0;
+  std::vector<int> order(size_t(d.windows));
+  std::iota(order.begin(), order.end(), 0);
+  MatrixF x, target, z, y;
+  double sum = 0;
+  for (size_t first = 0; first < order.size(); first += size_t(batch)) {
+    int n = int(std::min<size_t>(size_t(batch), order.size() - first));
+    gather(d.inputs, d.length, order, first, n, x);
+    gather(d.targets, d.length, order, first, n, target);
+    mapper.forward(x, n, z);
+    ae.decode(z, n, y, nullptr);
+    sum += double((y - target).squaredNorm());
+  }
+  return sum / double(d.targets.size());
+}
+
+}  // namespace
+
+MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, const Split& split, const MapperTraining& t) {
+  ModelFile ae = load_model(t.autoencoder);
+  std::vector<DatasetClip> regenerated = clips;
+  for (auto& c : regenerated) set_feature_contacts(c.features, regenerated_contacts(c.features));
+  MapperData train = mapper_data(clips, regenerated, clips_with_role(clips, split, "train"), ae.norm, t.mirror);
+  MapperData val = mapper_data(clips, regenerated, clips_with_role(clips, split, "validation"), ae.norm, false);
+  if (train.windows == 0) fail(Where{"", 0, "--data"}, "no training windows for the control mapper");
+
+  ControlMapper mapper(mapper_config_for(*ae.model, t.context));
+  mapper.init(t.seed);
+  std::vector<nn::Param<float>*> params = mapper.params();
+  nn::Adam<float> adam({t.lr, 0.9, 0.999, 1e-8, t.weight_decay, t.clip_norm});
+  std::mt19937_64 rng(t.seed * 0x9E3779B97F4A7C15ull + 3);
+  std::filesystem::path csv_path = t.out;
+  csv_path.replace_extension(".csv");
+  std::string csv = "epoch,train_loss,validation_loss,seconds,windows_per_second\n";
+
+  log_info("training a control mapper for " + ae.model->kind() + " (" + t.autoencoder.string() + ", frozen) on " +
+           std::to_string(train.windows) + " windows" + (t.mirror ? " (with mirrors)" : "") + ", validating on " +
+           std::to_string(val.windows));
+  MapperTrainResult r;
+  double best = INFINITY, train_seconds = 0;
+  int stale = 0;
+  int64_t trained = 0;
+  auto start = Clock::now();
+  Progress progress("mapper epoch", t.epochs, "epochs");
+  std::vector<int> order(size_t(train.windows));
+  MatrixF x, target, z, y, dy, dz;
+  for (int epoch = 0; epoch < t.epochs; ++epoch) {
+    auto epoch_start = Clock::now();
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    double sum = 0;
+    int steps = 0;
+    for (size_t first = 0; first < order.size(); first += size_t(t.batch), ++steps) {
+      int n = int(std::min<size_t>(size_t(t.batch), order.size() - first));
+      gather(train.inputs, train.length, order, first, n, x);
+      gather(train.targets, train.length, order, first, n, target);
+      mapper.forward(x, n, z);
+      ae.model->decode(z, n, y, nullptr);  // frozen: inference mode
+      float loss = nn::mse_loss(y, target, dy);
+      if (!std::isfinite(loss)) fail(Where{t.out.string(), 0, "--lr"}, "training diverged (loss is not finite); lower the learning rate");
+      ae.model->decode_backward(dy, n, dz);  // its own gradients are never applied
+      for (auto* p : params) p->zero_grad();
+      mapper.backward(dz);
+      adam.step(params);
+      sum += loss;
+      trained += n;
+    }
+    double secs = std::chrono::duration<double>(Clock::now() - epoch_start).count();
+    train_seconds += secs;
+    double v = val.windows ? validation_loss(mapper, *ae.model, val, t.batch) : sum / steps;
+    r.epochs_run = epoch + 1;
+    if (v < best) {
+      best = v;
+      r.best_epoch = epoch + 1;
+      stale = 0;
+      nlohmann::json info = t.info;
+      info["epoch"] = r.best_epoch;
+      info["validation_loss"] = best;
+      info["windows"] = {{"train", train.windows}, {"validation", val.windows}};
+      save_control_mapper(t.out, mapper, t.autoencoder, info);
+    } else {
+      ++stale;
+    }
+    char row[160];
+    std::snprintf(row, sizeof row, "%d,%.6g,%.6g,%.1f,%.1f\n", epoch + 1, sum / steps, v,
+                  std::chrono::duration<double>(Clock::now() - start).count(), train.windows / secs);
+    csv += row;
+    write_file_atomic(csv_path, csv);
+    std::snprintf(row, sizeof row, "train %.4f  val %.4f  best %.4f @%d  %.0f win/s", sum / steps, v, best, r.best_epoch,
+                  train.windows / secs);
+    progress.set_status(row);
+    progress.advance();
+    if (stale >= t.patience) {
+      progress.finish();
+      log_info("early stop: validation loss has not improved for " + std::to_string(t.patience) + " epochs");
+      break;
+    }
+  }
+  progress.finish();
+  r.best_validation = best;
+  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  r.windows_per_second = train_seconds > 0 ? double(trained) / train_seconds : 0;
+  return r;
+}
+
+}  // namespace strider

@@ -1,0 +1,152 @@
+#include "synth/synthesis_eval.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/log.h"
+#include "motion/features.h"
+#include "synth/footstep_net.h"
+
+namespace strider {
+
+namespace {
+constexpr double kFps = 60, kCm = 100, kDeg = 180.0 / 3.14159265358979323846;
+
+}  // namespace
+
+MatrixF achieved_control(const Features& f) {
+  Features again = compute_features(integrate_features(f));
+  MatrixF c(again.frames(), 3);
+  for (int t = 0; t < again.frames(); ++t)
+    for (int k = 0; k < 3; ++k) c(t, k) = float(again.row(t)[kFeatVelX + k]);
+  return c;
+}
+
+ControlFollowing control_following(const Features& f, const MatrixF& requested) {
+  MatrixF got = achieved_control(f);
+  double sq[3] = {0, 0, 0};
+  const Eigen::Index n = std::min(got.rows(), requested.rows());
+  for (Eigen::Index t = 0; t < n; ++t)
+    for (int k = 0; k < 3; ++k) sq[k] += std::pow(double(got(t, k) - requested(t, k)), 2);
+  auto rms = [&](int k) { return n ? std::sqrt(sq[k] / double(n)) : 0.0; };
+  return {rms(0) * kFps * kCm, rms(1) * kFps * kCm, rms(2) * kFps * kDeg};
+}
+
+void SeamSums::add(const Features& f, const std::vector<std::pair<int, int>>& blends) {
+  std::vector<uint8_t> at(size_t(f.frames()), 0);
+  for (auto [a, b] : blends)
+    for (int t = std::max(a, 0); t < std::min(b, f.frames()); ++t) at[size_t(t)] = 1;
+  for (int t = 1; t + 1 < f.frames(); ++t) {
+    double acc = 0, msd = 0;
+    for (int j = 0; j < kJoints; ++j) {
+      double a2 = 0, d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        int c = 3 + 3 * j + k;
+        double a = f.row(t + 1)[c] - 2 * f.row(t)[c] + f.row(t - 1)[c], d = f.row(t + 1)[c] - f.row(t)[c];
+        a2 += a * a;
+        d2 += d * d;
+      }
+      acc += std::sqrt(a2) * kCm;
+      msd += d2 * kCm * kCm;
+    }
+    int k = at[size_t(t)];
+    accel[k] += acc / kJoints;
+    this->msd[k] += msd / kJoints;
+    ++frames[k];
+  }
+}
+
+SeamRatio SeamSums::ratio() const {
+  SeamRatio r;
+  r.boundary_frames = frames[1];
+  if (frames[0] == 0 || frames[1] == 0 || accel[0] == 0 || msd[0] == 0) return r;
+  r.accel = (accel[1] / frames[1]) / (accel[0] / frames[0]);
+  r.msd = (msd[1] / frames[1]) / (msd[0] / frames[0]);
+  return r;
+}
+
+WindowSet whole_clip_windows(const std::vector<Features>& clips, int length) {
+  WindowSet w;
+  w.length = length;
+  w.data.resize(Eigen::Index(clips.size()) * length, kFeatures);
+  for (size_t c = 0; c < clips.size(); ++c) {
+    const Features& f = clips[c];
+    for (int t = 0; t < length; ++t) {
+      const double* row = f.row(std::min(t, f.frames() - 1));
+      for (int k = 0; k < kFeatures; ++k) w.data(Eigen::Index(c) * length + t, k) = float(row[k]);
+    }
+    w.clip.push_back(int(c));
+    w.start.push_back(0);
+    w.valid.push_back(std::min(f.frames(), length));
+  }
+  return w;
+}
+
+SynthesisEval evaluate_truth(const std::vector<DatasetClip>& truth) {
+  SynthesisEval e;
+  e.name = "truth";
+  e.label = "ground truth";
+  std::vector<Features> fs;
+  int length = 0;
+  for (auto& c : truth) {
+    fs.push_back(c.features);
+    length = std::max(length, c.features.frames());
+  }
+  e.motion = reference_metrics(whole_clip_windows(fs, length));
+  e.clips = fs;
+  return e;
+}
+
+SynthesisEval evaluate_synthesizer(Synthesizer& synth, const std::vector<DatasetClip>& truth, const Normalization& norm,
+                                   const SynthesisOptions& o) {
+  SynthesisEval e;
+  e.name = synth.kind();
+  e.label = synth.label();
+  std::vector<Features> fs;
+  int length = 0;
+  long frames = 0;
+  double seconds = 0, following[3] = {0, 0, 0};
+  SeamSums seams;
+  for (auto& c : truth) {
+    MatrixF control = control_rows(c.features);
+    auto t0 = std::chrono::steady_clock::now();
+    Synthesis s = synth.synthesize(control, o);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.features.start_position = c.features.start_position;
+    s.features.start_heading = c.features.start_heading;
+    ControlFollowing cf = control_following(s.features, control);
+    // Frame-weighted mean square over clips.
+    const int n = c.features.frames();
+    following[0] += cf.sideways_cm_s * cf.sideways_cm_s * n;
+    following[1] += cf.forward_cm_s * cf.forward_cm_s * n;
+    following[2] += cf.turn_deg_s * cf.turn_deg_s * n;
+    frames += n;
+    length = std::max(length, n);
+    fs.push_back(std::move(s.features));
+  }
+  std::vector<Features> truth_fs;
+  for (auto& c : truth) truth_fs.push_back(c.features);
+  WindowSet tw = whole_clip_windows(truth_fs, length);
+  e.motion = motion_metrics(tw, whole_clip_windows(fs, length).data, norm);
+  e.control = {std::sqrt(following[0] / frames), std::sqrt(following[1] / frames), std::sqrt(following[2] / frames)};
+  // Seams: one long synthesis from every clip's control in a row (held-out
+  // clips are mostly shorter than one window, which has no seams).
+  MatrixF all(frames, 3);
+  Eigen::Index at = 0;
+  for (auto& c : truth) {
+    MatrixF m = control_rows(c.features);
+    all.middleRows(at, m.rows()) = m;
+    at += m.rows();
+  }
+  Synthesis longest = synth.synthesize(all, o);
+  if (!longest.blends.empty()) {
+    seams.add(longest.features, longest.blends);
+    e.seams = seams.ratio();
+    e.has_seams = true;
+  }
+  e.ms_per_10s = frames ? seconds * 1000 / (double(frames) / 600.0) : 0;
+  e.clips = std::move(fs);
+  return e;
+}
+
+}  // namespace strider

@@ -1,0 +1,67 @@
+// Evaluation of control → motion (issue 4; DESIGN.md "Metrics"): replay
+// each held-out clip's own control through a synthesizer and score the
+// motion against the clip.
+//   motion     MPJPE, MSD, MAC, acceleration, foot skating (synth/metrics.h),
+//              over whole clips, world joints integrated from the clip's start
+//   control    RMSE of achieved vs requested sideways and forward speed
+//              (cm/s) and turn rate (deg/s); "achieved" re-derives the root
+//              from the synthesized joints (hips projection, smoothed facing)
+//              exactly as features are computed from mocap, so it measures
+//              whether the body goes where the root is told to
+//   seams      mean root-local joint acceleration (and squared displacement)
+//              over the frames where decoder windows mix, divided by the
+//              same over all other frames, on one long synthesis from all
+//              the clips' controls in a row (most held-out clips are shorter
+//              than one window); 1 means no seam shows
+#pragma once
+#include <string>
+#include <vector>
+
+#include "synth/metrics.h"
+#include "synth/synthesizer.h"
+
+namespace strider {
+
+struct ControlFollowing {
+  double sideways_cm_s = 0, forward_cm_s = 0, turn_deg_s = 0;
+};
+
+// Achieved vs requested control of synthesized features (start pose placed).
+ControlFollowing control_following(const Features& synthesized, const MatrixF& requested);
+// The control the synthesized body achieves (N, 3) in feature units.
+MatrixF achieved_control(const Features& synthesized);
+
+struct SeamRatio {
+  double accel = 0, msd = 0;  // boundary / interior
+  long boundary_frames = 0;
+};
+// Root-local smoothness at `blends` frames vs elsewhere; sums accumulate over clips.
+struct SeamSums {
+  double accel[2] = {0, 0}, msd[2] = {0, 0};
+  long frames[2] = {0, 0};
+  void add(const Features& f, const std::vector<std::pair<int, int>>& blends);
+  SeamRatio ratio() const;
+};
+
+struct SynthesisEval {
+  std::string name, label;        // "tae", "TransformerAE"; "truth" for the clips themselves
+  MotionMetrics motion;
+  ControlFollowing control;
+  SeamRatio seams;
+  bool has_seams = false;
+  double ms_per_10s = 0;          // synthesis time per 600 frames
+  std::vector<Features> clips;    // synthesized features per clip (start placed)
+};
+
+// `truth`: the evaluation clips; `data.windows` is not used.
+SynthesisEval evaluate_synthesizer(Synthesizer& synth, const std::vector<DatasetClip>& truth,
+                                   const Normalization& norm, const SynthesisOptions& options = {});
+// Ground truth's own smoothness and skating (control errors are zero by
+// construction, and it has no seams).
+SynthesisEval evaluate_truth(const std::vector<DatasetClip>& truth);
+
+// One window per clip (length = the longest clip, shorter ones padded):
+// how whole clips go through the window-based motion metrics.
+WindowSet whole_clip_windows(const std::vector<Features>& clips, int length);
+
+}  // namespace strider

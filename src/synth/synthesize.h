@@ -1,0 +1,62 @@
+// Long synthesis (thesis §3.3): control in, motion out, any length.
+//   1. FootstepNet: control (N, 3) → Γ per frame → square-wave contacts (ω₀ = 0)
+//   2. ControlMapper over the whole sequence at once (it is local in time)
+//      → latent (N / stride, latent)
+//   3. the frozen decoder, in 240-frame windows `hop` frames apart (the last
+//      ones spread evenly so the final window ends on the last frame),
+//      decoded as one batch
+//   4. blend: each window's weight ramps in and out (smoothstep) over
+//      `overlap` frames at its inner edges; frames take the weighted mean
+//   5. the root channels [66:69] are the requested control exactly and the
+//      contacts [69:73] the square waves; integration places the root.
+// Deterministic: inference mode throughout.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "control/control_signal.h"
+#include "motion/features.h"
+#include "synth/control_mapper_file.h"
+#include "synth/footstep_net.h"
+#include "synth/footsteps.h"
+#include "synth/model_file.h"
+
+namespace strider {
+
+struct Pipeline {
+  std::string name;  // "tae" | "convae" (the autoencoder's kind)
+  ModelFile autoencoder;
+  MapperFile mapper;
+  FootstepNet footsteps{FootstepNetConfig{}};
+};
+
+// The mapper's file names its autoencoder; FootstepNet is separate.
+Pipeline load_pipeline(const std::filesystem::path& mapper, const std::filesystem::path& footsteps);
+
+struct SynthesisOptions {
+  int window = 240, hop = 180, overlap = 60;  // frames; overlap 0: hard cuts (ablation)
+};
+
+struct Synthesis {
+  Features features;         // 73 per frame; root = the control, pose = the decoder
+  FootstepParams footsteps;  // Γ from FootstepNet
+  Contacts contacts;         // the square waves fed to the mapper
+  std::vector<std::pair<int, int>> blends;  // [first, last) frames where two windows mix
+  std::vector<int> window_starts;
+};
+
+// control: (N, 3) sideways m/frame, forward m/frame, yaw rad/frame at 60 fps.
+// `contacts` (optional, N frames) replaces FootstepNet's square waves.
+Synthesis synthesize(Pipeline& pipeline, const MatrixF& control, const SynthesisOptions& options = {},
+                     const Contacts* contacts = nullptr);
+
+// A script's signal in feature units (N, 3), and its start pose onto `f`.
+MatrixF control_matrix(const ControlSignal& signal);
+void place_start(Features& f, const ControlSignal& signal);
+
+// Window starts for `frames` frames (a multiple of `stride`, ≥ window).
+std::vector<int> window_starts(int frames, int window, int hop, int stride);
+
+}  // namespace strider

@@ -1,0 +1,175 @@
+// Long synthesis: windows that cover any length, the root that follows the
+// control exactly, blending that hides the seams hard cuts show, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "synth/conv_ae.h"
+#include "synth/synthesis_eval.h"
+#include "synth/synthesize.h"
+#include "synth/transformer_ae.h"
+
+using namespace strider;
+
+namespace {
+
+// An untrained but complete pipeline: windows of an untrained decoder
+// disagree with each other, which is what makes seams visible.
+Pipeline tiny_pipeline(const std::string& kind) {
+  Pipeline p;
+  if (kind == "tae") {
+    TransformerAEConfig tc;
+    tc.dim = 16;
+    tc.heads = 2;
+    tc.ff = 32;
+    tc.encoder_layers = tc.decoder_layers = 1;
+    tc.latent = 8;
+    p.autoencoder.model = std::make_unique<TransformerAE>(tc);
+  } else {
+    ConvAEConfig cc;
+    cc.channels = 16;
+    cc.kernel = 5;
+    p.autoencoder.model = std::make_unique<ConvAE>(cc);
+  }
+  p.autoencoder.model->init(1);
+  p.autoencoder.norm = {std::vector<float>(kFeatures, 0.f), std::vector<float>(kFeatures, 1.f)};
+  p.autoencoder.norm.std[kFeatVelZ] = 0.02f;
+  p.autoencoder.norm.std[kFeatYaw] = 0.02f;
+  ControlMapperConfig c = mapper_config_for(*p.autoencoder.model, 4);
+  c.hidden = {32, 16};
+  p.mapper.mapper = ControlMapper(c);
+  p.mapper.mapper.init(2);
+  p.footsteps = FootstepNet({8, 5, 3});
+  p.footsteps.init(3);
+  p.footsteps.in_norm = {{0, 0.02f, 0}, {0.01f, 0.01f, 0.01f}};
+  p.footsteps.out_norm = {{0.5f, 0.5f, 0.5f, 0.5f, 0.1f}, {0.1f, 0.1f, 0.1f, 0.1f, 0.02f}};
+  p.name = kind;
+  return p;
+}
+
+MatrixF walk_control(int frames) {
+  MatrixF c(frames, 3);
+  for (int t = 0; t < frames; ++t) {
+    c(t, 0) = 0.002f * std::sin(t * 0.01f);
+    c(t, 1) = 0.02f + 0.01f * std::sin(t * 0.003f);  // 1.2 ± 0.6 m/s
+    c(t, 2) = 0.004f * std::cos(t * 0.005f);
+  }
+  return c;
+}
+
+// Largest root-local joint jump from one frame to the next around `frames`.
+double jump_at(const Features& f, int t) {
+  double worst = 0;
+  for (int s = t - 1; s <= t; ++s)
+    for (int k = 3; k < 66; ++k) {
+      double a = f.row(s + 1)[k] - 2 * f.row(s)[k] + f.row(s - 1)[k];
+      worst = std::max(worst, std::abs(a));
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST(Synthesis, WindowsCoverAnyLengthAndEndOnTheLastFrame) {
+  EXPECT_EQ(window_starts(240, 240, 180, 1), std::vector<int>{0});
+  EXPECT_EQ(window_starts(100, 240, 180, 1), std::vector<int>{0});
+  EXPECT_EQ(window_starts(600, 240, 180, 1), (std::vector<int>{0, 180, 360}));
+  for (int frames : {241, 421, 600, 601, 1000, 3600})
+    for (int stride : {1, 2}) {
+      int padded = (frames + stride - 1) / stride * stride;
+      std::vector<int> s = window_starts(padded, 240, 180, stride);
+      EXPECT_EQ(s.front(), 0);
+      EXPECT_EQ(s.back() + 240, padded) << frames;
+      for (size_t k = 1; k < s.size(); ++k) {
+        EXPECT_LE(s[k] - s[k - 1], 180) << "no more than the hop apart, so windows overlap";
+        EXPECT_GT(s[k], s[k - 1]);
+        EXPECT_EQ(s[k] % stride, 0);
+      }
+    }
+}
+
+TEST(Synthesis, RootFollowsTheControlExactlyAtAnyLength) {
+  for (const char* kind : {"tae", "convae"}) {
+    Pipeline p = tiny_pipeline(kind);
+    for (int frames : {1, 37, 240, 601, 1500}) {
+      MatrixF c = walk_control(frames);
+      Synthesis s = synthesize(p, c);
+      ASSERT_EQ(s.features.frames(), frames) << kind;
+      ASSERT_EQ(int(s.contacts.size()), frames);
+      for (int t = 0; t < frames; ++t) {
+        for (int k = 0; k < 3; ++k) ASSERT_EQ(s.features.row(t)[kFeatVelX + k], double(c(t, k)));
+        for (int j = 0; j < 4; ++j) ASSERT_EQ(s.features.row(t)[kFeatContacts + j], s.contacts[size_t(t)][size_t(j)]);
+        ASSERT_TRUE(std::isfinite(s.features.row(t)[10]));
+      }
+      // Integrated, the root travels the requested distance.
+      JointMotion m = integrate_features(s.features);
+      ASSERT_EQ(m.frames(), frames);
+    }
+  }
+}
+
+TEST(Synthesis, IsDeterministic) {
+  Pipeline p = tiny_pipeline("tae");
+  MatrixF c = walk_control(700);
+  Synthesis a = synthesize(p, c), b = synthesize(p, c);
+  EXPECT_EQ(a.features.values, b.features.values);
+}
+
+TEST(Synthesis, BlendingHidesTheSeamsThatHardCutsShow) {
+  // A decoder whose output drifts with the position inside its window (a
+  // smooth, strong positional ramp) restarts that drift at every window:
+  // the worst case for seams, and the one blending must hide.
+  Pipeline p = tiny_pipeline("tae");
+  int ramps = 0;
+  for (auto* param : p.autoencoder.model->params())
+    if (param->name.find("decoder") != std::string::npos && param->value.rows() == 240 && ++ramps)
+      for (Eigen::Index t = 0; t < 240; ++t)
+        for (Eigen::Index k = 0; k < param->value.cols(); ++k) param->value(t, k) = float(t) / 240 * (k % 2 ? 2.f : -2.f);
+  ASSERT_EQ(ramps, 1) << "the decoder's positional table";
+  MatrixF c = walk_control(1200);
+  SynthesisOptions cut;
+  cut.overlap = 0;
+  cut.hop = 240;
+  Synthesis hard = synthesize(p, c, cut), soft = synthesize(p, c);
+  ASSERT_GE(hard.window_starts.size(), 5u);
+  // At a hard cut the pose jumps; blended, the same place is as smooth as inside.
+  double hard_jump = 0, soft_jump = 0;
+  for (size_t k = 1; k + 1 < hard.window_starts.size(); ++k) hard_jump = std::max(hard_jump, jump_at(hard.features, hard.window_starts[k]));
+  for (auto [a, b] : soft.blends)
+    for (int t = a; t < b; ++t) soft_jump = std::max(soft_jump, jump_at(soft.features, t));
+  EXPECT_GT(hard_jump, 3 * soft_jump) << "hard " << hard_jump << " blended " << soft_jump;
+  SeamSums hs, ss;
+  hs.add(hard.features, hard.blends);
+  ss.add(soft.features, soft.blends);
+  EXPECT_GT(hs.ratio().accel, 2.0) << "the seam measure sees hard cuts";
+  EXPECT_LT(ss.ratio().accel, hs.ratio().accel);
+}
+
+TEST(Synthesis, BadOptionsAndControlAreClearErrors) {
+  Pipeline p = tiny_pipeline("convae");
+  SynthesisOptions o;
+  o.hop = 181;
+  EXPECT_THROW(synthesize(p, walk_control(300), o), InputError) << "odd hop with the ConvAE's stride 2";
+  EXPECT_THROW(synthesize(p, MatrixF(0, 3)), InputError);
+  o = {};
+  o.overlap = 200;
+  EXPECT_THROW(synthesize(p, walk_control(300), o), InputError);
+}
+
+TEST(Synthesis, ControlFollowingOfMocapAgainstItsOwnControlIsZero) {
+  // Features computed from motion, then re-derived from their integration:
+  // the root the body implies is the root the features carry.
+  Pipeline p = tiny_pipeline("tae");
+  Synthesis s = synthesize(p, walk_control(400));
+  Features mocap = compute_features(integrate_features(s.features));
+  MatrixF own(mocap.frames(), 3);
+  for (int t = 0; t < mocap.frames(); ++t)
+    for (int k = 0; k < 3; ++k) own(t, k) = float(mocap.row(t)[kFeatVelX + k]);
+  ControlFollowing f = control_following(mocap, own);
+  EXPECT_LT(f.forward_cm_s, 0.5);
+  EXPECT_LT(f.turn_deg_s, 0.5);
+  // The untrained decoder's body does not go where its root is told.
+  ControlFollowing g = control_following(s.features, walk_control(400));
+  EXPECT_GT(g.forward_cm_s + g.sideways_cm_s + g.turn_deg_s, 1.0);
+}

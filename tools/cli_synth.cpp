@@ -1,0 +1,75 @@
+#include "tools/cli_synth.h"
+
+#include <chrono>
+#include <memory>
+
+#include "control/script.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "motion/bvh.h"
+#include "motion/motion_npz.h"
+#include "motion/pose_fit.h"
+#include "motion/replay_control.h"
+#include "synth/control_range.h"
+#include "synth/synthesizer.h"
+
+namespace strider::cli {
+
+std::function<bool()> add_synth_command(CLI::App& app) {
+  struct Args {
+    std::string script, model = "tae", models = "models", out, data = "../shared/mocap/cmu";
+    SynthesisOptions synth;
+  };
+  auto a = std::make_shared<Args>();
+  auto* c = app.add_subcommand("synth", "synthesize motion from a control script (docs/synthesis.md)");
+  c->add_option("SCRIPT", a->script, "control script (.toml, docs/control.md)")->required();
+  c->add_option("--model", a->model, "tae (TransformerAE pipeline), convae (ConvAE pipeline) or nn (motion matching)")
+      ->default_val(a->model)->check(CLI::IsMember({"tae", "convae", "nn"}));
+  c->add_option("--models", a->models, "folder with footsteps.safetensors and the *_mapper.safetensors")->default_val(a->models);
+  c->add_option("-o,--out", a->out, "output .npz (numpy: features, joints, contacts) or .bvh (Blender); "
+                                    "default renders/SCRIPT_MODEL.npz");
+  c->add_option("--data", a->data, "clips for the motion-matching database (--model nn)")->default_val(a->data);
+  c->add_option("--hop", a->synth.hop, "frames between decoder windows")->default_val(a->synth.hop)->check(CLI::PositiveNumber);
+  c->add_option("--overlap", a->synth.overlap, "blend frames at window edges (0: hard cuts)")
+      ->default_val(a->synth.overlap)->check(CLI::NonNegativeNumber);
+  return [a, c]() {
+    if (!*c) return false;
+    std::filesystem::path out = a->out;
+    if (out.empty()) out = std::filesystem::path("renders") / (std::filesystem::path(a->script).stem().string() + "_" + a->model + ".npz");
+    std::string ext = out.extension().string();
+    if (ext != ".npz" && ext != ".bvh") fail(Where{out.string(), 0, "--out"}, "expected a .npz or .bvh file name");
+    ReplayLoader replay = [](const std::filesystem::path& clip, int) { return replay_control(clip); };
+    ControlSignal signal = read_control_script(a->script, replay);
+    SynthesizerPaths paths;
+    paths.models = a->models;
+    paths.data = a->data;
+    paths.data_options.skeleton_for_subject["35"] = "09.asf";
+    std::error_code ec;
+    std::filesystem::path ae = std::filesystem::path(a->models) / "tae.safetensors";
+    ControlRange range;
+    std::string why;
+    if (std::filesystem::exists(ae, ec) && trained_control_range(ae, paths.data_options, range, why))
+      for (const std::string& w : range_warnings(signal, range, a->script, ae.string())) log_warn(w);
+    Synthesizer synth(a->model, paths);
+    auto t0 = std::chrono::steady_clock::now();
+    Synthesis s = synth.synthesize(control_matrix(signal), a->synth);
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    place_start(s.features, signal);
+    JointMotion motion = integrate_features(s.features);
+    motion.source = a->script;
+    if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
+    if (ext == ".npz") {
+      write_motion_npz(out, motion, s.features);
+    } else {
+      write_bvh(out, joints_to_clip(motion));
+    }
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "wrote %s: %s, %d frames (%.1f s at 60 fps), %zu decoder windows, synthesized in %.1f ms",
+                  out.string().c_str(), synth.label().c_str(), s.features.frames(), s.features.frames() / 60.0,
+                  s.window_starts.size(), ms);
+    log_info(buf);
+    return true;
+  };
+}
+
+}  // namespace strider::cli
