@@ -33,7 +33,7 @@ struct TrainArgs {
   int hidden = 64, width1 = 5, width2 = 3;
   std::string autoencoder;
   int context = 12;
-  double l2 = 1e-4;
+  double l2 = 1e-4, mapper_sigma = 4;
   int channels = 256, kernel = 25, dim = 128, heads = 4, ff = 256, enc_layers = 2, dec_layers = 2, latent = 64;
   bool no_mirror = false, resume = false, no_encoder_attention = false;
 };
@@ -103,6 +103,7 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
   t.out = a.out;
   if (t.out.extension() != ".safetensors") t.out += ".safetensors";
   t.context = a.context;
+  t.latent_sigma = a.mapper_sigma;
   t.epochs = a.epochs;
   t.batch = a.batch;
   t.patience = a.patience;
@@ -172,6 +173,8 @@ struct EvalArgs {
   std::vector<std::string> weights, skeleton_for{"35=09.asf"};
   std::vector<std::string> test{kDefaultSplit.test.begin(), kDefaultSplit.test.end()};
   int figure_window = -1, figure_clip = -1;
+  double latent_sigma = 0;
+  int hop = SynthesisOptions{}.hop, overlap = SynthesisOptions{}.overlap;
   std::string synthesis = "auto";
   std::string data_for_nn = "../shared/mocap/cmu";
 };
@@ -201,7 +204,11 @@ void run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
     if (k != "nn" && !std::filesystem::exists(paths.models / (k + "_mapper.safetensors"), ec)) continue;
     Synthesizer s(k, paths);
     log_info("synthesizing " + std::to_string(clips.size()) + " clips with " + s.label());
-    evals.push_back(evaluate_synthesizer(s, clips, norm));
+    SynthesisOptions so;
+    so.extra_latent_sigma = a.latent_sigma;
+    so.hop = a.hop;
+    so.overlap = a.overlap;
+    evals.push_back(evaluate_synthesizer(s, clips, norm, so));
   }
   SynthesisReport r = write_synthesis_report(clips, evaluate_truth(clips), evals, a.out, a.figure_clip);
   std::printf("\n%s", r.markdown.c_str());
@@ -287,6 +294,8 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   map->add_option("--autoencoder", a->autoencoder, "the frozen, pretrained autoencoder (models/tae.safetensors)");
   map->add_option("--context", a->context, "control frames on each side of a latent step")->default_val(a->context)
       ->check(CLI::NonNegativeNumber);
+  map->add_option("--latent-sigma", a->mapper_sigma, "the mapper's fixed Gaussian low-pass over time (frames; 0: off)")
+      ->default_val(a->mapper_sigma)->check(CLI::NonNegativeNumber);
   map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")->default_val(a->l2)
       ->check(CLI::NonNegativeNumber);
   auto* tae = t->add_option_group("TransformerAE");
@@ -314,6 +323,11 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "on", "off", "only"}));
   ev->add_option("--nn-data", e->data_for_nn, "clips whose training subjects form the motion-matching database")
       ->default_val(e->data_for_nn);
+  ev->add_option("--extra-latent-sigma", e->latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
+      ->default_val(e->latent_sigma)->check(CLI::NonNegativeNumber);
+  ev->add_option("--hop", e->hop, "frames between decoder windows")->default_val(e->hop)->check(CLI::PositiveNumber);
+  ev->add_option("--overlap", e->overlap, "blend frames at window edges (0: hard cuts)")->default_val(e->overlap)
+      ->check(CLI::NonNegativeNumber);
   ev->add_option("--figure-clip", e->figure_clip, "clip index the control figure shows (default: the longest)");
   ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one without padding)");
   std::string command = join_args(argc, argv);

@@ -32,6 +32,8 @@ std::function<bool()> add_synth_command(CLI::App& app) {
   c->add_option("--hop", a->synth.hop, "frames between decoder windows")->default_val(a->synth.hop)->check(CLI::PositiveNumber);
   c->add_option("--overlap", a->synth.overlap, "blend frames at window edges (0: hard cuts)")
       ->default_val(a->synth.overlap)->check(CLI::NonNegativeNumber);
+  c->add_option("--extra-latent-sigma", a->synth.extra_latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
+      ->default_val(0)->check(CLI::NonNegativeNumber);
   return [a, c]() {
     if (!*c) return false;
     std::filesystem::path out = a->out;

@@ -1,6 +1,7 @@
 #include "synth/control_mapper.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -16,6 +17,39 @@ ControlMapperConfig mapper_config_for(Autoencoder& model, int context) {
   c.context = context;
   c.relu_output = model.kind() == "convae";
   return c;
+}
+
+namespace {
+std::vector<double> gaussian_taps(double sigma, int* radius) {
+  *radius = int(std::ceil(3 * sigma));
+  std::vector<double> w(size_t(2 * *radius + 1));
+  double sum = 0;
+  for (int k = -*radius; k <= *radius; ++k) sum += w[size_t(k + *radius)] = std::exp(-0.5 * k * k / (sigma * sigma));
+  for (double& v : w) v /= sum;
+  return w;
+}
+}  // namespace
+
+void smooth_time(const MatrixF& x, int batch, double sigma, MatrixF& y) {
+  int r = 0;
+  std::vector<double> w = gaussian_taps(sigma, &r);
+  const int time = int(x.rows()) / batch;
+  y = MatrixF::Zero(x.rows(), x.cols());
+  for (int b = 0; b < batch; ++b)
+    for (int t = 0; t < time; ++t)
+      for (int k = -r; k <= r; ++k)
+        y.row(Eigen::Index(b) * time + t) += float(w[size_t(k + r)]) * x.row(Eigen::Index(b) * time + std::clamp(t + k, 0, time - 1));
+}
+
+void smooth_time_backward(const MatrixF& dy, int batch, double sigma, MatrixF& dx) {
+  int r = 0;
+  std::vector<double> w = gaussian_taps(sigma, &r);
+  const int time = int(dy.rows()) / batch;
+  dx = MatrixF::Zero(dy.rows(), dy.cols());
+  for (int b = 0; b < batch; ++b)
+    for (int t = 0; t < time; ++t)
+      for (int k = -r; k <= r; ++k)
+        dx.row(Eigen::Index(b) * time + std::clamp(t + k, 0, time - 1)) += float(w[size_t(k + r)]) * dy.row(Eigen::Index(b) * time + t);
 }
 
 ControlMapper::ControlMapper(ControlMapperConfig config) : c_(std::move(config)) {
@@ -35,8 +69,9 @@ void ControlMapper::init(uint64_t seed) {
 }
 
 nlohmann::json ControlMapper::config_json() const {
-  return {{"kind", "controlmapper"}, {"latent", c_.latent},   {"stride", c_.stride},
-          {"context", c_.context},   {"hidden", c_.hidden},   {"relu_output", c_.relu_output}};
+  return {{"kind", "controlmapper"}, {"latent", c_.latent},           {"stride", c_.stride},
+          {"context", c_.context},   {"hidden", c_.hidden},           {"relu_output", c_.relu_output},
+          {"latent_sigma", c_.latent_sigma}};
 }
 
 std::vector<nn::Param<float>*> ControlMapper::params() {
@@ -64,19 +99,25 @@ void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z) {
         std::copy(src, src + kMapperChannels, row + f * kMapperChannels);
       }
     }
+  batch_ = batch;
+  const bool smooth = c_.latent_sigma > 0;
   for (size_t i = 0; i < layers_.size(); ++i) {
     layers_[i].forward(acts_[i], pre_[i]);
     bool last = i + 1 == layers_.size();
-    MatrixF& out = last ? z : acts_[i + 1];
+    MatrixF& out = last ? (smooth ? raw_ : z) : acts_[i + 1];
     if (!last || c_.relu_output)
       nn::relu_forward(pre_[i], out);
     else
       out = pre_[i];
   }
+  if (smooth) smooth_time(raw_, batch, c_.latent_sigma / c_.stride, z);
 }
 
 void ControlMapper::backward(const MatrixF& dz) {
-  grad_ = dz;
+  if (c_.latent_sigma > 0)
+    smooth_time_backward(dz, batch_, c_.latent_sigma / c_.stride, grad_);
+  else
+    grad_ = dz;
   for (size_t i = layers_.size(); i-- > 0;) {
     bool last = i + 1 == layers_.size();
     if (!last || c_.relu_output) {

@@ -7,6 +7,10 @@
 //     flattened: (stride + 2·context) · 7 values
 //   h₁ = ReLU(W₁x + b₁) 512,  h₂ = ReLU(W₂h₁ + b₂) 256,  h₃ = ReLU(W₃h₂ + b₃) 128,
 //   z = W₄h₃ + b₄ (latent; ReLU'd for the ConvAE, whose latent is non-negative)
+//   then a fixed Gaussian low-pass over time (σ = latent_sigma frames, edges
+//   clamped), in training and synthesis alike: the per-frame MLP alone
+//   jitters from frame to frame, and the decoder passes that on
+//   (docs/synthesis.md measures it)
 // The mapper is local in time, so a sequence of any length maps in one call;
 // only the decoder works in 240-frame windows (synth/synthesize.h).
 #pragma once
@@ -27,6 +31,7 @@ struct ControlMapperConfig {
   int latent = 64, stride = 1, context = 12;
   std::vector<int> hidden{512, 256, 128};
   bool relu_output = false;
+  double latent_sigma = 0;  // frames; 0: no low-pass
   int frames() const { return stride + 2 * context; }
   int inputs() const { return kMapperChannels * frames(); }
 };
@@ -53,8 +58,14 @@ class ControlMapper {
   std::vector<nn::Linear<float>> layers_;
   std::vector<MatrixF> acts_;  // acts_[0] = gathered input, acts_[i] = input of layer i
   std::vector<MatrixF> pre_;   // pre-activations of each layer
-  MatrixF grad_, grad_in_;
+  MatrixF grad_, grad_in_, raw_;
+  int batch_ = 1;
 };
+
+// Gaussian low-pass down the rows of each of `batch` sequences (edges
+// clamped) and its adjoint. sigma in rows.
+void smooth_time(const MatrixF& x, int batch, double sigma, MatrixF& y);
+void smooth_time_backward(const MatrixF& dy, int batch, double sigma, MatrixF& dx);
 
 // Copies the mapper's input channels [66:73] out of normalized feature rows.
 MatrixF mapper_inputs(const MatrixF& normalized_features);

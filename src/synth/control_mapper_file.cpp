@@ -53,12 +53,21 @@ MapperFile load_control_mapper(const std::filesystem::path& path) {
     mc.hidden.push_back(h.get<int>());
   }
   mc.relu_output = c.value("relu_output", false);
+  mc.latent_sigma = c.value("latent_sigma", 0.0);
+  if (!(mc.latent_sigma >= 0 && mc.latent_sigma < 100)) fail(Where{ctx, 0, "config.latent_sigma"}, "expected frames in [0, 100)");
   MapperFile f{ControlMapper(mc), {}, parse_json(st, "info", ctx)};
   for (auto* p : f.mapper.params()) {
     std::vector<float> v = st.floats(p->name, ctx, p->shape());
     std::copy(v.begin(), v.end(), p->value.data());
   }
-  f.autoencoder = std::filesystem::absolute(path).parent_path() / st.meta("autoencoder", ctx);
+  // Stored relative to the mapper; a mapper copied away from where it was
+  // trained finds its autoencoder by file name in its own folder.
+  std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  std::filesystem::path stored = st.meta("autoencoder", ctx);
+  f.autoencoder = (folder / stored).lexically_normal();
+  std::error_code ec;
+  if (!std::filesystem::exists(f.autoencoder, ec) && std::filesystem::exists(folder / stored.filename(), ec))
+    f.autoencoder = folder / stored.filename();
   return f;
 }
 

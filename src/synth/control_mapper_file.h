@@ -2,7 +2,8 @@
 // (out, in), `mlp.I.bias` (out)) and in the metadata `format`
 // ("strider-controlmapper-1"), `config` (JSON), `info` (JSON: data, command,
 // results) and `autoencoder`: the frozen autoencoder's weights file, relative
-// to the mapper's folder, whose normalization the mapper's inputs use.
+// to the mapper's folder (or, when that is gone, the same file name in the
+// mapper's folder), whose normalization the mapper's inputs use.
 #pragma once
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -82,7 +82,9 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
   MapperData val = mapper_data(clips, regenerated, clips_with_role(clips, split, "validation"), ae.norm, false);
   if (train.windows == 0) fail(Where{"", 0, "--data"}, "no training windows for the control mapper");
 
-  ControlMapper mapper(mapper_config_for(*ae.model, t.context));
+  ControlMapperConfig mc = mapper_config_for(*ae.model, t.context);
+  mc.latent_sigma = t.latent_sigma;
+  ControlMapper mapper(mc);
   mapper.init(t.seed);
   std::vector<nn::Param<float>*> params = mapper.params();
   nn::Adam<float> adam({t.lr, 0.9, 0.999, 1e-8, t.weight_decay, t.clip_norm});

@@ -17,6 +17,7 @@ struct MapperTraining {
   std::filesystem::path autoencoder;  // pretrained weights (frozen)
   std::filesystem::path out;          // mapper weights; the CSV log goes beside it
   int context = 12, epochs = 100, batch = 32, patience = 20;
+  double latent_sigma = 4;  // frames: the mapper's fixed low-pass (control_mapper.h)
   double lr = 1e-4, weight_decay = 1e-4, clip_norm = 1.0;
   uint64_t seed = 1;
   bool mirror = true;

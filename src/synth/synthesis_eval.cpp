@@ -32,12 +32,16 @@ ControlFollowing control_following(const Features& f, const MatrixF& requested) 
   return {rms(0) * kFps * kCm, rms(1) * kFps * kCm, rms(2) * kFps * kDeg};
 }
 
-void SeamSums::add(const Features& f, const std::vector<std::pair<int, int>>& blends) {
-  std::vector<uint8_t> at(size_t(f.frames()), 0);
+void SeamSums::add(const Features& seamed, const std::vector<std::pair<int, int>>& blends, const Features& reference,
+                   const std::vector<std::pair<int, int>>& reference_blends) {
+  const int n = std::min(seamed.frames(), reference.frames());
+  std::vector<uint8_t> at(size_t(n), 0);
   for (auto [a, b] : blends)
-    for (int t = std::max(a, 0); t < std::min(b, f.frames()); ++t) at[size_t(t)] = 1;
-  for (int t = 1; t + 1 < f.frames(); ++t) {
-    double acc = 0, msd = 0;
+    for (int t = std::max(a, 0); t < std::min(b, n); ++t) at[size_t(t)] = 1;
+  for (auto [a, b] : reference_blends)
+    for (int t = std::max(a, 0); t < std::min(b, n); ++t) at[size_t(t)] = 0;  // a seam in both: no comparison
+  auto smoothness = [](const Features& f, int t, double& acc, double& msd) {
+    acc = msd = 0;
     for (int j = 0; j < kJoints; ++j) {
       double a2 = 0, d2 = 0;
       for (int k = 0; k < 3; ++k) {
@@ -46,22 +50,29 @@ void SeamSums::add(const Features& f, const std::vector<std::pair<int, int>>& bl
         a2 += a * a;
         d2 += d * d;
       }
-      acc += std::sqrt(a2) * kCm;
-      msd += d2 * kCm * kCm;
+      acc += std::sqrt(a2) * kCm / kJoints;
+      msd += d2 * kCm * kCm / kJoints;
     }
-    int k = at[size_t(t)];
-    accel[k] += acc / kJoints;
-    this->msd[k] += msd / kJoints;
-    ++frames[k];
+  };
+  for (int t = 1; t + 1 < n; ++t) {
+    if (!at[size_t(t)]) continue;
+    double a, m;
+    smoothness(seamed, t, a, m);
+    accel[1] += a;
+    msd[1] += m;
+    smoothness(reference, t, a, m);
+    accel[0] += a;
+    msd[0] += m;
+    ++frames;
   }
 }
 
 SeamRatio SeamSums::ratio() const {
   SeamRatio r;
-  r.boundary_frames = frames[1];
-  if (frames[0] == 0 || frames[1] == 0 || accel[0] == 0 || msd[0] == 0) return r;
-  r.accel = (accel[1] / frames[1]) / (accel[0] / frames[0]);
-  r.msd = (msd[1] / frames[1]) / (msd[0] / frames[0]);
+  r.boundary_frames = frames;
+  if (frames == 0 || accel[0] == 0 || msd[0] == 0) return r;
+  r.accel = accel[1] / accel[0];
+  r.msd = msd[1] / msd[0];
   return r;
 }
 
@@ -138,9 +149,12 @@ SynthesisEval evaluate_synthesizer(Synthesizer& synth, const std::vector<Dataset
     all.middleRows(at, m.rows()) = m;
     at += m.rows();
   }
-  Synthesis longest = synth.synthesize(all, o);
-  if (!longest.blends.empty()) {
-    seams.add(longest.features, longest.blends);
+  SynthesisOptions shifted = o;
+  shifted.phase = o.hop / 2;
+  Synthesis a = synth.synthesize(all, o), b = synth.synthesize(all, shifted);
+  if (!a.blends.empty()) {
+    seams.add(a.features, a.blends, b.features, b.blends);
+    seams.add(b.features, b.blends, a.features, a.blends);
     e.seams = seams.ratio();
     e.has_seams = true;
   }

@@ -9,10 +9,11 @@
 //              exactly as features are computed from mocap, so it measures
 //              whether the body goes where the root is told to
 //   seams      mean root-local joint acceleration (and squared displacement)
-//              over the frames where decoder windows mix, divided by the
-//              same over all other frames, on one long synthesis from all
-//              the clips' controls in a row (most held-out clips are shorter
-//              than one window); 1 means no seam shows
+//              over the frames where decoder windows mix, divided by the same
+//              frames synthesized with the window grid shifted by half a hop
+//              (so they lie inside windows), both ways round, on one long
+//              synthesis from all the clips' controls in a row (most held-out
+//              clips are shorter than one window); 1 means no seam shows
 #pragma once
 #include <string>
 #include <vector>
@@ -35,11 +36,15 @@ struct SeamRatio {
   double accel = 0, msd = 0;  // boundary / interior
   long boundary_frames = 0;
 };
-// Root-local smoothness at `blends` frames vs elsewhere; sums accumulate over clips.
+// Root-local smoothness at the frames where windows mix in `seamed`, against
+// the same frames of `reference`: the same control synthesized with the
+// window grid shifted by half a hop, so those frames lie inside its windows.
+// Same frames, same content: only the seam differs. Sums accumulate.
 struct SeamSums {
-  double accel[2] = {0, 0}, msd[2] = {0, 0};
-  long frames[2] = {0, 0};
-  void add(const Features& f, const std::vector<std::pair<int, int>>& blends);
+  double accel[2] = {0, 0}, msd[2] = {0, 0};  // [0] reference, [1] seamed
+  long frames = 0;
+  void add(const Features& seamed, const std::vector<std::pair<int, int>>& blends, const Features& reference,
+           const std::vector<std::pair<int, int>>& reference_blends);
   SeamRatio ratio() const;
 };
 

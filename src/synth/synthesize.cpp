@@ -58,7 +58,7 @@ std::vector<int> window_starts(int frames, int window, int hop, int stride) {
 Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions& o, const Contacts* given) {
   const int n = int(control.rows());
   if (n < 1 || control.cols() != 3) fail(Where{"", 0, "control"}, "expected at least one frame of (sideways, forward, turn)");
-  if (o.window < 2 || o.hop < 1 || o.hop > o.window || o.overlap < 0 || 2 * o.overlap > o.window)
+  if (o.window < 2 || o.hop < 1 || o.hop > o.window || o.overlap < 0 || 2 * o.overlap > o.window || o.phase < 0)
     fail(Where{"", 0, "synthesis options"}, "need 1 ≤ hop ≤ window and 0 ≤ overlap ≤ window / 2");
   Autoencoder& ae = *p.autoencoder.model;
   const int stride = ae.latent_stride();
@@ -72,17 +72,23 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
 
   // Padded length: at least one window, a multiple of the stride; the tail
   // repeats the last frame, as the training windows do.
-  int padded = std::max(n, o.window);
+  // `phase` frames before the first repeat it, which shifts the window grid.
+  const int lead = o.phase / stride * stride;
+  int padded = std::max(n + lead, o.window);
   padded = (padded + stride - 1) / stride * stride;
   MatrixF rows = MatrixF::Zero(padded, kFeatures);
   for (int t = 0; t < padded; ++t) {
-    int src = std::min(t, n - 1);
+    int src = std::clamp(t - lead, 0, n - 1);
     for (int k = 0; k < 3; ++k) rows(t, kFeatVelX + k) = control(src, k);
     for (int j = 0; j < 4; ++j) rows(t, kFeatContacts + j) = out.contacts[size_t(src)][size_t(j)];
   }
   p.autoencoder.norm.apply(rows);
   MatrixF z, zw, y;
   p.mapper.mapper.forward(mapper_inputs(rows), 1, z);
+  if (o.extra_latent_sigma > 0) {
+    MatrixF raw = z;
+    smooth_time(raw, 1, o.extra_latent_sigma / stride, z);
+  }
 
   out.window_starts = window_starts(padded, o.window, o.hop, stride);
   const int windows = int(out.window_starts.size()), steps = o.window / stride;
@@ -110,7 +116,9 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
       // Where the two windows mix; for hard cuts, the frames around the cut.
       int next = out.window_starts[size_t(w) + 1];
       int a = o.overlap > 0 ? next : next - 2, b = o.overlap > 0 ? e : next + 2;
-      if (a < n) out.blends.push_back({std::max(a, 0), std::min(b, n)});
+      a -= lead;
+      b -= lead;
+      if (a < n && b > 0) out.blends.push_back({std::max(a, 0), std::min(b, n)});
     }
   }
   if (o.overlap == 0) {
@@ -129,7 +137,8 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
   f.values.assign(size_t(n) * kFeatures, 0.0);
   for (int t = 0; t < n; ++t) {
     double* row = f.row(t);
-    for (int k = 0; k < kFeatures; ++k) row[k] = acc[size_t(t) * kFeatures + k] / weight[size_t(t)];
+    const size_t at = size_t(t + lead);
+    for (int k = 0; k < kFeatures; ++k) row[k] = acc[at * kFeatures + k] / weight[at];
     row[0] = row[1] = row[2] = 0;
     for (int k = 0; k < 3; ++k) row[kFeatVelX + k] = control(t, k);
     for (int j = 0; j < 4; ++j) row[kFeatContacts + j] = out.contacts[size_t(t)][size_t(j)];

@@ -37,6 +37,8 @@ Pipeline load_pipeline(const std::filesystem::path& mapper, const std::filesyste
 
 struct SynthesisOptions {
   int window = 240, hop = 180, overlap = 60;  // frames; overlap 0: hard cuts (ablation)
+  double extra_latent_sigma = 0;  // frames of Gaussian smoothing on top of the mapper's own (ablation)
+  int phase = 0;  // the window grid starts this many frames before the first frame (seam measurement)
 };
 
 struct Synthesis {
@@ -44,7 +46,7 @@ struct Synthesis {
   FootstepParams footsteps;  // Γ from FootstepNet
   Contacts contacts;         // the square waves fed to the mapper
   std::vector<std::pair<int, int>> blends;  // [first, last) frames where two windows mix
-  std::vector<int> window_starts;
+  std::vector<int> window_starts;  // in the padded timeline (frame 0 = `phase` frames before the first)
 };
 
 // control: (N, 3) sideways m/frame, forward m/frame, yaw rad/frame at 60 fps.

@@ -91,6 +91,10 @@ TEST(ControlMapper, GradientsMatchFiniteDifferences) {
   ControlMapper r(c);
   r.init(4);
   check_gradients(r, nullptr, x, 2, target);
+  c.latent_sigma = 3;  // the low-pass and its adjoint (1.5 steps at stride 2)
+  ControlMapper s(c);
+  s.init(5);
+  check_gradients(s, nullptr, x, 2, target);
 }
 
 TEST(ControlMapper, GradientsThroughAFrozenDecoderMatchFiniteDifferences) {
@@ -105,6 +109,7 @@ TEST(ControlMapper, GradientsThroughAFrozenDecoderMatchFiniteDifferences) {
   ae.init(5);
   ControlMapperConfig c = mapper_config_for(ae, 2);
   c.hidden = {10, 6};
+  c.latent_sigma = 2;
   ControlMapper m(c);
   m.init(6);
   MatrixF x = random_rows(2 * 12, kMapperChannels, 7), target = random_rows(2 * 12, kFeatures, 8);
@@ -136,6 +141,7 @@ TEST(ControlMapper, WeightsFileRoundTripsAndNamesItsAutoencoder) {
   ControlMapperConfig c;
   c.hidden = {16, 8};
   c.relu_output = true;
+  c.latent_sigma = 4;
   ControlMapper m(c);
   m.init(11);
   save_control_mapper(dir / "sub" / "map.safetensors", m, dir / "tae.safetensors", {{"note", "test"}});

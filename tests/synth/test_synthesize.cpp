@@ -139,11 +139,19 @@ TEST(Synthesis, BlendingHidesTheSeamsThatHardCutsShow) {
   for (auto [a, b] : soft.blends)
     for (int t = a; t < b; ++t) soft_jump = std::max(soft_jump, jump_at(soft.features, t));
   EXPECT_GT(hard_jump, 3 * soft_jump) << "hard " << hard_jump << " blended " << soft_jump;
+  // The seam measure: the same frames, with and without a seam on them.
+  SynthesisOptions cut_shifted = cut, soft_shifted;
+  cut_shifted.phase = 120;
+  soft_shifted.phase = 90;
+  Synthesis hard2 = synthesize(p, c, cut_shifted), soft2 = synthesize(p, c, soft_shifted);
   SeamSums hs, ss;
-  hs.add(hard.features, hard.blends);
-  ss.add(soft.features, soft.blends);
+  hs.add(hard.features, hard.blends, hard2.features, hard2.blends);
+  ss.add(soft.features, soft.blends, soft2.features, soft2.blends);
   EXPECT_GT(hs.ratio().accel, 2.0) << "the seam measure sees hard cuts";
-  EXPECT_LT(ss.ratio().accel, hs.ratio().accel);
+  EXPECT_LT(ss.ratio().accel, hs.ratio().accel / 4) << "blending hides most of even this decoder's seams";
+  RecordProperty("seam_accel_ratio_hard", std::to_string(hs.ratio().accel));
+  RecordProperty("seam_accel_ratio_blended", std::to_string(ss.ratio().accel));
+  EXPECT_GT(ss.frames, 100);
 }
 
 TEST(Synthesis, BadOptionsAndControlAreClearErrors) {
