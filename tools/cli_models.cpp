@@ -176,7 +176,7 @@ struct EvalArgs {
   double latent_sigma = 0;
   int hop = SynthesisOptions{}.hop, overlap = SynthesisOptions{}.overlap;
   std::string synthesis = "auto";
-  std::string data_for_nn = "../shared/mocap/cmu";
+  std::string cmu = "../shared/mocap/cmu";  // its test subjects are evaluated, its training ones form the nn database
 };
 
 // Control → motion on the same clips: every pipeline whose files are in
@@ -184,7 +184,7 @@ struct EvalArgs {
 void run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
   SynthesizerPaths paths;
   paths.models = a.models;
-  paths.data = a.data_for_nn;
+  paths.data = a.cmu;
   paths.data_options = dataset_options(a.skeleton_for);
   paths.split.test = {a.test.begin(), a.test.end()};
   std::error_code ec;
@@ -239,7 +239,7 @@ void run_eval(const EvalArgs& a) {
   Split split;
   split.test = {a.test.begin(), a.test.end()};
   bool unseen = !a.data.empty();
-  EvalData data = load_eval_data(unseen ? a.data : "../shared/mocap/cmu", dopt, split, unseen);
+  EvalData data = load_eval_data(unseen ? a.data : a.cmu, dopt, split, unseen);
   std::vector<ModelEval> evals;
   for (auto& f : files) {
     if (a.synthesis == "only") break;
@@ -321,8 +321,8 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   ev->add_option("--synthesis", e->synthesis, "control → motion table: auto (when --models has the pipeline files), "
                                              "on, off, only")->default_val(e->synthesis)
       ->check(CLI::IsMember({"auto", "on", "off", "only"}));
-  ev->add_option("--nn-data", e->data_for_nn, "clips whose training subjects form the motion-matching database")
-      ->default_val(e->data_for_nn);
+  ev->add_option("--cmu", e->cmu, "the split's folder: its test subjects are evaluated (without --data) and its "
+                                  "training subjects form the motion-matching database")->default_val(e->cmu);
   ev->add_option("--extra-latent-sigma", e->latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
       ->default_val(e->latent_sigma)->check(CLI::NonNegativeNumber);
   ev->add_option("--hop", e->hop, "frames between decoder windows")->default_val(e->hop)->check(CLI::PositiveNumber);

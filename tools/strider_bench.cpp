@@ -3,6 +3,7 @@
 //   strider-bench contacts [--data ../shared/mocap/cmu/asfamc]
 //   strider-bench nn [--batch 32] [--no-torch]   network speed (and PyTorch's)
 //   strider-bench footsteps [--data ../shared/mocap/cmu]  square-wave contact agreement
+//   strider-bench synth [--script scenes/demo.toml] [--models models] [--no-nn]  control → motion ms
 //   strider-bench nn-dump DIR                   tensors for tools/torch_check.py
 // Renders the skeleton scene and, in the same run, traces exactly the same
 // rays with a bare Embree loop (rtcIntersect1 / rtcOccluded1 over TBB), so the
@@ -18,6 +19,7 @@
 #include "core/error.h"
 #include "tools/bench_footsteps.h"
 #include "tools/bench_nn.h"
+#include "tools/bench_synth.h"
 #include "motion/contacts.h"
 #include "motion/load.h"
 #include "render/embree_scene.h"
@@ -179,6 +181,15 @@ int main(int argc, char** argv) {
   std::string steps_dir = "../shared/mocap/cmu";
   auto* steps = app.add_subcommand("footsteps", "square-wave contacts from footstep parameters vs detected contacts");
   steps->add_option("--data", steps_dir, "folder of clips")->default_val(steps_dir);
+  std::string synth_script = "scenes/demo.toml", synth_models = "models", synth_data = "../shared/mocap/cmu";
+  bool no_nn = false;
+  auto* synth = app.add_subcommand("synth", "control script → motion ms per synthesizer and stage (target 50 ms per 10 s)");
+  synth->add_option("--script", synth_script, "control script")->default_val(synth_script);
+  synth->add_option("--models", synth_models, "folder with footsteps.safetensors and the mappers")->default_val(synth_models);
+  synth->add_option("--data", synth_data, "clips for the motion-matching database")->default_val(synth_data);
+  int synth_repeat = 21;
+  synth->add_option("--repeat", synth_repeat, "timed runs; the median is reported")->default_val(synth_repeat);
+  synth->add_flag("--no-nn", no_nn, "skip motion matching (it reads the training clips)");
   CLI11_PARSE(app, argc, argv);
   try {
     int w = 0, h = 0;
@@ -188,6 +199,7 @@ int main(int argc, char** argv) {
     if (*nn) return bench::bench_nn(batch, std::max(repeat, 1), !no_torch);
     if (*dump) return bench::dump_nn(dump_dir);
     if (*steps) return bench::bench_footsteps(steps_dir);
+    if (*synth) return bench::bench_synth(synth_script, synth_models, synth_data, std::max(synth_repeat, 1), !no_nn);
   } catch (const InputError& e) {
     std::fprintf(stderr, "strider-bench: error: %s\n", e.what());
     return 2;

@@ -1,0 +1,134 @@
+// `strider synth` as a user runs it, with the shipped weights in models/:
+// the demo walks, turns and stops as its script says; every control form
+// synthesizes; BVH and .npz come out; bad input is a clear error; and
+// `strider eval` writes the control → motion table.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/files.h"
+#include "core/npz.h"
+#include "motion/bvh.h"
+#include "motion/features.h"
+#include "motion/load.h"
+#include "test_support.h"
+
+using namespace strider;
+
+namespace {
+const std::filesystem::path kRoot = std::filesystem::path(STRIDER_TEST_DIR) / "..";
+std::string models_arg() { return " --models " + (kRoot / "models").string(); }
+
+// Standard deviation of the forward (local z) gap between the toes over
+// [a, b) seconds: large while stepping, small while standing.
+double toe_gap_std(const Features& f, double a, double b) {
+  const int l = 3 + 4 * 3 + 2, r = 3 + 8 * 3 + 2;
+  double sum = 0, sq = 0;
+  int n = 0;
+  for (int t = int(a * 60); t < int(b * 60); ++t, ++n) {
+    double g = f.row(t)[l] - f.row(t)[r];
+    sum += g;
+    sq += g * g;
+  }
+  double mean = sum / n;
+  return std::sqrt(std::max(0.0, sq / n - mean * mean));
+}
+
+Features features_of(const std::filesystem::path& npz) {
+  NpzArchive z = read_npz(npz);
+  Features f;
+  f.values = z.at("features").to_doubles("features");
+  return f;
+}
+}  // namespace
+
+TEST(CliSynth, DemoWalksTurnsAndStopsAsTheScriptSays) {
+  test::ScratchDir dir;
+  for (const char* model : {"tae", "convae"}) {
+    std::string out;
+    auto npz = dir / (std::string(model) + ".npz");
+    ASSERT_EQ(test::run_strider("synth " + (kRoot / "scenes" / "demo.toml").string() + " --model " + model +
+                                    models_arg() + " -o " + npz.string(), &out), 0) << out;
+    EXPECT_NE(out.find("600 frames"), std::string::npos) << out;
+    Features f = features_of(npz);
+    ASSERT_EQ(f.frames(), 600);
+    // Walking (0.5-2 s) and jogging (4.5-6.5 s) the feet take turns; standing (9.3-10 s) they do not.
+    double walk = toe_gap_std(f, 0.5, 2.0), jog = toe_gap_std(f, 4.5, 6.5), stand = toe_gap_std(f, 9.3, 10.0);
+    EXPECT_GT(walk, 0.12) << model << ": steps while walking";
+    EXPECT_GT(jog, 0.12) << model;
+    EXPECT_LT(stand, 0.5 * walk) << model << ": stands still at the end (walk " << walk << ", stand " << stand << ")";
+    // The body turns left by about 90 degrees during the turn (2-4 s), as the script says.
+    JointMotion m = load_motion(npz);
+    auto heading = [&](int t) {
+      Vec3 across = m.at(t, 13) - m.at(t, 17) + m.at(t, 1) - m.at(t, 5);
+      return std::atan2(-across.z, across.x);  // facing = across × up
+    };
+    double turned = std::remainder(heading(int(4.2 * 60)) - heading(int(1.8 * 60)), 2 * 3.14159265358979) * 180 / 3.14159265358979;
+    EXPECT_NEAR(turned, 90, 25) << model;
+    // At the end it stands: the hips hardly move over the last half second.
+    Vec3 d = m.at(599, 0) - m.at(570, 0);
+    EXPECT_LT(std::hypot(d.x, d.z), 0.05) << model;
+  }
+}
+
+TEST(CliSynth, EveryControlFormSynthesizes) {
+  test::ScratchDir dir;
+  int done = 0;
+  for (auto& e : std::filesystem::directory_iterator(kRoot / "scenes")) {
+    if (e.path().extension() != ".toml") continue;
+    if (read_file(e.path()).find("replay") != std::string::npos && test::cmu_dir().empty()) continue;  // needs ../shared
+    std::string out;
+    auto npz = dir / (e.path().stem().string() + ".npz");
+    ASSERT_EQ(test::run_strider("synth -q " + e.path().string() + models_arg() + " -o " + npz.string(), &out), 0)
+        << e.path() << ": " << out;
+    Features f = features_of(npz);
+    EXPECT_GT(f.frames(), 60) << e.path();
+    for (double v : f.values) ASSERT_TRUE(std::isfinite(v)) << e.path();
+    ++done;
+  }
+  EXPECT_GE(done, 5) << "demo, keyframes, path, trace (and replay with ../shared)";
+}
+
+TEST(CliSynth, WritesBvhAndMotionMatchingWorks) {
+  test::ScratchDir dir;
+  std::string out;
+  auto script = dir.write("walk.toml", "[[segment]]\nduration = 3\nforward = 1.3\n");
+  ASSERT_EQ(test::run_strider("synth -q " + script.string() + models_arg() + " -o " + (dir / "w.bvh").string(), &out), 0) << out;
+  Clip clip = read_bvh(dir / "w.bvh");
+  EXPECT_EQ(clip.frames(), 180);
+  if (test::cmu_dir().empty()) GTEST_SKIP() << "motion matching reads the training clips in ../shared";
+  ASSERT_EQ(test::run_strider("synth " + script.string() + " --model nn" + models_arg() + " --data " + test::cmu_dir().string() +
+                                  " -o " + (dir / "nn.npz").string(), &out), 0) << out;
+  EXPECT_NE(out.find("motion matching"), std::string::npos) << out;
+  EXPECT_EQ(features_of(dir / "nn.npz").frames(), 180);
+}
+
+TEST(CliSynth, BadInputIsAClearErrorAndLeavesNoOutput) {
+  test::ScratchDir dir;
+  std::string out;
+  auto script = dir.write("walk.toml", "[[segment]]\nduration = 1\nforward = 1\n");
+  EXPECT_EQ(test::run_strider("synth " + script.string() + models_arg() + " -o " + (dir / "w.txt").string(), &out), 2);
+  EXPECT_NE(out.find("w.txt: --out: expected a .npz or .bvh"), std::string::npos) << out;
+  EXPECT_EQ(test::run_strider("synth " + script.string() + " --models " + (dir / "none").string() + " -o " + (dir / "w.npz").string(), &out), 2);
+  EXPECT_NE(out.find("tae_mapper.safetensors"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "w.npz"));
+  auto bad = dir.write("bad.toml", "[[segment]]\nduration = -1\n");
+  EXPECT_EQ(test::run_strider("synth " + bad.string() + models_arg() + " -o " + (dir / "b.npz").string(), &out), 2);
+  EXPECT_NE(out.find("bad.toml:2"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.npz"));
+}
+
+TEST(CliSynth, EvalWritesTheControlToMotionTable) {
+  if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
+  test::ScratchDir dir;
+  std::string out;
+  ASSERT_EQ(test::run_strider("eval --synthesis only" + models_arg() + " --cmu " + test::cmu_dir().string() + " -o " +
+                                  dir.path().string(), &out), 0) << out;
+  std::string md = read_file(dir / "synthesis.md");
+  for (const char* row : {"| ground truth |", "| TransformerAE |", "| ConvAE |", "| motion matching |"})
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+  std::string csv = read_file(dir / "synthesis.csv");
+  EXPECT_EQ(csv.rfind("synthesizer,mpjpe_cm,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << "header, ground truth, three synthesizers";
+  EXPECT_TRUE(std::filesystem::exists(dir / "synthesis_control.png"));
+}
