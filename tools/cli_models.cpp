@@ -175,6 +175,7 @@ struct EvalArgs {
   int figure_window = -1, figure_clip = -1;
   double latent_sigma = 0;
   int hop = SynthesisOptions{}.hop, overlap = SynthesisOptions{}.overlap;
+  bool lock_feet = true;
   std::string synthesis = "auto";
   std::string cmu = "../shared/mocap/cmu";  // its test subjects are evaluated, its training ones form the nn database
 };
@@ -209,6 +210,10 @@ void run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
     so.hop = a.hop;
     so.overlap = a.overlap;
     evals.push_back(evaluate_synthesizer(s, clips, norm, so));
+    if (a.lock_feet) {
+      so.lock_feet = true;
+      evals.push_back(evaluate_synthesizer(s, clips, norm, so));
+    }
   }
   SynthesisReport r = write_synthesis_report(clips, evaluate_truth(clips), evals, a.out, a.figure_clip);
   std::printf("\n%s", r.markdown.c_str());
@@ -328,6 +333,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   ev->add_option("--hop", e->hop, "frames between decoder windows")->default_val(e->hop)->check(CLI::PositiveNumber);
   ev->add_option("--overlap", e->overlap, "blend frames at window edges (0: hard cuts)")->default_val(e->overlap)
       ->check(CLI::NonNegativeNumber);
+  ev->add_flag("!--no-lock-feet", e->lock_feet, "leave out the rows with foot locking");
   ev->add_option("--figure-clip", e->figure_clip, "clip index the control figure shows (default: the longest)");
   ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one without padding)");
   std::string command = join_args(argc, argv);

@@ -19,6 +19,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
   struct Args {
     std::string script, model = "tae", models = "models", out, data = "../shared/mocap/cmu";
     SynthesisOptions synth;
+    bool raw = false;
   };
   auto a = std::make_shared<Args>();
   auto* c = app.add_subcommand("synth", "synthesize motion from a control script (docs/synthesis.md)");
@@ -32,6 +33,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
   c->add_option("--hop", a->synth.hop, "frames between decoder windows")->default_val(a->synth.hop)->check(CLI::PositiveNumber);
   c->add_option("--overlap", a->synth.overlap, "blend frames at window edges (0: hard cuts)")
       ->default_val(a->synth.overlap)->check(CLI::NonNegativeNumber);
+  c->add_flag("--no-lock-feet", a->raw, "the network's raw output: no foot locking (docs/synthesis.md)");
   c->add_option("--extra-latent-sigma", a->synth.extra_latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
       ->default_val(0)->check(CLI::NonNegativeNumber);
   return [a, c]() {
@@ -53,6 +55,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
     if (std::filesystem::exists(ae, ec) && trained_control_range(ae, paths.data_options, range, why))
       for (const std::string& w : range_warnings(signal, range, a->script, ae.string())) log_warn(w);
     Synthesizer synth(a->model, paths);
+    a->synth.lock_feet = !a->raw;
     auto t0 = std::chrono::steady_clock::now();
     Synthesis s = synth.synthesize(control_matrix(signal), a->synth);
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -60,22 +60,46 @@ Features compute_features(const JointMotion& m, const ContactParams& cp) {
   return out;
 }
 
+std::vector<RootFrame> integrate_root(const Features& feat) {
+  std::vector<RootFrame> out(size_t(feat.frames()));
+  Vec3 translation = feat.start_position;
+  double heading = feat.start_heading;
+  for (int f = 0; f < feat.frames(); ++f) {
+    const double* r = feat.row(f);
+    out[size_t(f)] = {translation, heading};
+    heading += r[kFeatYaw];
+    translation += yaw_rotation(heading) * Vec3(r[kFeatVelX], 0, r[kFeatVelZ]);
+  }
+  return out;
+}
+
 JointMotion integrate_features(const Features& feat) {
   JointMotion m;
   m.fps = feat.fps;
   int n = feat.frames();
   m.positions.resize(size_t(n) * kJoints);
-  Vec3 translation = feat.start_position;
-  double heading = feat.start_heading;
+  std::vector<RootFrame> root = integrate_root(feat);
   for (int f = 0; f < n; ++f) {
     const double* r = feat.row(f);
-    Quat rot = yaw_rotation(heading);
+    Quat rot = yaw_rotation(root[size_t(f)].heading);
     for (int j = 0; j < kJoints; ++j)
-      m.at(f, j) = rot * Vec3(r[3 + 3 * j], r[4 + 3 * j], r[5 + 3 * j]) + translation;
-    heading += r[kFeatYaw];
-    translation += yaw_rotation(heading) * Vec3(r[kFeatVelX], 0, r[kFeatVelZ]);
+      m.at(f, j) = rot * Vec3(r[3 + 3 * j], r[4 + 3 * j], r[5 + 3 * j]) + root[size_t(f)].position;
   }
   return m;
+}
+
+void set_local_joints(Features& feat, const JointMotion& world) {
+  std::vector<RootFrame> root = integrate_root(feat);
+  for (int f = 0; f < feat.frames(); ++f) {
+    Quat inv = glm::inverse(yaw_rotation(root[size_t(f)].heading));
+    double* r = feat.row(f);
+    for (int j = 0; j < kJoints; ++j) {
+      Vec3 local = inv * (world.at(f, j) - root[size_t(f)].position);
+      r[3 + 3 * j] = local.x;
+      r[4 + 3 * j] = local.y;
+      r[5 + 3 * j] = local.z;
+    }
+  }
 }
 
 }  // namespace strider

@@ -43,4 +43,16 @@ Features compute_features(const JointMotion& motion, const ContactParams& contac
 // translation by the rotated (vx, 0, vz).
 JointMotion integrate_features(const Features& features);
 
+// The root placement (ground position, heading) of every frame that
+// integration uses.
+struct RootFrame {
+  Vec3 position{0.0};
+  double heading = 0;
+};
+std::vector<RootFrame> integrate_root(const Features& features);
+
+// The inverse: rewrites the root-local joints [3:66] from world joints,
+// keeping the root channels (e.g. after foot locking moved the legs).
+void set_local_joints(Features& features, const JointMotion& world);
+
 }  // namespace strider

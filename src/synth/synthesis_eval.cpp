@@ -111,8 +111,8 @@ SynthesisEval evaluate_truth(const std::vector<DatasetClip>& truth) {
 SynthesisEval evaluate_synthesizer(Synthesizer& synth, const std::vector<DatasetClip>& truth, const Normalization& norm,
                                    const SynthesisOptions& o) {
   SynthesisEval e;
-  e.name = synth.kind();
-  e.label = synth.label();
+  e.name = synth.kind() + (o.lock_feet ? "+lock" : "");
+  e.label = synth.label() + (o.lock_feet ? " + foot locking" : "");
   std::vector<Features> fs;
   int length = 0;
   long frames = 0;

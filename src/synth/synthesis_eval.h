@@ -49,7 +49,7 @@ struct SeamSums {
 };
 
 struct SynthesisEval {
-  std::string name, label;        // "tae", "TransformerAE"; "truth" for the clips themselves
+  std::string name, label;        // "tae", "TransformerAE" ("tae+lock", "TransformerAE + foot locking"); "truth"
   MotionMetrics motion;
   ControlFollowing control;
   SeamRatio seams;

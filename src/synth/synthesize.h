@@ -39,6 +39,7 @@ struct SynthesisOptions {
   int window = 240, hop = 180, overlap = 60;  // frames; overlap 0: hard cuts (ablation)
   double extra_latent_sigma = 0;  // frames of Gaussian smoothing on top of the mapper's own (ablation)
   int phase = 0;  // the window grid starts this many frames before the first frame (seam measurement)
+  bool lock_feet = false;  // motion/foot_lock.h on the result, with its contact channels
 };
 
 struct Synthesis {

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "motion/foot_lock.h"
 #include "synth/training_run.h"
 
 namespace strider {
@@ -31,11 +32,20 @@ std::string Synthesizer::label() const {
 }
 
 Synthesis Synthesizer::synthesize(const MatrixF& control, const SynthesisOptions& options, const Contacts* contacts) {
-  if (pipeline_) return strider::synthesize(*pipeline_, control, options, contacts);
   Synthesis out;
-  out.footsteps = footsteps_.predict(control);
-  out.contacts = contacts ? *contacts : square_wave_contacts(out.footsteps, 0.0);
-  out.features = matcher_->synthesize(control, out.contacts);
+  if (pipeline_) {
+    out = strider::synthesize(*pipeline_, control, options, contacts);
+  } else {
+    out.footsteps = footsteps_.predict(control);
+    out.contacts = contacts ? *contacts : square_wave_contacts(out.footsteps, 0.0);
+    out.features = matcher_->synthesize(control, out.contacts);
+  }
+  if (options.lock_feet) {
+    // In world space, then back to root-local: the root stays the request.
+    JointMotion world = integrate_features(out.features);
+    lock_feet(world, feature_contacts(out.features));
+    set_local_joints(out.features, world);
+  }
   return out;
 }
 
