@@ -10,6 +10,7 @@
 
 #include "control/script.h"
 #include "core/log.h"
+#include "motion/foot_lock.h"
 #include "motion/replay_control.h"
 #include "synth/synthesizer.h"
 
@@ -62,8 +63,15 @@ int bench_synth(const std::string& script, const std::string& models, const std:
     zw = MatrixF::Zero(Eigen::Index(windows) * (240 / stride), z.cols());
     double decoder = median_ms(repeat, [&] { p.autoencoder.model->decode(zw, windows, y, nullptr); });
     double rest = std::max(0.0, total - steps - mapper - decoder);
-    std::printf("%-16s %10.2f %12.2f %9.2fx  %.2f / %.2f / %.2f (%d windows) / %.2f\n", p.name == "tae" ? "TransformerAE" : "ConvAE",
-                total, total * scale, total * scale / kTargetMs, steps, mapper, decoder, windows, rest);
+    double lock = median_ms(repeat, [&] {
+      JointMotion world = integrate_features(s.features);
+      lock_feet(world, feature_contacts(s.features));
+      Features f = s.features;
+      set_local_joints(f, world);
+    });
+    std::printf("%-16s %10.2f %12.2f %9.2fx  %.2f / %.2f / %.2f (%d windows) / %.2f; + foot locking %.2f\n",
+                p.name == "tae" ? "TransformerAE" : "ConvAE", total, total * scale, total * scale / kTargetMs, steps, mapper,
+                decoder, windows, rest, lock);
   }
   if (with_nn) {
     SynthesizerPaths paths;

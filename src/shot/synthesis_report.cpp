@@ -44,9 +44,11 @@ std::string synthesis_markdown(const std::vector<DatasetClip>& clips, const Synt
   row(truth, true);
   for (auto& e : evals) row(e, false);
   md += "\nSeam ratios: the mean root-local joint acceleration (and squared frame-to-frame displacement) over the "
-        "frames where two decoder windows mix, divided by the same over all other frames, in one long synthesis from all "
-        "the clips' controls in a row (1: no seam shows). Control RMSE re-derives the root from the synthesized joints "
-        "(hips projection and smoothed facing, as for mocap); ground truth's is zero by construction.\n";
+        "frames where two decoder windows mix, divided by the same frames synthesized with the window grid shifted by "
+        "half a hop (where they lie inside windows), both ways round, in one long synthesis from all the clips' "
+        "controls in a row; 1 means no seam shows. Control RMSE re-derives the root from the synthesized joints "
+        "(hips projection and smoothed facing, as for mocap); ground truth's is zero by construction. Foot locking "
+        "moves only the legs, so it leaves the control columns as they are.\n";
   return md;
 }
 
@@ -90,8 +92,13 @@ SynthesisReport write_synthesis_report(const std::vector<DatasetClip>& clips, co
   const char* units[3] = {"m/s", "m/s", "deg/s"};
   const double scale[3] = {60.0, 60.0, 60.0 * 180.0 / 3.14159265358979323846};
   MatrixF requested = control_rows(clips[size_t(c)].features);
+  // Foot locking leaves the hips and shoulders, so the achieved control, as
+  // it is: the figure shows each synthesizer once.
+  std::vector<const SynthesisEval*> shown;
+  for (auto& e : evals)
+    if (e.name.find("+lock") == std::string::npos) shown.push_back(&e);
   std::vector<MatrixF> achieved;
-  for (auto& e : evals) achieved.push_back(achieved_control(e.clips[size_t(c)]));
+  for (auto* e : shown) achieved.push_back(achieved_control(e->clips[size_t(c)]));
   std::vector<Picture> plots;
   for (int k = 0; k < 3; ++k) {
     std::vector<Series> series;
@@ -101,9 +108,9 @@ SynthesisReport write_synthesis_report(const std::vector<DatasetClip>& clips, co
       return y;
     };
     series.push_back({"requested", column(requested), kPalette[0]});
-    for (size_t i = 0; i < evals.size(); ++i) series.push_back({evals[i].label + " achieved", column(achieved[i]), kPalette[1 + i % 4]});
+    for (size_t i = 0; i < shown.size(); ++i) series.push_back({shown[i]->label, column(achieved[i]), kPalette[1 + i % 4]});
     LinePlotSpec spec;
-    spec.title = std::string(names[k]) + ", " + clips[size_t(c)].name + " replayed";
+    spec.title = std::string(names[k]) + ": requested (" + clips[size_t(c)].name + ") and achieved";
     spec.x_label = "time (s)";
     spec.y_label = units[k];
     spec.x_scale = 1.0 / 60;
