@@ -125,10 +125,12 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   ASSERT_EQ(test::run_strider("eval --synthesis only" + models_arg() + " --cmu " + test::cmu_dir().string() + " -o " +
                                   dir.path().string(), &out), 0) << out;
   std::string md = read_file(dir / "synthesis.md");
-  for (const char* row : {"| ground truth |", "| TransformerAE |", "| ConvAE |", "| motion matching |"})
+  for (const char* row : {"| ground truth |", "| TransformerAE |", "| ConvAE |", "| motion matching |",
+                          "| TransformerAE + foot locking |"})
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
   std::string csv = read_file(dir / "synthesis.csv");
   EXPECT_EQ(csv.rfind("synthesizer,mpjpe_cm,", 0), 0u);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << "header, ground truth, three synthesizers";
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 8) << "header, ground truth, three synthesizers raw and locked";
+  EXPECT_NE(csv.find("\ntae+lock,"), std::string::npos) << csv;
   EXPECT_TRUE(std::filesystem::exists(dir / "synthesis_control.png"));
 }
