@@ -52,12 +52,13 @@ strider_stage(motion strider_control tomlplusplus::tomlplusplus)
 add_library(strider_nn INTERFACE)
 target_link_libraries(strider_nn INTERFACE strider_core OpenMP::OpenMP_CXX)
 strider_stage(synth strider_motion strider_nn)
+strider_stage(body strider_motion OpenMP::OpenMP_CXX)
 strider_stage(render strider_core embree TBB::tbb)
 strider_stage(compose strider_render PkgConfig::OIIO)
-strider_stage(shot strider_motion strider_synth strider_render strider_compose)
+strider_stage(shot strider_motion strider_synth strider_body strider_render strider_compose)
 
 # ---- executables ----
-add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp)
+add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp tools/cli_body.cpp)
 target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_shot)
 

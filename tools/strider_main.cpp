@@ -13,6 +13,7 @@
 #include "motion/pose_fit.h"
 #include "render/embree_scene.h"
 #include "shot/view.h"
+#include "tools/cli_body.h"
 #include "tools/cli_control.h"
 #include "tools/cli_models.h"
 #include "tools/cli_synth.h"
@@ -102,6 +103,7 @@ int main(int argc, char** argv) {
   auto run_model_command = cli::add_model_commands(app, argc, argv);
   auto run_control_command = cli::add_control_command(app);
   auto run_synth_command = cli::add_synth_command(app);
+  auto run_body_command = cli::add_body_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -111,7 +113,7 @@ int main(int argc, char** argv) {
   }
   set_quiet(quiet);
   try {
-    if (run_model_command() || run_control_command() || run_synth_command()) {
+    if (run_model_command() || run_control_command() || run_synth_command() || run_body_command()) {
     } else if (*view_cmd) {
       parse_frames(frames_spec, view);
       parse_size(size_spec, view);

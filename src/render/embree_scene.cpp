@@ -40,7 +40,9 @@ EmbreeScene::EmbreeScene(const SceneDesc& desc) : desc_(desc) {
     unsigned id = rtcAttachGeometry(scene_, g);
     rtcReleaseGeometry(g);
     if (surfaces_.size() <= id) surfaces_.resize(id + 1);
+    if (mesh_of_.size() <= id) mesh_of_.resize(id + 1, -1);
     surfaces_[id] = s;
+    return id;
   };
 
   {  // ground: y = 0 square
@@ -88,6 +90,21 @@ EmbreeScene::EmbreeScene(const SceneDesc& desc) : desc_(desc) {
       curve_colours_.push_back(line.colour);
     }
   }
+  for (size_t m = 0; m < desc.meshes.size(); ++m) {
+    const Mesh& mesh = desc.meshes[m];
+    if (mesh.triangles.empty()) continue;
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                          mesh.positions.size()));
+    for (size_t i = 0; i < mesh.positions.size(); ++i)
+      for (int c = 0; c < 3; ++c) v[3 * i + size_t(c)] = mesh.positions[i][c];
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                                               mesh.triangles.size()));
+    for (size_t i = 0; i < mesh.triangles.size(); ++i)
+      for (int c = 0; c < 3; ++c) idx[3 * i + size_t(c)] = mesh.triangles[i][c];
+    unsigned id = attach(g, Surface::Mesh);
+    mesh_of_[id] = int(m);
+  }
   if (!segments.empty()) {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), verts.size() / 4));
@@ -112,8 +129,19 @@ Colour EmbreeScene::albedo(unsigned geom_id, unsigned prim_id, const glm::vec3& 
     }
     case Surface::Sphere: return desc_.spheres[prim_id].colour;
     case Surface::Curve: return curve_colours_[prim_id];
+    case Surface::Mesh: return desc_.meshes[size_t(mesh_of_[geom_id])].colour;
   }
   return Colour(1.0f);
+}
+
+glm::vec3 EmbreeScene::shading_normal(unsigned geom_id, unsigned prim_id, float u, float v, const glm::vec3& ng) const {
+  if (surfaces_[geom_id] != Surface::Mesh) return ng;
+  const Mesh& m = desc_.meshes[size_t(mesh_of_[geom_id])];
+  if (m.normals.size() != m.positions.size()) return ng;
+  const glm::uvec3& t = m.triangles[prim_id];
+  glm::vec3 n = (1 - u - v) * m.normals[t.x] + u * m.normals[t.y] + v * m.normals[t.z];
+  float len = glm::length(n);
+  return len > 0 ? n / len : ng;
 }
 
 }  // namespace strider

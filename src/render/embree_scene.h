@@ -1,6 +1,6 @@
 // An Embree 3 scene built from a SceneDesc: the ground as two triangles,
 // joints as sphere points, bones and trajectories as round linear curves
-// (Embree's own primitives, no tessellation). One device per process, with
+// (Embree's own primitives, no tessellation), bodies as triangle meshes. One device per process, with
 // its ISA pinned so images are reproducible on one kind of machine.
 #pragma once
 #include <embree3/rtcore.h>
@@ -15,7 +15,7 @@ namespace strider {
 RTCDevice embree_device();
 std::string embree_isa();
 
-enum class Surface : unsigned { Ground, Sphere, Curve };  // capsules and polylines are curves
+enum class Surface : unsigned { Ground, Sphere, Curve, Mesh };  // capsules and polylines are curves
 
 class EmbreeScene {
  public:
@@ -28,6 +28,9 @@ class EmbreeScene {
   Surface surface(unsigned geom_id) const { return surfaces_[geom_id]; }
   // Albedo of a hit at world point p.
   Colour albedo(unsigned geom_id, unsigned prim_id, const glm::vec3& p) const;
+  // Shading normal of a hit: interpolated vertex normals on meshes (Embree's
+  // barycentrics u, v), the geometric normal `ng` elsewhere.
+  glm::vec3 shading_normal(unsigned geom_id, unsigned prim_id, float u, float v, const glm::vec3& ng) const;
   const SceneDesc& desc() const { return desc_; }
 
  private:
@@ -35,6 +38,7 @@ class EmbreeScene {
   RTCScene scene_ = nullptr;
   std::vector<Surface> surfaces_;       // by geometry id
   std::vector<Colour> curve_colours_;   // by primitive id of the curve geometry
+  std::vector<int> mesh_of_;            // by geometry id: index into desc_.meshes, or -1
 };
 
 }  // namespace strider

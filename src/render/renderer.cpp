@@ -59,10 +59,13 @@ glm::vec3 shade_sample(Tracer& tr, const RenderSettings& s, const Ray& ray, Pcg3
   RTCRayHit rh;
   if (!tr.intersect(ray.origin, ray.direction, rh)) return sky(s, ray.direction);
   glm::vec3 p = ray.origin + rh.ray.tfar * ray.direction;
-  glm::vec3 n = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-  if (glm::dot(n, ray.direction) > 0) n = -n;
+  glm::vec3 ng = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+  if (glm::dot(ng, ray.direction) > 0) ng = -ng;
+  // Smooth shading on meshes; rays leave along the geometric normal (no acne).
+  glm::vec3 n = tr.scene.shading_normal(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, ng);
+  if (glm::dot(n, ng) < 0) n = -n;
   Colour albedo = tr.scene.albedo(rh.hit.geomID, rh.hit.primID, p);
-  glm::vec3 origin = p + n * kEps;
+  glm::vec3 origin = p + ng * kEps;
   glm::vec3 colour(0.0f);
   glm::vec3 l = sample_cone(s.sun_direction, cos_sun, rng.uniform(), rng.uniform());
   float ndl = glm::dot(n, l);

@@ -28,6 +28,13 @@ struct Polyline {
   Colour colour;
 };
 
+// A triangle mesh (a skinned body): per-vertex normals give smooth shading.
+struct Mesh {
+  std::vector<glm::vec3> positions, normals;  // normals: unit, one per position
+  std::vector<glm::uvec3> triangles;
+  Colour colour{0.8f, 0.8f, 0.8f};
+};
+
 struct Ground {
   float half_size = 100;  // metres; the plane is y = 0
   float checker = 0.5f;   // checker square size, metres
@@ -38,6 +45,7 @@ struct SceneDesc {
   std::vector<Sphere> spheres;
   std::vector<Capsule> capsules;
   std::vector<Polyline> curves;
+  std::vector<Mesh> meshes;
   Ground ground;
 };
 

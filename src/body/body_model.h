@@ -1,0 +1,54 @@
+// The SMPL-style body model (DESIGN.md "Body .npz keys"), in the official
+// SMPL layout so one loader reads strider's generated body and a user's own
+// licensed SMPL_NEUTRAL.npz (smpl/README.md tells how to convert the pickle):
+//   v_template  (V, 3)        rest-pose vertices, metres, Y up, facing +Z
+//   f           (F, 3)        triangles, counter-clockwise seen from outside
+//   weights     (V, 24)       linear blend skinning weights, rows sum to 1
+//   J_regressor (24, V)       joints = J_regressor · vertices (dense)
+//   shapedirs   (V, 3, B)     linear shape displacement per unit β
+//   posedirs    (V, 3, 207)   optional pose correctives (23 joints × 9 of R − I)
+//   kintree_table (2, 24)     row 0 parents (root: -1, or 4294967295 as SMPL
+//                             writes it), row 1 the joint ids 0..23
+// Joint order and parents are SMPL's (DESIGN.md).
+#pragma once
+#include <Eigen/Core>
+#include <array>
+#include <filesystem>
+#include <string>
+
+namespace strider {
+
+constexpr int kSmplJoints = 24;
+extern const std::array<int, kSmplJoints> kSmplParents;
+extern const std::array<const char*, kSmplJoints> kSmplJointNames;
+
+enum SmplJoint {
+  kPelvis = 0, kLHipS, kRHipS, kSpine1, kLKneeS, kRKneeS, kSpine2, kLAnkleS, kRAnkleS, kSpine3, kLFoot, kRFoot,
+  kNeck, kLCollar, kRCollar, kHead, kLShoulderS, kRShoulderS, kLElbowS, kRElbowS, kLWristS, kRWristS, kLHand, kRHand
+};
+
+using MatrixXdR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct BodyModel {
+  MatrixXdR v_template;                                      // (V, 3)
+  Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> faces;  // (F, 3)
+  MatrixXdR weights;                                         // (V, 24)
+  MatrixXdR j_regressor;                                     // (24, V)
+  MatrixXdR shapedirs;                                       // (3V, B): row 3v + axis
+  MatrixXdR posedirs;                                        // (3V, 207) or empty
+  std::array<int, kSmplJoints> parents = kSmplParents;
+  std::vector<std::string> shape_names;                      // optional, one per β (ours has them)
+  std::string source;
+
+  int vertices() const { return int(v_template.rows()); }
+  int shapes() const { return int(shapedirs.cols()); }
+};
+
+// Reads either layout; compressed (savez_compressed) or not; float32 or
+// float64. Errors name the file and the key.
+BodyModel read_body_npz(const std::filesystem::path& path);
+// Writes the official layout (float64, faces int32, root parent -1), plus
+// `shape_names` when present; atomically.
+void write_body_npz(const std::filesystem::path& path, const BodyModel& body, bool compress = true);
+
+}  // namespace strider

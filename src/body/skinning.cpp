@@ -1,0 +1,90 @@
+#include "body/skinning.h"
+
+#include "core/error.h"
+
+namespace strider {
+
+BodyShape shape_body(const BodyModel& b, const std::vector<double>& betas) {
+  if (int(betas.size()) > b.shapes())
+    fail(Where{b.source, 0, "betas"}, std::to_string(betas.size()) + " shape values given, the body has " + std::to_string(b.shapes()));
+  BodyShape s;
+  s.vertices = b.v_template;
+  if (!betas.empty()) {
+    Eigen::VectorXd beta = Eigen::VectorXd::Zero(b.shapes());
+    for (size_t i = 0; i < betas.size(); ++i) beta[Eigen::Index(i)] = betas[i];
+    Eigen::VectorXd d = b.shapedirs * beta;  // (3V)
+    s.vertices += Eigen::Map<const MatrixXdR>(d.data(), b.vertices(), 3);
+  }
+  MatrixXdR j = b.j_regressor * s.vertices;
+  for (int k = 0; k < kSmplJoints; ++k) s.joints[size_t(k)] = j.row(k).transpose();
+  return s;
+}
+
+void pose_joints(const BodyModel& b, const BodyShape& s, const BodyPose& p, PosedBody& out) {
+  for (int j = 0; j < kSmplJoints; ++j) {
+    const int parent = b.parents[size_t(j)];
+    if (parent < 0) {
+      out.global_rotations[size_t(j)] = p.rotations[size_t(j)];
+      out.joints[size_t(j)] = s.joints[size_t(j)] + p.translation;
+    } else {
+      out.global_rotations[size_t(j)] = out.global_rotations[size_t(parent)] * p.rotations[size_t(j)];
+      out.joints[size_t(j)] = out.joints[size_t(parent)] +
+                              out.global_rotations[size_t(parent)] * (s.joints[size_t(j)] - s.joints[size_t(parent)]);
+    }
+  }
+}
+
+void pose_body(const BodyModel& b, const BodyShape& s, const BodyPose& p, PosedBody& out) {
+  pose_joints(b, s, p, out);
+  // A_j maps a rest-pose point to its posed place if it moved rigidly with joint j.
+  std::array<Eigen::Matrix3d, kSmplJoints> rot;
+  std::array<Eigen::Vector3d, kSmplJoints> trans;
+  for (int j = 0; j < kSmplJoints; ++j) {
+    rot[size_t(j)] = out.global_rotations[size_t(j)];
+    trans[size_t(j)] = out.joints[size_t(j)] - rot[size_t(j)] * s.joints[size_t(j)];
+  }
+  const int n = b.vertices();
+  MatrixXdR rest = s.vertices;
+  if (b.posedirs.size()) {
+    Eigen::VectorXd feature(207);
+    for (int j = 1; j < kSmplJoints; ++j) {
+      Eigen::Matrix3d d = p.rotations[size_t(j)] - Eigen::Matrix3d::Identity();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) feature[(j - 1) * 9 + r * 3 + c] = d(r, c);
+    }
+    Eigen::VectorXd offs = b.posedirs * feature;
+    rest += Eigen::Map<const MatrixXdR>(offs.data(), n, 3);
+  }
+  out.vertices.resize(n, 3);
+#pragma omp parallel for schedule(static) if (n > 2000)
+  for (int v = 0; v < n; ++v) {
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    for (int j = 0; j < kSmplJoints; ++j) {
+      const double w = b.weights(v, j);
+      if (w == 0) continue;
+      m += w * rot[size_t(j)];
+      t += w * trans[size_t(j)];
+    }
+    out.vertices.row(v) = (m * rest.row(v).transpose() + t).transpose();
+  }
+  vertex_normals(out.vertices, b.faces, out.normals);
+}
+
+void vertex_normals(const MatrixXdR& v, const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>& f, MatrixXdR& n) {
+  n = MatrixXdR::Zero(v.rows(), 3);
+  // Serial accumulation keeps the sums in one order (deterministic); it is
+  // a small part of the cost next to skinning.
+  for (Eigen::Index i = 0; i < f.rows(); ++i) {
+    Eigen::Vector3d a = v.row(f(i, 0)), b = v.row(f(i, 1)), c = v.row(f(i, 2));
+    Eigen::Vector3d area2 = (b - a).cross(c - a);  // length = twice the area
+    for (int k = 0; k < 3; ++k) n.row(f(i, k)) += area2.transpose();
+  }
+#pragma omp parallel for schedule(static) if (v.rows() > 2000)
+  for (Eigen::Index i = 0; i < v.rows(); ++i) {
+    double len = n.row(i).norm();
+    if (len > 0) n.row(i) /= len;
+  }
+}
+
+}  // namespace strider
