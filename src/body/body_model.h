@@ -24,7 +24,7 @@ extern const std::array<const char*, kSmplJoints> kSmplJointNames;
 
 enum SmplJoint {
   kPelvis = 0, kLHipS, kRHipS, kSpine1, kLKneeS, kRKneeS, kSpine2, kLAnkleS, kRAnkleS, kSpine3, kLFoot, kRFoot,
-  kNeck, kLCollar, kRCollar, kHead, kLShoulderS, kRShoulderS, kLElbowS, kRElbowS, kLWristS, kRWristS, kLHand, kRHand
+  kNeckS, kLCollar, kRCollar, kHeadS, kLShoulderS, kRShoulderS, kLElbowS, kRElbowS, kLWristS, kRWristS, kLHand, kRHand
 };
 
 using MatrixXdR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

@@ -68,8 +68,8 @@ Frame landmarks(double H) {
   j[kSpine1] = {0, f.pelvis_y + 0.065 * H, -0.006 * H};
   j[kSpine2] = {0, j[kSpine1].y() + 0.075 * H, -0.004 * H};
   j[kSpine3] = {0, j[kSpine2].y() + 0.033 * H, 0};
-  j[kNeck] = {0, f.shoulder_y + 0.035 * H, -0.008 * H};
-  j[kHead] = {0, f.chin_y + 0.01 * H, 0.005 * H};
+  j[kNeckS] = {0, f.shoulder_y + 0.035 * H, -0.008 * H};
+  j[kHeadS] = {0, f.chin_y + 0.01 * H, 0.005 * H};
   for (int side = 0; side < 2; ++side) {
     const double sx = side == 0 ? 1 : -1;  // +X is the character's left
     const int o = side;
@@ -87,11 +87,11 @@ Frame landmarks(double H) {
   }
   // Bones: from each joint to the child that continues it.
   const std::array<int, kSmplJoints> next = {kSpine1, kLKneeS, kRKneeS, kSpine2, kLAnkleS, kRAnkleS, kSpine3, kLFoot,
-                                             kRFoot,  kNeck,   -1,     -1,      kHead,   kLShoulderS, kRShoulderS, -1,
+                                             kRFoot,  kNeckS,   -1,     -1,      kHeadS,   kLShoulderS, kRShoulderS, -1,
                                              kLElbowS, kRElbowS, kLWristS, kRWristS, kLHand, kRHand, -1, -1};
   for (int i = 0; i < kSmplJoints; ++i)
     if (next[size_t(i)] >= 0) f.bone_end[size_t(i)] = j[size_t(next[size_t(i)])];
-  f.bone_end[kHead] = {0, 0.97 * H, 0.008 * H};
+  f.bone_end[kHeadS] = {0, 0.97 * H, 0.008 * H};
   // The pelvis bone starts between the hips, so the buttocks follow it.
   return f;
 }
@@ -231,7 +231,7 @@ BodyModel generate_neutral_body(const NeutralBodyOptions& o) {
       double w = b.weights(v, i);
       if (w == 0) continue;
       V3 a = i == kPelvis ? V3(0, f.hip_y - 0.02 * H, 0) : f.j[size_t(i)];
-      bool extremity = i == kHead || i == kLWristS || i == kRWristS || i == kLHand || i == kRHand || i == kLAnkleS ||
+      bool extremity = i == kHeadS || i == kLWristS || i == kRWristS || i == kLHand || i == kRHand || i == kLAnkleS ||
                        i == kRAnkleS || i == kLFoot || i == kRFoot;
       out += w * (extremity ? 0.25 : 1.0) * (p - closest_on_segment(p, a, f.bone_end[size_t(i)]));
     }

@@ -192,6 +192,9 @@ void write_npz(const std::filesystem::path& path, const NpzArchive& arrays, bool
       fail({path.string(), 0, name}, "cannot add array to archive");
     }
     zip_set_file_compression(zip, zip_uint64_t(idx), compress ? ZIP_CM_DEFLATE : ZIP_CM_STORE, 0);
+    // A fixed timestamp (1980-01-01, zip's epoch) so the same arrays give the
+    // same bytes whenever they are written.
+    zip_file_set_mtime(zip, zip_uint64_t(idx), 315532800, 0);
   }
   if (zip_close(zip) != 0) {
     std::string msg = zip_strerror(zip);

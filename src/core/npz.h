@@ -37,6 +37,7 @@ NpyArray decode_npy(const std::vector<uint8_t>& bytes, const std::string& contex
 using NpzArchive = std::map<std::string, NpyArray>;  // key without ".npy"
 
 // Writes atomically; `compress` uses deflate like numpy.savez_compressed.
+// Entries carry a fixed timestamp, so equal arrays give equal bytes.
 void write_npz(const std::filesystem::path& path, const NpzArchive& arrays, bool compress = false);
 NpzArchive read_npz(const std::filesystem::path& path);
 

@@ -73,7 +73,7 @@ TEST(NeutralBody, ShapesDoWhatTheirNamesSay) {
   EXPECT_NEAR(with(4, 1).joints[kLAnkleS].y(), rest.joints[kLAnkleS].y(), 2e-3) << "the ankles stay near the floor";
   auto reach = [](const BodyShape& s) { return s.joints[kLWristS].x() - s.joints[kLShoulderS].x(); };
   EXPECT_GT(reach(with(5, 1)), reach(rest) + 0.01) << "arm length";
-  auto torso = [](const BodyShape& s) { return s.joints[kNeck].y() - s.joints[kPelvis].y(); };
+  auto torso = [](const BodyShape& s) { return s.joints[kNeckS].y() - s.joints[kPelvis].y(); };
   EXPECT_GT(torso(with(6, 1)), torso(rest) + 0.01) << "torso length";
   EXPECT_GT(with(7, 1).vertices.col(2).maxCoeff(), rest.vertices.col(2).maxCoeff() - 1e-9) << "belly";
   double front_before = 0, front_after = 0;

@@ -87,7 +87,7 @@ TEST(Skinning, PoseCorrectivesAddOnWhenTheModelHasThem) {
   // A head vertex (far from the rotated hip) moves up by 1 cm per unit of
   // (R − I)[0][0] of joint 1.
   int head = 0;
-  b.weights.col(kHead).maxCoeff(&head);
+  b.weights.col(kHeadS).maxCoeff(&head);
   b.posedirs(3 * head + 1, 0) = 0.01;
   BodyShape s = shape_body(b, {});
   BodyPose pose;

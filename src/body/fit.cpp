@@ -1,0 +1,187 @@
+#include "body/fit.h"
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace strider {
+
+const std::array<int, kJoints> kSmplOf21 = {kPelvis, kLHipS, kLKneeS, kLAnkleS, kLFoot, kRHipS, kRKneeS,
+                                            kRAnkleS, kRFoot, kSpine1, kSpine3, kNeckS, kHeadS, kLShoulderS,
+                                            kLElbowS, kLWristS, -1, kRShoulderS, kRElbowS, kRWristS, -1};
+
+namespace {
+
+using V3 = Eigen::Vector3d;
+using M3 = Eigen::Matrix3d;
+
+V3 target(const JointMotion& m, int frame, int j) {
+  const Vec3& p = m.at(frame, j);
+  return V3(p.x, p.y, p.z);
+}
+
+// Bones with a target at both ends: (SMPL a, SMPL b, 21 a, 21 b).
+struct Bone { int sa, sb, ta, tb; };
+const Bone kBones[] = {
+    {kLHipS, kLKneeS, kLHip, kLKnee},        {kLKneeS, kLAnkleS, kLKnee, kLAnkle},  {kLAnkleS, kLFoot, kLAnkle, kLToe},
+    {kRHipS, kRKneeS, kRHip, kRKnee},        {kRKneeS, kRAnkleS, kRKnee, kRAnkle},  {kRAnkleS, kRFoot, kRAnkle, kRToe},
+    {kLShoulderS, kLElbowS, kLShoulder, kLElbow}, {kLElbowS, kLWristS, kLElbow, kLWrist},
+    {kRShoulderS, kRElbowS, kRShoulder, kRElbow}, {kRElbowS, kRWristS, kRElbow, kRWrist},
+    {kLHipS, kRHipS, kLHip, kRHip},          {kLShoulderS, kRShoulderS, kLShoulder, kRShoulder},
+    {kPelvis, kSpine1, kHips, kLowerBack},   {kSpine1, kSpine3, kLowerBack, kSpine},
+    {kSpine3, kNeckS, kSpine, kNeck},        {kNeckS, kHeadS, kNeck, kHead}};
+
+// Rotation taking unit vector a onto unit vector b by the shortest arc.
+M3 swing(const V3& a, const V3& b) {
+  return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix();
+}
+
+// An orthonormal frame from a primary direction (y) and a secondary one (x), as columns x, y, z.
+M3 frame_of(const V3& x_hint, const V3& y) {
+  V3 yy = y.normalized();
+  V3 zz = x_hint.cross(yy).normalized();
+  V3 xx = yy.cross(zz);
+  M3 f;
+  f.col(0) = xx;
+  f.col(1) = yy;
+  f.col(2) = zz;
+  return f;
+}
+
+}  // namespace
+
+std::vector<double> fit_shape(const BodyModel& b, const JointMotion& m) {
+  const int B = b.shapes();
+  if (B == 0 || m.frames() == 0) return {};
+  // Joints are linear in β: J(β) = J0 + D·β.
+  Eigen::MatrixXd j0 = b.j_regressor * b.v_template;  // (24, 3)
+  Eigen::MatrixXd D(3 * kSmplJoints, B);
+  for (int k = 0; k < B; ++k) {
+    Eigen::VectorXd col = b.shapedirs.col(k);
+    MatrixXdR dv = Eigen::Map<const MatrixXdR>(col.data(), b.vertices(), 3);
+    Eigen::MatrixXd dj = b.j_regressor * dv;
+    for (int j = 0; j < kSmplJoints; ++j)
+      for (int c = 0; c < 3; ++c) D(3 * j + c, k) = dj(j, c);
+  }
+  const int nb = int(std::size(kBones));
+  Eigen::VectorXd want(nb);
+  for (int i = 0; i < nb; ++i) {
+    double sum = 0;
+    for (int f = 0; f < m.frames(); ++f) sum += (target(m, f, kBones[i].tb) - target(m, f, kBones[i].ta)).norm();
+    want[i] = sum / m.frames();
+  }
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(B);
+  const double ridge = 1e-8;  // bone-length curvature is ~1e-4 per β²: keep the pull toward 0 far below it
+  for (int it = 0; it < 8; ++it) {
+    Eigen::VectorXd r(nb);
+    Eigen::MatrixXd Jac(nb, B);
+    for (int i = 0; i < nb; ++i) {
+      auto joint = [&](int s) { return V3(j0.row(s).transpose() + D.middleRows(3 * s, 3) * beta); };
+      V3 d = joint(kBones[i].sb) - joint(kBones[i].sa);
+      double len = d.norm();
+      r[i] = len - want[i];
+      Jac.row(i) = (d / len).transpose() * (D.middleRows(3 * kBones[i].sb, 3) - D.middleRows(3 * kBones[i].sa, 3));
+    }
+    Eigen::MatrixXd A = Jac.transpose() * Jac + ridge * Eigen::MatrixXd::Identity(B, B);
+    Eigen::VectorXd step = A.ldlt().solve(-(Jac.transpose() * r + ridge * beta));
+    beta += step;
+    if (step.norm() < 1e-10) break;
+  }
+  return std::vector<double>(beta.data(), beta.data() + B);
+}
+
+BodyPose fit_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, int frame) {
+  BodyPose pose;
+  std::array<M3, kSmplJoints> G;
+  auto T = [&](int j) { return target(m, frame, j); };
+  auto J = [&](int j) { return s.joints[size_t(j)]; };
+  // Root: hip line (left) and the spine (up), in the motion and in the rest pose.
+  M3 rest = frame_of(J(kLHipS) - J(kRHipS), J(kSpine1) - J(kPelvis));
+  M3 now = frame_of(T(kLHip) - T(kRHip), T(kLowerBack) - T(kHips));
+  G[kPelvis] = now * rest.transpose();
+  pose.translation = T(kHips) - J(kPelvis);
+  // Posed joint positions as we go (for bones whose start has no target).
+  std::array<V3, kSmplJoints> P;
+  P[kPelvis] = T(kHips);
+  // Target for each SMPL joint where there is one.
+  std::array<int, kSmplJoints> of;
+  of.fill(-1);
+  for (int t = 0; t < kJoints; ++t)
+    if (kSmplOf21[size_t(t)] >= 0) of[size_t(kSmplOf21[size_t(t)])] = t;
+  for (int j = 1; j < kSmplJoints; ++j) {
+    const int parent = b.parents[size_t(j)];
+    P[size_t(j)] = P[size_t(parent)] + G[size_t(parent)] * (J(j) - J(parent));
+    // The child this joint's bone aims at, and where that child should be.
+    int child = -1;
+    V3 aim;
+    switch (j) {
+      case kSpine1: child = kSpine3; aim = T(kSpine); break;  // spine1 and spine2 turn as one toward spine3
+      case kSpine2: child = -1; break;
+      case kSpine3: child = kNeckS; aim = T(kNeck); break;
+      case kLHand: case kRHand: child = -1; break;
+      default:
+        for (int c = j + 1; c < kSmplJoints; ++c)
+          if (b.parents[size_t(c)] == j && of[size_t(c)] >= 0) {
+            child = c;
+            aim = T(of[size_t(c)]);
+            break;
+          }
+    }
+    if (j == kLWristS || j == kRWristS) {  // aim the hand at the hand tip
+      child = j == kLWristS ? kLHand : kRHand;
+      aim = T(j == kLWristS ? kLHandTip : kRHandTip);
+    }
+    if (j == kLCollar || j == kRCollar) {
+      child = j == kLCollar ? kLShoulderS : kRShoulderS;
+      aim = T(j == kLCollar ? kLShoulder : kRShoulder);
+    }
+    if (child < 0) {
+      G[size_t(j)] = G[size_t(parent)];
+      continue;
+    }
+    V3 from = G[size_t(parent)] * (J(child) - J(j));  // the bone as the parent's frame carries it
+    V3 to = aim - P[size_t(j)];
+    if (from.norm() < 1e-9 || to.norm() < 1e-9) {
+      G[size_t(j)] = G[size_t(parent)];
+      continue;
+    }
+    G[size_t(j)] = swing(from.normalized(), to.normalized()) * G[size_t(parent)];
+    if (j == kSpine3) {
+      // Twist about the spine so the shoulder line matches too.
+      M3 r = frame_of(J(kLShoulderS) - J(kRShoulderS), J(kNeckS) - J(kSpine3));
+      M3 n = frame_of(T(kLShoulder) - T(kRShoulder), T(kNeck) - P[size_t(j)]);
+      G[size_t(j)] = n * r.transpose();
+    }
+  }
+  for (int j = 0; j < kSmplJoints; ++j) {
+    const int parent = b.parents[size_t(j)];
+    pose.rotations[size_t(j)] = parent < 0 ? G[size_t(j)] : M3(G[size_t(parent)].transpose() * G[size_t(j)]);
+  }
+  return pose;
+}
+
+BodyFit fit_body(const BodyModel& b, const JointMotion& m) {
+  BodyFit fit;
+  fit.betas = fit_shape(b, m);
+  BodyShape s = shape_body(b, fit.betas);
+  double sum = 0;
+  long n = 0;
+  PosedBody posed;
+  for (int f = 0; f < m.frames(); ++f) {
+    fit.poses.push_back(fit_pose(b, s, m, f));
+    pose_joints(b, s, fit.poses.back(), posed);
+    for (int t = 0; t < kJoints; ++t) {
+      if (kSmplOf21[size_t(t)] < 0) continue;
+      double e = (posed.joints[size_t(kSmplOf21[size_t(t)])] - target(m, f, t)).norm();
+      sum += e;
+      fit.max_error_m = std::max(fit.max_error_m, e);
+      ++n;
+    }
+  }
+  fit.mean_error_m = n ? sum / n : 0;
+  return fit;
+}
+
+}  // namespace strider

@@ -1,0 +1,35 @@
+// Fitting an SMPL-style body to the 21 joints of a motion (DESIGN.md).
+//   correspondence (SMPL ← 21): pelvis ← hips, hips, knees, ankles ← heels,
+//     feet ← toes, spine1 ← lower_back, spine3 ← spine, neck, head,
+//     shoulders, elbows, wrists; hands aim at the hand tips (direction only:
+//     SMPL's hand joint sits mid-hand). spine2 and the collars have no
+//     target: spine2 follows the spine1 → spine3 direction, and the collars
+//     aim at the shoulders from where spine3 puts them.
+//   shape, once per sequence: β (Gauss–Newton, 8 iterations, a small ridge
+//     toward 0) so the body's bone lengths match the motion's mean ones
+//   pose, per frame: the root from the hip line and the spine; every other
+//     bone the shortest swing from its parent's frame onto the target
+//     direction (twist inherited down the chain), spine3 twisted to the
+//     shoulder line; then local rotations R_j = G_parentᵀ G_j
+#pragma once
+#include <vector>
+
+#include "body/skinning.h"
+#include "motion/joints.h"
+
+namespace strider {
+
+// For each of the 21 joints, the SMPL joint that stands for it (hand tips: -1).
+extern const std::array<int, kJoints> kSmplOf21;
+
+std::vector<double> fit_shape(const BodyModel& body, const JointMotion& motion);
+BodyPose fit_pose(const BodyModel& body, const BodyShape& shape, const JointMotion& motion, int frame);
+
+struct BodyFit {
+  std::vector<double> betas;
+  std::vector<BodyPose> poses;  // per frame
+  double mean_error_m = 0, max_error_m = 0;  // fitted SMPL joints vs their 21-joint targets
+};
+BodyFit fit_body(const BodyModel& body, const JointMotion& motion);
+
+}  // namespace strider

@@ -1,0 +1,103 @@
+// Fitting recovers bodies the test poses itself: their 21 joints in, the
+// same shape and joint positions (within 5 mm) out.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "body/fit.h"
+#include "body/neutral_body.h"
+
+using namespace strider;
+
+namespace {
+
+const BodyModel& neutral() {
+  static const BodyModel b = generate_neutral_body();
+  return b;
+}
+
+Eigen::Matrix3d rot(double x, double y, double z) {
+  return (Eigen::AngleAxisd(y, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(x, Eigen::Vector3d::UnitX()) *
+          Eigen::AngleAxisd(z, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+}
+
+// A walk-like pose for frame f, turning and moving.
+BodyPose test_pose(int f) {
+  const double t = f / 10.0, s = std::sin(t);
+  BodyPose p;
+  p.rotations[kPelvis] = rot(0.05 * s, 0.4 + 0.3 * t, 0.03 * s);
+  p.translation = Eigen::Vector3d(0.2 * t, 0.02 * s, 0.5 * t);
+  p.rotations[kLHipS] = rot(-0.5 * s, 0.1, 0.05);
+  p.rotations[kRHipS] = rot(0.5 * s, -0.1, -0.05);
+  p.rotations[kLKneeS] = rot(0.3 + 0.3 * s, 0, 0);
+  p.rotations[kRKneeS] = rot(0.3 - 0.3 * s, 0, 0);
+  p.rotations[kLAnkleS] = rot(-0.2 * s, 0, 0);
+  p.rotations[kSpine3] = rot(0.1, 0.2 * s, 0);
+  p.rotations[kLShoulderS] = rot(0.4 * s, 0.2, -1.2);
+  p.rotations[kRShoulderS] = rot(-0.4 * s, -0.2, 1.2);
+  p.rotations[kLElbowS] = rot(0, 0.8 + 0.2 * s, 0);
+  p.rotations[kRElbowS] = rot(0, -0.8, 0);
+  p.rotations[kNeckS] = rot(0.1 * s, 0.1, 0);
+  return p;
+}
+
+// The 21 joints a motion would have for this posed body.
+JointMotion joints_of(const BodyModel& b, const std::vector<double>& betas, int frames) {
+  BodyShape s = shape_body(b, betas);
+  JointMotion m;
+  m.fps = 60;
+  m.positions.resize(size_t(frames) * kJoints);
+  for (int f = 0; f < frames; ++f) {
+    PosedBody p;
+    pose_joints(b, s, test_pose(f), p);
+    for (int t = 0; t < kJoints; ++t) {
+      int j = kSmplOf21[size_t(t)];
+      Eigen::Vector3d x;
+      if (j >= 0) {
+        x = p.joints[size_t(j)];
+      } else {  // hand tips: beyond the hand joint, along the hand
+        int wrist = t == kLHandTip ? kLWristS : kRWristS, hand = t == kLHandTip ? kLHand : kRHand;
+        x = p.joints[size_t(hand)] + (p.joints[size_t(hand)] - p.joints[size_t(wrist)]);
+      }
+      m.at(f, t) = Vec3(x.x(), x.y(), x.z());
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(BodyFit, RecoversShapeAndJointsOfABodyPosedByTheTest) {
+  const BodyModel& b = neutral();
+  const std::vector<double> betas = {0.8, 0.3, -0.5, 0.4, 1.0, -0.7, 0.6, 0.0};
+  JointMotion m = joints_of(b, betas, 30);
+  BodyFit fit = fit_body(b, m);
+  ASSERT_EQ(fit.poses.size(), 30u);
+  EXPECT_LT(fit.mean_error_m, 0.002);
+  EXPECT_LT(fit.max_error_m, 0.005) << "every fitted joint within 5 mm of its target";
+  RecordProperty("mean_error_mm", std::to_string(fit.mean_error_m * 1000));
+  RecordProperty("max_error_mm", std::to_string(fit.max_error_m * 1000));
+  // The bone lengths determine the length-like shapes.
+  EXPECT_NEAR(fit.betas[0] * 0.03 * 1.70 + fit.betas[4] * 0.012 * 1.70,
+              betas[0] * 0.03 * 1.70 + betas[4] * 0.012 * 1.70, 0.01);
+}
+
+TEST(BodyFit, TheRestPoseFitsToIdentity) {
+  const BodyModel& b = neutral();
+  BodyShape s = shape_body(b, {});
+  JointMotion m;
+  m.fps = 60;
+  m.positions.resize(kJoints);
+  PosedBody p;
+  pose_joints(b, s, BodyPose(), p);
+  for (int t = 0; t < kJoints; ++t) {
+    int j = kSmplOf21[size_t(t)];
+    Eigen::Vector3d x = j >= 0 ? p.joints[size_t(j)]
+                               : Eigen::Vector3d(p.joints[t == kLHandTip ? kLHand : kRHand] * 2 -
+                                                 p.joints[t == kLHandTip ? kLWristS : kRWristS]);
+    m.at(0, t) = Vec3(x.x(), x.y(), x.z());
+  }
+  BodyPose fit = fit_pose(b, s, m, 0);
+  for (int j = 0; j < kSmplJoints; ++j)
+    EXPECT_LT((fit.rotations[size_t(j)] - Eigen::Matrix3d::Identity()).norm(), 1e-6) << kSmplJointNames[size_t(j)];
+}
