@@ -4,6 +4,7 @@
 //   strider-bench nn [--batch 32] [--no-torch]   network speed (and PyTorch's)
 //   strider-bench footsteps [--data ../shared/mocap/cmu]  square-wave contact agreement
 //   strider-bench synth [--script scenes/demo.toml] [--models models] [--no-nn]  control → motion ms
+//   strider-bench body [--body smpl/strider_neutral.npz]  skinning/fit ms, fit error, skating
 //   strider-bench nn-dump DIR                   tensors for tools/torch_check.py
 // Renders the skeleton scene and, in the same run, traces exactly the same
 // rays with a bare Embree loop (rtcIntersect1 / rtcOccluded1 over TBB), so the
@@ -17,6 +18,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "tools/bench_body.h"
 #include "tools/bench_footsteps.h"
 #include "tools/bench_nn.h"
 #include "tools/bench_synth.h"
@@ -190,6 +192,12 @@ int main(int argc, char** argv) {
   int synth_repeat = 21;
   synth->add_option("--repeat", synth_repeat, "timed runs; the median is reported")->default_val(synth_repeat);
   synth->add_flag("--no-nn", no_nn, "skip motion matching (it reads the training clips)");
+  std::string body_file = "smpl/strider_neutral.npz", body_data = "../shared/mocap/cmu";
+  int body_repeat = 21;
+  auto* body = app.add_subcommand("body", "skinning + normals and fitting ms per frame; fit error and skating on the test subjects");
+  body->add_option("--body", body_file, "body .npz")->default_val(body_file);
+  body->add_option("--data", body_data, "CMU folder (its test subjects are used)")->default_val(body_data);
+  body->add_option("--repeat", body_repeat, "timed skinning runs")->default_val(body_repeat);
   CLI11_PARSE(app, argc, argv);
   try {
     int w = 0, h = 0;
@@ -199,6 +207,7 @@ int main(int argc, char** argv) {
     if (*nn) return bench::bench_nn(batch, std::max(repeat, 1), !no_torch);
     if (*dump) return bench::dump_nn(dump_dir);
     if (*steps) return bench::bench_footsteps(steps_dir);
+    if (*body) return bench::bench_body(body_file, body_data, std::max(body_repeat, 1));
     if (*synth) return bench::bench_synth(synth_script, synth_models, synth_data, std::max(synth_repeat, 1), !no_nn);
   } catch (const InputError& e) {
     std::fprintf(stderr, "strider-bench: error: %s\n", e.what());

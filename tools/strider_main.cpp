@@ -87,6 +87,12 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--strip", view.strip_frames, "frames in strip.png")->default_val(8);
   bool strip_only = false;
   view_cmd->add_flag("--strip-only", strip_only, "write strip.png only, no per-frame PNGs");
+  std::string body_file;
+  bool no_lock = false;
+  view_cmd->add_option("--body", body_file, "render a fitted body (default smpl/strider_neutral.npz when given "
+                                            "without a file) instead of the skeleton")
+      ->expected(0, 1)->default_str("smpl/strider_neutral.npz");
+  view_cmd->add_flag("--no-lock-feet", no_lock, "with --body: fit the joints as they are, without foot locking");
 
   MotionArgs feat_args;
   std::string feat_out;
@@ -120,8 +126,16 @@ int main(int argc, char** argv) {
       view.camera = camera == "fixed" ? CameraMode::Fixed : CameraMode::Follow;
       view.out_dir = out_dir;
       view.write_frames = !strip_only;
+      if (view_cmd->count("--body")) view.body = body_file.empty() ? "smpl/strider_neutral.npz" : body_file;
+      view.lock_feet = !no_lock;
       JointMotion m = load_motion(view_args.clip, view_args.load);
       ViewResult r = render_view(m, view);
+      if (!view.body.empty()) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "body fitted to the joints: mean error %.1f mm, max %.1f mm", r.fit_mean_m * 1000,
+                      r.fit_max_m * 1000);
+        log_info(buf);
+      }
       log_info("wrote " + std::to_string(r.frames_written) + " frames and " + r.strip.string() + " in " +
                std::to_string(r.seconds).substr(0, 5) + " s (Embree ISA " + embree_isa() + ")");
     } else if (*feat_cmd) {

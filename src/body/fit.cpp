@@ -73,7 +73,17 @@ std::vector<double> fit_shape(const BodyModel& b, const JointMotion& m) {
     want[i] = sum / m.frames();
   }
   Eigen::VectorXd beta = Eigen::VectorXd::Zero(B);
-  const double ridge = 1e-8;  // bone-length curvature is ~1e-4 per β²: keep the pull toward 0 far below it
+  // A pull toward the mean body: one unit of β costs as much as 3 mm of bone
+  // length error, scaled up for shapes that move the surface much more than
+  // the joints (girth, belly: bone lengths do not decide them); β stays
+  // within ±3, where linear shapes stay plausible.
+  Eigen::VectorXd ridge(B);
+  for (int k = 0; k < B; ++k) {
+    double surface = b.shapedirs.col(k).norm() / std::sqrt(double(b.vertices()));
+    double joints = D.col(k).norm() / std::sqrt(double(kSmplJoints));
+    double ratio = surface / std::max(joints, 1e-9);
+    ridge[k] = 1e-5 * ratio * ratio;
+  }
   for (int it = 0; it < 8; ++it) {
     Eigen::VectorXd r(nb);
     Eigen::MatrixXd Jac(nb, B);
@@ -84,9 +94,9 @@ std::vector<double> fit_shape(const BodyModel& b, const JointMotion& m) {
       r[i] = len - want[i];
       Jac.row(i) = (d / len).transpose() * (D.middleRows(3 * kBones[i].sb, 3) - D.middleRows(3 * kBones[i].sa, 3));
     }
-    Eigen::MatrixXd A = Jac.transpose() * Jac + ridge * Eigen::MatrixXd::Identity(B, B);
-    Eigen::VectorXd step = A.ldlt().solve(-(Jac.transpose() * r + ridge * beta));
-    beta += step;
+    Eigen::MatrixXd A = Jac.transpose() * Jac + Eigen::MatrixXd(ridge.asDiagonal());
+    Eigen::VectorXd step = A.ldlt().solve(-(Jac.transpose() * r + ridge.cwiseProduct(beta)));
+    beta = (beta + step).cwiseMax(-3.0).cwiseMin(3.0);
     if (step.norm() < 1e-10) break;
   }
   return std::vector<double>(beta.data(), beta.data() + B);
@@ -101,10 +111,14 @@ BodyPose fit_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, 
   M3 rest = frame_of(J(kLHipS) - J(kRHipS), J(kSpine1) - J(kPelvis));
   M3 now = frame_of(T(kLHip) - T(kRHip), T(kLowerBack) - T(kHips));
   G[kPelvis] = now * rest.transpose();
-  pose.translation = T(kHips) - J(kPelvis);
+  // Place the pelvis so the centroid of pelvis and hips meets the targets'
+  // centroid: mocap roots sit on the hip line, SMPL's pelvis above it.
+  V3 rest_mid = (J(kPelvis) + J(kLHipS) + J(kRHipS)) / 3, target_mid = (T(kHips) + T(kLHip) + T(kRHip)) / 3;
+  V3 pelvis = target_mid + G[kPelvis] * (J(kPelvis) - rest_mid);
+  pose.translation = pelvis - J(kPelvis);
   // Posed joint positions as we go (for bones whose start has no target).
   std::array<V3, kSmplJoints> P;
-  P[kPelvis] = T(kHips);
+  P[kPelvis] = pelvis;
   // Target for each SMPL joint where there is one.
   std::array<int, kSmplJoints> of;
   of.fill(-1);
@@ -159,7 +173,59 @@ BodyPose fit_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, 
     const int parent = b.parents[size_t(j)];
     pose.rotations[size_t(j)] = parent < 0 ? G[size_t(j)] : M3(G[size_t(parent)].transpose() * G[size_t(j)]);
   }
+  refine_pose(b, s, m, frame, pose);
   return pose;
+}
+
+void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, int frame, BodyPose& pose, int iterations) {
+  // Levenberg–Marquardt on R_j ← R_j·exp([δ_j]) and the translation, with
+  // residuals the fitted joints minus their targets (hand tips excepted).
+  // The damping keeps what the targets do not decide (twists) where the
+  // swing initialization put it.
+  std::vector<std::pair<int, int>> pairs;  // (SMPL joint, 21 joint)
+  for (int t = 0; t < kJoints; ++t)
+    if (kSmplOf21[size_t(t)] >= 0) pairs.push_back({kSmplOf21[size_t(t)], t});
+  const int R = 3 * int(pairs.size()), P = 3 * kSmplJoints + 3;
+  auto residual = [&](const BodyPose& p, Eigen::VectorXd& r) {
+    PosedBody posed;
+    pose_joints(b, s, p, posed);
+    r.resize(R);
+    for (size_t i = 0; i < pairs.size(); ++i) r.segment<3>(3 * Eigen::Index(i)) = posed.joints[size_t(pairs[i].first)] - target(m, frame, pairs[i].second);
+  };
+  auto apply = [&](const BodyPose& p, const Eigen::VectorXd& d) {
+    BodyPose q = p;
+    for (int j = 0; j < kSmplJoints; ++j) {
+      V3 w = d.segment<3>(3 * j);
+      if (w.norm() > 0) q.rotations[size_t(j)] = p.rotations[size_t(j)] * Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+    }
+    q.translation += d.tail<3>();
+    return q;
+  };
+  double lambda = 1e-3;
+  Eigen::VectorXd r, r2;
+  residual(pose, r);
+  Eigen::MatrixXd Jac(R, P);
+  for (int it = 0; it < iterations; ++it) {
+    const double h = 1e-6;
+    for (int k = 0; k < P; ++k) {
+      Eigen::VectorXd d = Eigen::VectorXd::Zero(P);
+      d[k] = h;
+      residual(apply(pose, d), r2);
+      Jac.col(k) = (r2 - r) / h;
+    }
+    Eigen::MatrixXd A = Jac.transpose() * Jac;
+    A.diagonal().array() += lambda;
+    Eigen::VectorXd step = A.ldlt().solve(-Jac.transpose() * r);
+    BodyPose next = apply(pose, step);
+    residual(next, r2);
+    if (r2.squaredNorm() < r.squaredNorm()) {
+      pose = next;
+      r = r2;
+      lambda = std::max(lambda * 0.3, 1e-6);
+    } else {
+      lambda *= 10;
+    }
+  }
 }
 
 BodyFit fit_body(const BodyModel& b, const JointMotion& m) {

@@ -7,10 +7,12 @@
 //     aim at the shoulders from where spine3 puts them.
 //   shape, once per sequence: β (Gauss–Newton, 8 iterations, a small ridge
 //     toward 0) so the body's bone lengths match the motion's mean ones
-//   pose, per frame: the root from the hip line and the spine; every other
+//   pose, per frame: the root from the hip line and the spine, placed so
+//     the centroid of pelvis and hips meets the targets'; every other
 //     bone the shortest swing from its parent's frame onto the target
 //     direction (twist inherited down the chain), spine3 twisted to the
-//     shoulder line; then local rotations R_j = G_parentᵀ G_j
+//     shoulder line; then local rotations R_j = G_parentᵀ G_j, refined by a
+//     few Levenberg–Marquardt steps on the joint positions
 #pragma once
 #include <vector>
 
@@ -24,6 +26,11 @@ extern const std::array<int, kJoints> kSmplOf21;
 
 std::vector<double> fit_shape(const BodyModel& body, const JointMotion& motion);
 BodyPose fit_pose(const BodyModel& body, const BodyShape& shape, const JointMotion& motion, int frame);
+// Levenberg–Marquardt refinement of a pose toward the frame's targets
+// (fit_pose ends with it): numeric Jacobian over the 24 rotations
+// (R_j·exp([δ_j])) and the translation, damped so undetermined twists stay.
+void refine_pose(const BodyModel& body, const BodyShape& shape, const JointMotion& motion, int frame, BodyPose& pose,
+                 int iterations = 4);
 
 struct BodyFit {
   std::vector<double> betas;

@@ -10,7 +10,10 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/log.h"
+#include "body/fit.h"
 #include "motion/contacts.h"
+#include "motion/foot_lock.h"
+#include "shot/body_scene.h"
 #include "shot/skeleton_scene.h"
 
 namespace strider {
@@ -34,7 +37,6 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
     fail({"", 0, "--size"}, "expected a size between 16x16 and 8192x8192");
   if (o.spp < 1 || o.spp > 4096) fail({"", 0, "--spp"}, "expected 1 to 4096 samples per pixel");
   std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path("renders") / m.name : o.out_dir;
-  ensure_directory(dir);
 
   RenderSettings settings;
   settings.width = o.width;
@@ -60,9 +62,24 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
     cameras.assign(size_t(m.frames()), frame_box(lo, hi, float(o.width) / float(o.height)));
   }
 
+  // With a body: lock the feet, fit shape and poses once, skin per frame.
+  BodyModel body;
+  BodyFit fit;
+  BodyShape shape;
+  ViewResult result;
+  if (!o.body.empty()) {
+    body = read_body_npz(o.body);
+    JointMotion targets = m;
+    if (o.lock_feet) lock_feet(targets, contacts);
+    fit = fit_body(body, targets);
+    shape = shape_body(body, fit.betas);
+    result.fit_mean_m = fit.mean_error_m;
+    result.fit_max_m = fit.max_error_m;
+  }
+
+  ensure_directory(dir);  // after every input has been read: bad input leaves nothing behind
   std::vector<int> strip_index = evenly_spaced(0, int(frames.size()) - 1, o.strip_frames);
   std::vector<StripPanel> panels;
-  ViewResult result;
   auto in_strip = [&](size_t i) {
     return std::find(strip_index.begin(), strip_index.end(), int(i)) != strip_index.end();
   };
@@ -70,7 +87,15 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
   for (size_t i = 0; i < frames.size(); ++i) {
     if (!o.write_frames && !in_strip(i)) continue;  // --strip-only renders just the strip's frames
     int f = frames[i];
-    EmbreeScene scene(skeleton_frame_scene(m, f, contacts[size_t(f)], path));
+    SceneDesc desc = skeleton_frame_scene(m, f, contacts[size_t(f)], path);
+    if (!o.body.empty()) {
+      desc.spheres.clear();
+      desc.capsules.clear();
+      PosedBody posed;
+      pose_body(body, shape, fit.poses[size_t(f)], posed);
+      desc.meshes.push_back(body_mesh(body, posed, Colour(0.62f, 0.5f, 0.42f)));
+    }
+    EmbreeScene scene(desc);
     Picture pic = to_picture(render_image(scene, cameras[size_t(f)], settings, uint32_t(f)));
     if (o.write_frames) {
       char name[32];

@@ -20,10 +20,13 @@ struct ViewOptions {
   int first = 0, last = -1;       // motion frames (60 fps), inclusive; -1: to the end
   int strip_frames = 8;
   bool write_frames = true;
+  std::filesystem::path body;     // a body .npz: render the fitted body instead of the skeleton
+  bool lock_feet = true;          // with a body: lock planted feet before fitting
 };
 
 struct ViewResult {
   int frames_written = 0;
+  double fit_mean_m = 0, fit_max_m = 0;  // with a body: fitted joints vs the motion's
   std::filesystem::path strip;
   double seconds = 0;
 };

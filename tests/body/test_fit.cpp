@@ -69,7 +69,8 @@ JointMotion joints_of(const BodyModel& b, const std::vector<double>& betas, int 
 
 TEST(BodyFit, RecoversShapeAndJointsOfABodyPosedByTheTest) {
   const BodyModel& b = neutral();
-  const std::vector<double> betas = {0.8, 0.3, -0.5, 0.4, 1.0, -0.7, 0.6, 0.0};
+  // Length-like shapes only: bone lengths do not decide girth or belly (the fit pulls those to 0).
+  const std::vector<double> betas = {0.8, 0.0, -0.5, 0.4, 1.0, -0.7, 0.6, 0.0};
   JointMotion m = joints_of(b, betas, 30);
   BodyFit fit = fit_body(b, m);
   ASSERT_EQ(fit.poses.size(), 30u);

@@ -1,0 +1,104 @@
+#include "tools/bench_body.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "body/fit.h"
+#include "motion/contacts.h"
+#include "motion/features.h"
+#include "motion/foot_lock.h"
+#include "synth/dataset.h"
+#include "synth/metrics.h"
+#include "synth/synthesis_eval.h"
+#include "synth/training_run.h"
+
+namespace strider::bench {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// Skating (DESIGN.md) of whole motions, as features from their world joints.
+MotionMetrics skating(const std::vector<JointMotion>& motions) {
+  std::vector<Features> fs;
+  int length = 0;
+  for (auto& m : motions) {
+    fs.push_back(compute_features(m));
+    length = std::max(length, fs.back().frames());
+  }
+  return reference_metrics(whole_clip_windows(fs, length));
+}
+}  // namespace
+
+int bench_body(const std::string& body_path, const std::string& data, int repeat) {
+  BodyModel body = read_body_npz(body_path);
+  std::printf("body %s: %d vertices, %d faces, %d threads\n", body_path.c_str(), body.vertices(), int(body.faces.rows()),
+              omp_get_max_threads());
+  DatasetOptions o;
+  o.skeleton_for_subject["35"] = "09.asf";
+  std::vector<DatasetClip> clips = load_clips(data, o);
+  Split split;
+  std::vector<JointMotion> raw, locked, fitted;
+  double fit_ms = 0, skin_ms = 0, sum = 0, worst = 0, target_sum = 0, target_worst = 0;
+  long frames = 0, joints = 0;
+  for (int id : clips_with_role(clips, split, "test")) {
+    JointMotion m = integrate_features(clips[size_t(id)].features);
+    raw.push_back(m);
+    JointMotion l = m;
+    lock_feet(l, detect_contacts(m));
+    locked.push_back(l);
+    auto t0 = Clock::now();
+    BodyFit fit = fit_body(body, l);
+    fit_ms += ms_since(t0);
+    target_sum += fit.mean_error_m * m.frames();
+    target_worst = std::max(target_worst, fit.max_error_m);
+    BodyShape shape = shape_body(body, fit.betas);
+    JointMotion f = m;
+    PosedBody posed;
+    for (int t = 0; t < m.frames(); ++t) {
+      pose_joints(body, shape, fit.poses[size_t(t)], posed);
+      for (int j = 0; j < kJoints; ++j) {
+        int s = kSmplOf21[size_t(j)];
+        if (s < 0) continue;
+        const Eigen::Vector3d& p = posed.joints[size_t(s)];
+        f.at(t, j) = Vec3(p.x(), p.y(), p.z());
+        double e = glm::length(f.at(t, j) - m.at(t, j));
+        sum += e;
+        worst = std::max(worst, e);
+        ++joints;
+      }
+    }
+    fitted.push_back(f);
+    frames += m.frames();
+  }
+  // Skinning + normals of one posed frame, median of `repeat`.
+  {
+    BodyShape shape = shape_body(body, {});
+    BodyFit fit = fit_body(body, locked.front());
+    PosedBody posed;
+    std::vector<double> ms;
+    for (int i = 0; i < repeat + 1; ++i) {
+      auto t0 = Clock::now();
+      pose_body(body, shape, fit.poses[size_t(i) % fit.poses.size()], posed);
+      if (i > 0) ms.push_back(ms_since(t0));
+    }
+    std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+    skin_ms = ms[ms.size() / 2];
+  }
+  MotionMetrics a = skating(raw), b = skating(locked), c = skating(fitted);
+  std::printf("test subjects: %zu clips, %ld frames\n", raw.size(), frames);
+  std::printf("skinning + normals: %.2f ms per frame (median of %d)\n", skin_ms, repeat);
+  std::printf("fit (shape once, pose per frame): %.3f ms per frame\n", fit_ms / double(frames));
+  std::printf("joint-fit error vs its targets (the foot-locked joints): mean %.2f cm, max %.2f cm (target mean <= 2 cm)\n",
+              100 * target_sum / double(frames), 100 * target_worst);
+  std::printf("fitted body's joints vs the mocap (fit + foot locking): mean %.2f cm, max %.2f cm\n", 100 * sum / double(joints),
+              100 * worst);
+  std::printf("foot skating, cm/s (skate ratio): mocap %.2f (%.3f), foot-locked joints %.2f (%.3f), fitted body %.2f (%.3f)\n",
+              a.skate_cm_s, a.skate_ratio, b.skate_cm_s, b.skate_ratio, c.skate_cm_s, c.skate_ratio);
+  return 0;
+}
+
+}  // namespace strider::bench

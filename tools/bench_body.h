@@ -1,0 +1,11 @@
+// strider-bench body: skinning + normals per frame and fitting per frame
+// (ms), and on the test subjects' clips the joint-fit error (mean, max) and
+// foot skating of the mocap, of the foot-locked joints and of the fitted body.
+#pragma once
+#include <string>
+
+namespace strider::bench {
+
+int bench_body(const std::string& body, const std::string& data, int repeat);
+
+}  // namespace strider::bench
