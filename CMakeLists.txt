@@ -54,7 +54,8 @@ target_link_libraries(strider_nn INTERFACE strider_core OpenMP::OpenMP_CXX)
 strider_stage(synth strider_motion strider_nn)
 strider_stage(body strider_motion OpenMP::OpenMP_CXX)
 strider_stage(render strider_core embree TBB::tbb)
-strider_stage(compose strider_render PkgConfig::OIIO)
+strider_stage(compose strider_render strider_body PkgConfig::OIIO tinygltf)
+target_include_directories(strider_compose PUBLIC /usr/include/stb)
 strider_stage(shot strider_motion strider_synth strider_body strider_render strider_compose)
 
 # ---- executables ----

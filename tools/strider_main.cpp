@@ -6,7 +6,11 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "body/fit.h"
+#include "compose/gltf_export.h"
 #include "motion/bvh.h"
+#include "motion/contacts.h"
+#include "motion/foot_lock.h"
 #include "motion/features.h"
 #include "motion/load.h"
 #include "motion/motion_npz.h"
@@ -106,6 +110,15 @@ int main(int argc, char** argv) {
   add_motion_args(conv_cmd, conv_args);
   conv_cmd->add_option("-o,--out", conv_out, "output .bvh")->required();
 
+  MotionArgs export_args;
+  std::string export_out, export_body = "smpl/strider_neutral.npz";
+  bool export_raw = false;
+  auto* export_cmd = app.add_subcommand("export", "fit a body to a clip or motion and write a skinned, animated glTF (.glb)");
+  add_motion_args(export_cmd, export_args);
+  export_cmd->add_option("-o,--out", export_out, "output .glb (Blender: File > Import > glTF 2.0)")->required();
+  export_cmd->add_option("--body", export_body, "body .npz")->default_val(export_body);
+  export_cmd->add_flag("--no-lock-feet", export_raw, "fit the joints as they are, without foot locking");
+
   auto run_model_command = cli::add_model_commands(app, argc, argv);
   auto run_control_command = cli::add_control_command(app);
   auto run_synth_command = cli::add_synth_command(app);
@@ -138,6 +151,18 @@ int main(int argc, char** argv) {
       }
       log_info("wrote " + std::to_string(r.frames_written) + " frames and " + r.strip.string() + " in " +
                std::to_string(r.seconds).substr(0, 5) + " s (Embree ISA " + embree_isa() + ")");
+    } else if (*export_cmd) {
+      if (std::filesystem::path(export_out).extension() != ".glb") fail(Where{export_out, 0, "--out"}, "expected a .glb file name");
+      BodyModel body = read_body_npz(export_body);
+      JointMotion m = load_motion(export_args.clip, export_args.load);
+      if (!export_raw) lock_feet(m, detect_contacts(m));
+      BodyFit fit = fit_body(body, m);
+      GltfExportInfo info = write_body_glb(export_out, body, fit, m.fps, m.name.empty() ? "strider" : m.name);
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "wrote %s: %d vertices, %d joints, %d frames (%.1f s); fit error mean %.1f mm, max %.1f mm",
+                    export_out.c_str(), info.vertices, info.joints, info.frames, info.seconds, fit.mean_error_m * 1000,
+                    fit.max_error_m * 1000);
+      log_info(buf);
     } else if (*feat_cmd) {
       JointMotion m = load_motion(feat_args.clip, feat_args.load);
       Features f = compute_features(m);

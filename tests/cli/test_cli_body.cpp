@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "compose/picture.h"
+#include "core/files.h"
 #include "core/npz.h"
 #include "test_support.h"
 
@@ -66,4 +67,17 @@ TEST(CliBody, ViewRendersTheFittedBody) {
   EXPECT_EQ(test::run_strider("view " + clip + " --body " + (dir / "none.npz").string() + " -o " + (dir / "w").string(), &out), 2);
   EXPECT_NE(out.find("none.npz"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "w")) << "nothing left behind";
+}
+
+TEST(CliBody, ExportWritesAGlbAndRefusesOtherNames) {
+  if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
+  test::ScratchDir dir;
+  std::string out;
+  const std::string clip = (test::cmu_dir() / "asfamc" / "16_15.amc").string();
+  ASSERT_EQ(test::run_strider("export " + clip + " --body " + kBody.string() + " -o " + (dir / "w.glb").string(), &out), 0) << out;
+  EXPECT_NE(out.find("24 joints, 236 frames"), std::string::npos) << out;
+  EXPECT_EQ(read_file(dir / "w.glb").substr(0, 4), "glTF") << "binary glTF magic";
+  EXPECT_EQ(test::run_strider("export " + clip + " -o " + (dir / "w.gltf").string(), &out), 2);
+  EXPECT_NE(out.find("w.gltf: --out: expected a .glb"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "w.gltf"));
 }
