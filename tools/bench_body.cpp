@@ -63,7 +63,8 @@ int bench_body(const std::string& body_path, const std::string& data, int repeat
       for (int j = 0; j < kJoints; ++j) {
         int s = kSmplOf21[size_t(j)];
         if (s < 0) continue;
-        const Eigen::Vector3d& p = posed.joints[size_t(s)];
+        // The body's marker for this joint: the SMPL joint plus the fitted offset.
+        const Eigen::Vector3d p = posed.joints[size_t(s)] + posed.global_rotations[size_t(s)] * fit.offsets[size_t(j)];
         f.at(t, j) = Vec3(p.x(), p.y(), p.z());
         double e = glm::length(f.at(t, j) - m.at(t, j));
         sum += e;
@@ -94,8 +95,8 @@ int bench_body(const std::string& body_path, const std::string& data, int repeat
   std::printf("fit (shape once, pose per frame): %.3f ms per frame\n", fit_ms / double(frames));
   std::printf("joint-fit error vs its targets (the foot-locked joints): mean %.2f cm, max %.2f cm (target mean <= 2 cm)\n",
               100 * target_sum / double(frames), 100 * target_worst);
-  std::printf("fitted body's joints vs the mocap (fit + foot locking): mean %.2f cm, max %.2f cm\n", 100 * sum / double(joints),
-              100 * worst);
+  std::printf("fitted body's markers vs the raw mocap (fit + foot locking): mean %.2f cm, max %.2f cm\n",
+              100 * sum / double(joints), 100 * worst);
   std::printf("foot skating, cm/s (skate ratio): mocap %.2f (%.3f), foot-locked joints %.2f (%.3f), fitted body %.2f (%.3f)\n",
               a.skate_cm_s, a.skate_ratio, b.skate_cm_s, b.skate_ratio, c.skate_cm_s, c.skate_ratio);
   return 0;

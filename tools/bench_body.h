@@ -1,6 +1,7 @@
 // strider-bench body: skinning + normals per frame and fitting per frame
-// (ms), and on the test subjects' clips the joint-fit error (mean, max) and
-// foot skating of the mocap, of the foot-locked joints and of the fitted body.
+// (ms), and on the test subjects' clips the fit error (the body's markers,
+// joint + fitted offset, vs the targets; mean, max) and foot skating of the
+// mocap, of the foot-locked joints and of the fitted body's markers.
 #pragma once
 #include <string>
 

@@ -173,11 +173,18 @@ BodyPose fit_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, 
     const int parent = b.parents[size_t(j)];
     pose.rotations[size_t(j)] = parent < 0 ? G[size_t(j)] : M3(G[size_t(parent)].transpose() * G[size_t(j)]);
   }
-  refine_pose(b, s, m, frame, pose);
+  refine_pose(b, s, m, frame, pose, zero_offsets());
   return pose;
 }
 
-void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, int frame, BodyPose& pose, int iterations) {
+MarkerOffsets zero_offsets() {
+  MarkerOffsets o;
+  o.fill(Eigen::Vector3d::Zero());
+  return o;
+}
+
+void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, int frame, BodyPose& pose,
+                 const MarkerOffsets& offsets, int iterations) {
   // Levenberg–Marquardt on R_j ← R_j·exp([δ_j]) and the translation, with
   // residuals the fitted joints minus their targets (hand tips excepted).
   // The damping keeps what the targets do not decide (twists) where the
@@ -190,7 +197,10 @@ void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, i
     PosedBody posed;
     pose_joints(b, s, p, posed);
     r.resize(R);
-    for (size_t i = 0; i < pairs.size(); ++i) r.segment<3>(3 * Eigen::Index(i)) = posed.joints[size_t(pairs[i].first)] - target(m, frame, pairs[i].second);
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      const int j = pairs[i].first, t = pairs[i].second;
+      r.segment<3>(3 * Eigen::Index(i)) = posed.joints[size_t(j)] + posed.global_rotations[size_t(j)] * offsets[size_t(t)] - target(m, frame, t);
+    }
   };
   auto apply = [&](const BodyPose& p, const Eigen::VectorXd& d) {
     BodyPose q = p;
@@ -228,25 +238,41 @@ void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, i
   }
 }
 
-BodyFit fit_body(const BodyModel& b, const JointMotion& m) {
+BodyFit fit_body(const BodyModel& b, const JointMotion& m, bool markers) {
   BodyFit fit;
   fit.betas = fit_shape(b, m);
   BodyShape s = shape_body(b, fit.betas);
-  double sum = 0;
-  long n = 0;
   PosedBody posed;
+  for (int f = 0; f < m.frames(); ++f) fit.poses.push_back(fit_pose(b, s, m, f));
+  for (int round = 0; markers && round < 3; ++round) {
+    // Offsets: the mean of each target in its joint's frame, over the sequence.
+    MarkerOffsets sum = zero_offsets();
+    for (int f = 0; f < m.frames(); ++f) {
+      pose_joints(b, s, fit.poses[size_t(f)], posed);
+      for (int t = 0; t < kJoints; ++t) {
+        const int j = kSmplOf21[size_t(t)];
+        if (j >= 0) sum[size_t(t)] += posed.global_rotations[size_t(j)].transpose() * (target(m, f, t) - posed.joints[size_t(j)]);
+      }
+    }
+    for (auto& o : sum) o /= double(m.frames());
+    fit.offsets = sum;
+    for (int f = 0; f < m.frames(); ++f) refine_pose(b, s, m, f, fit.poses[size_t(f)], fit.offsets, 3);
+  }
+  double total = 0;
+  long n = 0;
   for (int f = 0; f < m.frames(); ++f) {
-    fit.poses.push_back(fit_pose(b, s, m, f));
-    pose_joints(b, s, fit.poses.back(), posed);
+    pose_joints(b, s, fit.poses[size_t(f)], posed);
     for (int t = 0; t < kJoints; ++t) {
-      if (kSmplOf21[size_t(t)] < 0) continue;
-      double e = (posed.joints[size_t(kSmplOf21[size_t(t)])] - target(m, f, t)).norm();
-      sum += e;
+      const int j = kSmplOf21[size_t(t)];
+      if (j < 0) continue;
+      V3 marker = posed.joints[size_t(j)] + posed.global_rotations[size_t(j)] * fit.offsets[size_t(t)];
+      double e = (marker - target(m, f, t)).norm();
+      total += e;
       fit.max_error_m = std::max(fit.max_error_m, e);
       ++n;
     }
   }
-  fit.mean_error_m = n ? sum / n : 0;
+  fit.mean_error_m = n ? total / n : 0;
   return fit;
 }
 

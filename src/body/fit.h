@@ -26,17 +26,28 @@ extern const std::array<int, kJoints> kSmplOf21;
 
 std::vector<double> fit_shape(const BodyModel& body, const JointMotion& motion);
 BodyPose fit_pose(const BodyModel& body, const BodyShape& shape, const JointMotion& motion, int frame);
+// Per-sequence marker offsets: where each of the 21 targets sits in the frame
+// of its SMPL joint (mocap skeletons do not put joints where SMPL does: the
+// CMU root is on the hip line, SMPL's pelvis above it). Zero: the joint itself.
+using MarkerOffsets = std::array<Eigen::Vector3d, kJoints>;
+MarkerOffsets zero_offsets();
+
 // Levenberg–Marquardt refinement of a pose toward the frame's targets
 // (fit_pose ends with it): numeric Jacobian over the 24 rotations
-// (R_j·exp([δ_j])) and the translation, damped so undetermined twists stay.
+// (R_j·exp([δ_j])) and the translation, damped so undetermined twists stay;
+// the body's markers are each joint plus its offset turned with the joint.
 void refine_pose(const BodyModel& body, const BodyShape& shape, const JointMotion& motion, int frame, BodyPose& pose,
-                 int iterations = 4);
+                 const MarkerOffsets& offsets, int iterations = 4);
 
 struct BodyFit {
   std::vector<double> betas;
   std::vector<BodyPose> poses;  // per frame
-  double mean_error_m = 0, max_error_m = 0;  // fitted SMPL joints vs their 21-joint targets
+  MarkerOffsets offsets = zero_offsets();
+  double mean_error_m = 0, max_error_m = 0;  // fitted markers vs their 21-joint targets
 };
-BodyFit fit_body(const BodyModel& body, const JointMotion& motion);
+// Shape, then poses; with `markers`, three rounds of estimating the offsets
+// (the mean target in each joint's frame, over the sequence) and refining
+// the poses with them.
+BodyFit fit_body(const BodyModel& body, const JointMotion& motion, bool markers = true);
 
 }  // namespace strider

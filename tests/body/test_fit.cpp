@@ -102,3 +102,27 @@ TEST(BodyFit, TheRestPoseFitsToIdentity) {
   for (int j = 0; j < kSmplJoints; ++j)
     EXPECT_LT((fit.rotations[size_t(j)] - Eigen::Matrix3d::Identity()).norm(), 1e-6) << kSmplJointNames[size_t(j)];
 }
+
+TEST(BodyFit, MarkerOffsetsAbsorbASkeletonThatPutsJointsElsewhere) {
+  // Targets from another skeleton: the root 4 cm below SMPL's pelvis and the
+  // shoulders 2 cm up, each fixed in its joint's frame.
+  const BodyModel& b = neutral();
+  JointMotion m = joints_of(b, {}, 30);
+  BodyShape s = shape_body(b, {});
+  for (int f = 0; f < m.frames(); ++f) {
+    PosedBody p;
+    pose_joints(b, s, test_pose(f), p);
+    auto shift = [&](int t, int j, const Eigen::Vector3d& local) {
+      Eigen::Vector3d d = p.global_rotations[size_t(j)] * local;
+      m.at(f, t) += Vec3(d.x(), d.y(), d.z());
+    };
+    shift(kHips, kPelvis, {0, -0.04, 0});
+    shift(kLShoulder, kLShoulderS, {0, 0.02, 0});
+    shift(kRShoulder, kRShoulderS, {0, 0.02, 0});
+  }
+  BodyFit plain = fit_body(b, m, false), markers = fit_body(b, m, true);
+  EXPECT_GT(plain.mean_error_m, 0.004);
+  EXPECT_LT(markers.mean_error_m, 0.002);
+  EXPECT_LT(markers.max_error_m, 0.005);
+  EXPECT_NEAR(markers.offsets[kHips].y(), -0.04, 0.01) << "the offset found is the one put in";
+}
