@@ -27,7 +27,7 @@ std::function<bool()> add_body_commands(CLI::App& app) {
   gen->add_option("--cell", a->gen.cell, "meshing grid cell, m (smaller: more vertices)")->default_val(a->gen.cell)
       ->check(CLI::Range(0.004, 0.05));
   auto* show = body->add_subcommand("show", "render the rest pose, a posed body and shapes at ±2 into one image");
-  show->add_option("FILE", a->file, "body .npz")->default_val("smpl/strider_neutral.npz");
+  show->add_option("FILE", a->file, "body .npz")->default_val(default_body_path().string());
   show->add_option("-o,--out", a->picture, "output image")->default_val("renders/body_show.png");
   show->add_option("--shapes", a->show.shapes, "shape directions to show")->default_val(a->show.shapes);
   auto* info = body->add_subcommand("info", "vertices, faces, shapes, joints and checks of a body .npz");

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "body/amass.h"
 #include "body/fit.h"
 #include "compose/gltf_export.h"
 #include "motion/bvh.h"
@@ -32,11 +33,24 @@ struct MotionArgs {
 };
 
 void add_motion_args(CLI::App* cmd, MotionArgs& a) {
-  cmd->add_option("CLIP", a.clip, "motion file: .amc (with its .asf), .bvh, or strider's motion .npz")->required();
+  cmd->add_option("CLIP", a.clip, "motion file: .amc (with its .asf), .bvh, strider's motion .npz, or an AMASS .npz")->required();
   cmd->add_option("--skeleton", a.load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
   cmd->add_option("--joint-map", a.load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
   cmd->add_option("--source-fps", a.load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120);
   cmd->add_option("--units", a.load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)");
+}
+
+// Any motion the readers take, or an AMASS .npz (its joints through strider's
+// default body; docs/body.md).
+JointMotion load_any_motion(const MotionArgs& a) {
+  std::filesystem::path p = a.clip;
+  if (is_amass_npz(p)) {
+    BodyModel body = read_body_npz(default_body_path());
+    JointMotion m = amass_joints(body, read_amass(p, body), p.stem().string());
+    m.source = a.clip;
+    return m;
+  }
+  return load_motion(a.clip, a.load);
 }
 
 void parse_frames(const std::string& spec, ViewOptions& o) {
@@ -111,7 +125,7 @@ int main(int argc, char** argv) {
   conv_cmd->add_option("-o,--out", conv_out, "output .bvh")->required();
 
   MotionArgs export_args;
-  std::string export_out, export_body = "smpl/strider_neutral.npz";
+  std::string export_out, export_body = default_body_path().string();
   bool export_raw = false;
   auto* export_cmd = app.add_subcommand("export", "fit a body to a clip or motion and write a skinned, animated glTF (.glb)");
   add_motion_args(export_cmd, export_args);
@@ -139,9 +153,9 @@ int main(int argc, char** argv) {
       view.camera = camera == "fixed" ? CameraMode::Fixed : CameraMode::Follow;
       view.out_dir = out_dir;
       view.write_frames = !strip_only;
-      if (view_cmd->count("--body")) view.body = body_file.empty() ? "smpl/strider_neutral.npz" : body_file;
+      if (view_cmd->count("--body")) view.body = body_file.empty() ? default_body_path() : std::filesystem::path(body_file);
       view.lock_feet = !no_lock;
-      JointMotion m = load_motion(view_args.clip, view_args.load);
+      JointMotion m = load_any_motion(view_args);
       ViewResult r = render_view(m, view);
       if (!view.body.empty()) {
         char buf[160];
@@ -154,7 +168,7 @@ int main(int argc, char** argv) {
     } else if (*export_cmd) {
       if (std::filesystem::path(export_out).extension() != ".glb") fail(Where{export_out, 0, "--out"}, "expected a .glb file name");
       BodyModel body = read_body_npz(export_body);
-      JointMotion m = load_motion(export_args.clip, export_args.load);
+      JointMotion m = load_any_motion(export_args);
       if (!export_raw) lock_feet(m, detect_contacts(m));
       BodyFit fit = fit_body(body, m);
       GltfExportInfo info = write_body_glb(export_out, body, fit, m.fps, m.name.empty() ? "strider" : m.name);
@@ -164,12 +178,12 @@ int main(int argc, char** argv) {
                     fit.max_error_m * 1000);
       log_info(buf);
     } else if (*feat_cmd) {
-      JointMotion m = load_motion(feat_args.clip, feat_args.load);
+      JointMotion m = load_any_motion(feat_args);
       Features f = compute_features(m);
       write_motion_npz(feat_out, m, f);
       log_info("wrote " + feat_out + ": " + std::to_string(f.frames()) + " frames x 73 features at 60 fps");
     } else if (*conv_cmd) {
-      JointMotion m = load_motion(conv_args.clip, conv_args.load);
+      JointMotion m = load_any_motion(conv_args);
       Clip clip = joints_to_clip(m);
       write_bvh(conv_out, clip);
       FitError e = fit_error(clip, m);

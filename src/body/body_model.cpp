@@ -42,6 +42,13 @@ MatrixXdR matrix(const std::vector<double>& v, Eigen::Index rows, Eigen::Index c
 
 }  // namespace
 
+std::filesystem::path default_body_path() {
+  std::filesystem::path here = "smpl/strider_neutral.npz";
+  std::error_code ec;
+  if (std::filesystem::exists(here, ec)) return here;
+  return std::filesystem::path(STRIDER_SOURCE_DIR) / "smpl" / "strider_neutral.npz";
+}
+
 BodyModel read_body_npz(const std::filesystem::path& path) {
   const std::string ctx = path.string();
   NpzArchive z = read_npz(path);

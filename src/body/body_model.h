@@ -44,6 +44,10 @@ struct BodyModel {
   int shapes() const { return int(shapedirs.cols()); }
 };
 
+// smpl/strider_neutral.npz under the working folder, else the one in the
+// source tree strider was built from (so tools work from any folder).
+std::filesystem::path default_body_path();
+
 // Reads either layout; compressed (savez_compressed) or not; float32 or
 // float64. Errors name the file and the key.
 BodyModel read_body_npz(const std::filesystem::path& path);

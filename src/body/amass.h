@@ -1,0 +1,34 @@
+// AMASS motions (.npz: `poses` (N, 72 | 156 | 165) axis-angle per joint,
+// `trans` (N, 3), `betas`, `mocap_framerate` or `mocap_frame_rate`; Z up),
+// read as SMPL poses at 60 fps in strider's Y-up world, and as the 21 joints
+// everything else in strider takes (so AMASS ground truth works where CMU
+// does).
+//   joints 0–21 are the first 66 values for every layout (SMPL+H and SMPL-X
+//   put their hands after them); SMPL's own 72 also give the two hand joints
+//   Z up → Y up: world' = C·world with C = rotation of −90° about X, so
+//   R_root' = C·R_root and the root translation follows
+//   60 fps: rotations slerped, translations lerped between source frames
+//   the joints come from the given body at β = 0: AMASS's betas live in the
+//   SMPL+H shape space, not in this body's, so they are read but not applied
+#pragma once
+#include <filesystem>
+#include <vector>
+
+#include "body/skinning.h"
+#include "motion/joints.h"
+
+namespace strider {
+
+struct AmassMotion {
+  double source_fps = 0;
+  std::vector<BodyPose> poses;  // 60 fps, Y up; translation as BodyPose defines it
+  std::vector<double> betas;    // as stored (not applied)
+};
+
+bool is_amass_npz(const std::filesystem::path& path);
+// `body` gives the rest joints the translation is expressed against.
+AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body);
+// The 21 joints of DESIGN.md for each frame (hand tips one hand length past the hand joint).
+JointMotion amass_joints(const BodyModel& body, const AmassMotion& motion, const std::string& name);
+
+}  // namespace strider
