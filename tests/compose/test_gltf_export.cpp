@@ -102,3 +102,14 @@ TEST(GltfExport, ValidatesWithTheKhronosValidatorWhenInstalled) {
   std::string cmd = "node " + script + " " + (dir / "w.glb").string();
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
+
+TEST(GltfExport, OpensInBlenderWhenInstalled) {
+  if (std::system("command -v blender > /dev/null 2>&1") != 0) GTEST_SKIP() << "Blender is not installed";
+  static const BodyModel body = generate_neutral_body();
+  JointMotion motion = test::walking_motion(120, 1.2, 0.2);
+  test::ScratchDir dir;
+  write_body_glb(dir / "w.glb", body, fit_body(body, motion), 60, "w");
+  const std::string cmd = "blender -b --factory-startup --python-exit-code 3 --python " + std::string(STRIDER_TEST_DIR) +
+                          "/../tools/blender_check.py -- " + (dir / "w.glb").string() + " > blender.log 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd << " (see blender.log in the build folder)";
+}
