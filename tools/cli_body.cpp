@@ -19,7 +19,7 @@ std::function<bool()> add_body_commands(CLI::App& app) {
     BodyShowOptions show;
   };
   auto a = std::make_shared<Args>();
-  auto* body = app.add_subcommand("body", "SMPL-style bodies: generate strider's default body, describe a body file");
+  auto* body = app.add_subcommand("body", "SMPL-style bodies: generate strider's default body, describe or render a body file");
   body->require_subcommand(1);
   auto* gen = body->add_subcommand("generate", "rebuild the default body from code (bit for bit)");
   gen->add_option("-o,--out", a->out, "output .npz (official SMPL layout)")->default_val(a->out);

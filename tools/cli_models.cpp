@@ -265,7 +265,7 @@ void run_eval(const EvalArgs& a) {
 
 std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   auto a = std::make_shared<TrainArgs>();
-  auto* t = app.add_subcommand("train", "train a motion autoencoder (ConvAE or TransformerAE) on a folder of clips");
+  auto* t = app.add_subcommand("train", "train a motion autoencoder (ConvAE, TransformerAE), FootstepNet or a ControlMapper on a folder of clips");
   t->add_option("MODEL", a->kind, "convae, tae, footsteps (FootstepNet) or mapper (ControlMapper for --autoencoder)")
       ->required()->check(CLI::IsMember({"convae", "tae", "footsteps", "mapper"}));
   t->add_option("--data", a->data, "folder of clips (.amc/.bvh/.npz, recursive)")->default_val(a->data);
@@ -314,7 +314,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
       ->default_val(a->positions)->check(CLI::IsMember({"learned", "sinusoidal"}));
   tae->add_flag("--no-encoder-attention", a->no_encoder_attention, "ablation: per-frame feed-forward encoder");
   auto e = std::make_shared<EvalArgs>();
-  auto* ev = app.add_subcommand("eval", "score trained autoencoders on held-out clips: Table 4.2 metrics, CSV and figures");
+  auto* ev = app.add_subcommand("eval", "score the autoencoders (Table 4.2) and control → motion on held-out clips: tables, CSV, figures");
   ev->add_option("--data", e->data, "evaluate every clip in this folder, treated as unseen (default: the test "
                                     "subjects of ../shared/mocap/cmu)");
   ev->add_option("--models", e->models, "folder of weights (.safetensors)")->default_val(e->models);
