@@ -87,14 +87,7 @@ JointMotion amass_joints(const BodyModel& body, const AmassMotion& a, const std:
   for (size_t f = 0; f < a.poses.size(); ++f) {
     pose_joints(body, s, a.poses[f], p);
     for (int t = 0; t < kJoints; ++t) {
-      int j = kSmplOf21[size_t(t)];
-      Eigen::Vector3d x;
-      if (j >= 0) {
-        x = p.joints[size_t(j)];
-      } else {
-        int hand = t == kLHandTip ? kLHand : kRHand, wrist = t == kLHandTip ? kLWristS : kRWristS;
-        x = p.joints[size_t(hand)] + (p.joints[size_t(hand)] - p.joints[size_t(wrist)]);
-      }
+      Eigen::Vector3d x = joint21_of(p, t);
       m.at(int(f), t) = Vec3(x.x(), x.y(), x.z());
     }
   }

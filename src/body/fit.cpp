@@ -12,6 +12,13 @@ const std::array<int, kJoints> kSmplOf21 = {kPelvis, kLHipS, kLKneeS, kLAnkleS, 
                                             kRAnkleS, kRFoot, kSpine1, kSpine3, kNeckS, kHeadS, kLShoulderS,
                                             kLElbowS, kLWristS, -1, kRShoulderS, kRElbowS, kRWristS, -1};
 
+Eigen::Vector3d joint21_of(const PosedBody& p, int t) {
+  const int j = kSmplOf21[size_t(t)];
+  if (j >= 0) return p.joints[size_t(j)];
+  const int hand = t == kLHandTip ? kLHand : kRHand, wrist = t == kLHandTip ? kLWristS : kRWristS;
+  return p.joints[size_t(hand)] + (p.joints[size_t(hand)] - p.joints[size_t(wrist)]);
+}
+
 namespace {
 
 using V3 = Eigen::Vector3d;

@@ -23,6 +23,9 @@ namespace strider {
 
 // For each of the 21 joints, the SMPL joint that stands for it (hand tips: -1).
 extern const std::array<int, kJoints> kSmplOf21;
+// Where a posed body puts one of the 21 joints: its SMPL joint, or for a hand
+// tip one hand length (wrist to hand joint) past the hand joint.
+Eigen::Vector3d joint21_of(const PosedBody& posed, int joint21);
 
 std::vector<double> fit_shape(const BodyModel& body, const JointMotion& motion);
 BodyPose fit_pose(const BodyModel& body, const BodyShape& shape, const JointMotion& motion, int frame);

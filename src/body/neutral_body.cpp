@@ -7,17 +7,13 @@
 
 #include "body/surface_mesh.h"
 #include "core/error.h"
+#include "core/math.h"
 
 namespace strider {
 
 namespace {
 
 using V3 = Eigen::Vector3d;
-
-double smoothstep(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * (3 - 2 * u);
-}
 
 // Polynomial smooth minimum (cubic), blend width k.
 double smin(double a, double b, double k) {

@@ -139,6 +139,19 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
                               TINYGLTF_TYPE_SCALAR, size_t(N), {0.0}, {double(times.back())});
   tinygltf::Animation anim;
   anim.name = name;
+  // One LINEAR sampler over the shared times, and the channel driving `node`'s `path` with it.
+  auto add_channel = [&](const std::vector<float>& values, int type, int node, const char* path) {
+    tinygltf::AnimationSampler s;
+    s.input = time_acc;
+    s.output = add_accessor(m, add_view(m, values.data(), values.size() * 4, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, type, size_t(N));
+    s.interpolation = "LINEAR";
+    anim.samplers.push_back(s);
+    tinygltf::AnimationChannel ch;
+    ch.sampler = int(anim.samplers.size() - 1);
+    ch.target_node = node;
+    ch.target_path = path;
+    anim.channels.push_back(ch);
+  };
   for (int j = 0; j < kSmplJoints; ++j) {
     std::vector<float> q(size_t(N) * 4);
     Eigen::Quaterniond prev(1, 0, 0, 0);
@@ -152,30 +165,12 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
       q[size_t(f) * 4 + 2] = float(r.z());
       q[size_t(f) * 4 + 3] = float(r.w());
     }
-    tinygltf::AnimationSampler s;
-    s.input = time_acc;
-    s.output = add_accessor(m, add_view(m, q.data(), q.size() * 4, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, size_t(N));
-    s.interpolation = "LINEAR";
-    anim.samplers.push_back(s);
-    tinygltf::AnimationChannel ch;
-    ch.sampler = int(anim.samplers.size() - 1);
-    ch.target_node = j;
-    ch.target_path = "rotation";
-    anim.channels.push_back(ch);
+    add_channel(q, TINYGLTF_TYPE_VEC4, j, "rotation");
   }
   std::vector<float> tr(size_t(N) * 3);
   for (int f = 0; f < N; ++f)
     for (int c = 0; c < 3; ++c) tr[size_t(f) * 3 + size_t(c)] = float(shape.joints[kPelvis][c] + fit.poses[size_t(f)].translation[c]);
-  tinygltf::AnimationSampler s;
-  s.input = time_acc;
-  s.output = add_accessor(m, add_view(m, tr.data(), tr.size() * 4, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, size_t(N));
-  s.interpolation = "LINEAR";
-  anim.samplers.push_back(s);
-  tinygltf::AnimationChannel ch;
-  ch.sampler = int(anim.samplers.size() - 1);
-  ch.target_node = 0;
-  ch.target_path = "translation";
-  anim.channels.push_back(ch);
+  add_channel(tr, TINYGLTF_TYPE_VEC3, 0, "translation");
   m.animations.push_back(anim);
 
   tinygltf::Scene scene;

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/log.h"
+#include "core/math.h"
 #include "core/text.h"
 
 namespace strider {
@@ -228,10 +229,7 @@ void add_replay(const Ctx& c, const toml::node& where, const std::string& clip_t
 
 }  // namespace
 
-double ease_in_out(double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  return t * t * (3 - 2 * t);
-}
+double ease_in_out(double t) { return smoothstep(t); }
 
 ControlSignal parse_control_script(const std::string& text_in, const std::string& name, const std::filesystem::path& base,
                                    const ReplayLoader& replay, ControlScriptInfo* info) {

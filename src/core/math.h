@@ -15,6 +15,11 @@ using Mat3 = glm::dmat3;
 constexpr double kPi = 3.14159265358979323846;
 inline double deg_to_rad(double d) { return d * kPi / 180.0; }
 inline double rad_to_deg(double r) { return r * 180.0 / kPi; }
+// Smooth 0→1 ramp with zero slope at both ends, t clamped to [0, 1].
+inline double smoothstep(double t) {
+  t = t < 0 ? 0 : t > 1 ? 1 : t;
+  return t * t * (3 - 2 * t);
+}
 
 // Rotation about one axis ('x', 'y' or 'z'), angle in radians.
 Quat axis_rotation(char axis, double radians);

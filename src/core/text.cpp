@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace strider {
 
@@ -64,6 +65,12 @@ long long parse_int(std::string_view token, const Where& where) {
   if (ec != std::errc() || ptr != token.data() + token.size())
     fail(where, "expected an integer, found '" + std::string(token) + "'");
   return value;
+}
+
+std::string format_number(double v, const char* printf_format) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, printf_format, v);
+  return buf;
 }
 
 }  // namespace strider

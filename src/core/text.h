@@ -29,6 +29,8 @@ class LineReader {
 std::vector<std::string_view> split_tokens(std::string_view line, bool commas = false);
 std::string_view trim(std::string_view s);
 std::string to_lower(std::string_view s);
+// One number through a printf format ("%.3f"), for tables and reports.
+std::string format_number(double v, const char* printf_format = "%.3f");
 
 // Parse a finite number or fail at `where` naming what was expected.
 double parse_double(std::string_view token, const Where& where);

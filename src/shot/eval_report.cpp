@@ -15,11 +15,7 @@ namespace strider {
 
 namespace {
 
-std::string fmt(double v, const char* f = "%.3f") {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(double v, const char* f = "%.3f") { return format_number(v, f); }
 
 std::string model_label(const ModelEval& m) {
   std::string kind = m.kind == "tae" ? "TransformerAE" : "ConvAE";

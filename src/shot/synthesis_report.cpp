@@ -6,17 +6,14 @@
 #include "compose/plot.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/text.h"
 #include "synth/footstep_net.h"
 
 namespace strider {
 
 namespace {
 
-std::string fmt(double v, const char* f = "%.3f") {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(double v, const char* f = "%.3f") { return format_number(v, f); }
 
 const std::array<uint8_t, 3> kPalette[] = {{20, 20, 20}, {214, 39, 40}, {31, 119, 180}, {44, 160, 44}, {148, 103, 189}};
 

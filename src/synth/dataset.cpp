@@ -122,4 +122,10 @@ void Normalization::invert(MatrixF& rows) const {
   for (Eigen::Index k = 0; k < rows.cols(); ++k) rows.col(k) = rows.col(k).array() * std[size_t(k)] + mean[size_t(k)];
 }
 
+void gather_windows(const MatrixF& src, int length, const std::vector<int>& order, size_t first, int count, MatrixF& batch) {
+  batch.resize(Eigen::Index(count) * length, src.cols());
+  for (int i = 0; i < count; ++i)
+    batch.middleRows(Eigen::Index(i) * length, length) = src.middleRows(Eigen::Index(order[first + size_t(i)]) * length, length);
+}
+
 }  // namespace strider

@@ -57,6 +57,10 @@ struct WindowSet {
 WindowSet make_windows(const std::vector<DatasetClip>& clips, const std::vector<int>& which, int length = 240,
                        int stride = 120, int min_frames = 60);
 
+// A batch of `count` windows of `length` rows from window-major `src`: the
+// windows order[first], order[first + 1], ... (any channel count).
+void gather_windows(const MatrixF& src, int length, const std::vector<int>& order, size_t first, int count, MatrixF& batch);
+
 // Left/right mirror of feature rows in place: joints swap sides and local x
 // flips; sideways velocity and yaw rate change sign; contacts swap feet.
 void mirror_features(MatrixF& rows);

@@ -176,11 +176,6 @@ FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, co
   std::string csv = "epoch,train_loss,validation_loss\n";
   Progress progress("footstep epoch", t.epochs, "epochs");
   MatrixF xb, yb, pred, dy;
-  auto gather = [&](const MatrixF& src, size_t first, int count, MatrixF& dst) {
-    dst.resize(Eigen::Index(count) * kWindow, src.cols());
-    for (int i = 0; i < count; ++i)
-      dst.middleRows(Eigen::Index(i) * kWindow, kWindow) = src.middleRows(Eigen::Index(order[first + size_t(i)]) * kWindow, kWindow);
-  };
   for (int epoch = 0; epoch < t.epochs; ++epoch) {
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), rng);
@@ -188,8 +183,8 @@ FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, co
     int steps = 0;
     for (size_t first = 0; first < order.size(); first += size_t(t.batch), ++steps) {
       int count = int(std::min<size_t>(size_t(t.batch), order.size() - first));
-      gather(x[0], first, count, xb);
-      gather(y[0], first, count, yb);
+      gather_windows(x[0], kWindow, order, first, count, xb);
+      gather_windows(y[0], kWindow, order, first, count, yb);
       for (auto* p : net.params()) p->zero_grad();
       net.forward(xb, count, pred);
       sum += nn::mse_loss(pred, yb, dy);

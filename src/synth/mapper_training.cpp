@@ -49,12 +49,6 @@ MapperData mapper_data(const std::vector<DatasetClip>& clips, const std::vector<
   return d;
 }
 
-void gather(const MatrixF& src, int length, const std::vector<int>& order, size_t first, int count, MatrixF& dst) {
-  dst.resize(Eigen::Index(count) * length, src.cols());
-  for (int i = 0; i < count; ++i)
-    dst.middleRows(Eigen::Index(i) * length, length) = src.middleRows(Eigen::Index(order[first + size_t(i)]) * length, length);
-}
-
 double validation_loss(ControlMapper& mapper, Autoencoder& ae, const MapperData& d, int batch) {
   if (d.windows == 0) return 0;
   std::vector<int> order(size_t(d.windows));
@@ -63,8 +57,8 @@ double validation_loss(ControlMapper& mapper, Autoencoder& ae, const MapperData&
   double sum = 0;
   for (size_t first = 0; first < order.size(); first += size_t(batch)) {
     int n = int(std::min<size_t>(size_t(batch), order.size() - first));
-    gather(d.inputs, d.length, order, first, n, x);
-    gather(d.targets, d.length, order, first, n, target);
+    gather_windows(d.inputs, d.length, order, first, n, x);
+    gather_windows(d.targets, d.length, order, first, n, target);
     mapper.forward(x, n, z);
     ae.decode(z, n, y, nullptr);
     sum += double((y - target).squaredNorm());
@@ -112,8 +106,8 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
     int steps = 0;
     for (size_t first = 0; first < order.size(); first += size_t(t.batch), ++steps) {
       int n = int(std::min<size_t>(size_t(t.batch), order.size() - first));
-      gather(train.inputs, train.length, order, first, n, x);
-      gather(train.targets, train.length, order, first, n, target);
+      gather_windows(train.inputs, train.length, order, first, n, x);
+      gather_windows(train.targets, train.length, order, first, n, target);
       mapper.forward(x, n, z);
       ae.model->decode(z, n, y, nullptr);  // frozen: inference mode
       float loss = nn::mse_loss(y, target, dy);

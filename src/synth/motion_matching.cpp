@@ -5,15 +5,12 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/math.h"
 
 namespace strider {
 
 namespace {
 constexpr int kPoseJoints[4] = {3, 4, 7, 8};  // l_heel, l_toe, r_heel, r_toe
-double smoothstep(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * (3 - 2 * u);
-}
 }  // namespace
 
 void MotionMatcher::pose_part(const float* row, const float* prev, float* out) const {

@@ -4,15 +4,11 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/math.h"
 
 namespace strider {
 
 namespace {
-
-double smoothstep(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * (3 - 2 * u);
-}
 
 }  // namespace
 

@@ -22,12 +22,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-void gather(const MatrixF& data, int length, const std::vector<int>& order, size_t first, int count, MatrixF& batch) {
-  batch.resize(Eigen::Index(count) * length, kFeatures);
-  for (int i = 0; i < count; ++i)
-    batch.middleRows(Eigen::Index(i) * length, length) = data.middleRows(Eigen::Index(order[first + size_t(i)]) * length, length);
-}
-
 std::string rng_state(const std::mt19937_64& rng) {
   std::ostringstream s;
   s << rng;
@@ -55,7 +49,7 @@ double reconstruction_loss(Autoencoder& model, const WindowSet& windows, int bat
   double sum = 0;
   for (size_t first = 0; first < order.size(); first += size_t(batch)) {
     int n = int(std::min<size_t>(size_t(batch), order.size() - first));
-    gather(windows.data, windows.length, order, first, n, x);
+    gather_windows(windows.data, windows.length, order, first, n, x);
     model.reconstruct(x, n, y);
     sum += double((y - x).squaredNorm());
   }

@@ -51,14 +51,7 @@ JointMotion joints_of(const BodyModel& b, const std::vector<double>& betas, int 
     PosedBody p;
     pose_joints(b, s, test_pose(f), p);
     for (int t = 0; t < kJoints; ++t) {
-      int j = kSmplOf21[size_t(t)];
-      Eigen::Vector3d x;
-      if (j >= 0) {
-        x = p.joints[size_t(j)];
-      } else {  // hand tips: beyond the hand joint, along the hand
-        int wrist = t == kLHandTip ? kLWristS : kRWristS, hand = t == kLHandTip ? kLHand : kRHand;
-        x = p.joints[size_t(hand)] + (p.joints[size_t(hand)] - p.joints[size_t(wrist)]);
-      }
+      Eigen::Vector3d x = joint21_of(p, t);
       m.at(f, t) = Vec3(x.x(), x.y(), x.z());
     }
   }
@@ -92,10 +85,7 @@ TEST(BodyFit, TheRestPoseFitsToIdentity) {
   PosedBody p;
   pose_joints(b, s, BodyPose(), p);
   for (int t = 0; t < kJoints; ++t) {
-    int j = kSmplOf21[size_t(t)];
-    Eigen::Vector3d x = j >= 0 ? p.joints[size_t(j)]
-                               : Eigen::Vector3d(p.joints[t == kLHandTip ? kLHand : kRHand] * 2 -
-                                                 p.joints[t == kLHandTip ? kLWristS : kRWristS]);
+    Eigen::Vector3d x = joint21_of(p, t);
     m.at(0, t) = Vec3(x.x(), x.y(), x.z());
   }
   BodyPose fit = fit_pose(b, s, m, 0);

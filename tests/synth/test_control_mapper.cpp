@@ -9,6 +9,7 @@
 #include "core/files.h"
 #include "motion/features.h"
 #include "motion/synthetic.h"
+#include "synthetic_clips.h"
 #include "nn/loss.h"
 #include "synth/control_mapper_file.h"
 #include "synth/mapper_training.h"
@@ -174,13 +175,7 @@ TEST(ControlMapper, TrainingAgainstAFrozenDecoderLowersTheLossAndLeavesTheDecode
   test::ScratchDir dir;
   std::vector<DatasetClip> clips;
   const char* names[] = {"01_01", "01_02", "01_03", "02_01"};
-  for (int i = 0; i < 4; ++i) {
-    DatasetClip c;
-    c.name = names[i];
-    c.subject = subject_of(std::string(names[i]) + ".npz");
-    c.features = compute_features(test::walking_motion(300, 0.8 + 0.3 * i, 0.2 * (i - 1)));
-    clips.push_back(std::move(c));
-  }
+  for (int i = 0; i < 4; ++i) clips.push_back(test::walking_clip(names[i], 300, 0.8 + 0.3 * i, 0.2 * (i - 1)));
   // A small TransformerAE trained briefly on the walks: a decoder worth mapping into.
   Normalization norm;
   WindowSet w = make_windows(clips, {0, 1, 2, 3});

@@ -2,6 +2,7 @@
 
 #include "motion/features.h"
 #include "motion/synthetic.h"
+#include "synthetic_clips.h"
 #include "synth/footstep_net.h"
 #include "test_support.h"
 
@@ -11,13 +12,7 @@ TEST(FootstepNet, LearnsTheGaitOfSyntheticWalksAndSavesExactly) {
   // Walks at different speeds: faster walking, faster phase.
   std::vector<DatasetClip> clips;
   const char* names[] = {"01_01", "01_02", "01_03", "02_01"};
-  for (int i = 0; i < 4; ++i) {
-    DatasetClip c;
-    c.name = names[i];
-    c.subject = subject_of(std::string(names[i]) + ".npz");
-    c.features = compute_features(test::walking_motion(480, 0.8 + 0.3 * i, 0.2 * (i - 1)));
-    clips.push_back(std::move(c));
-  }
+  for (int i = 0; i < 4; ++i) clips.push_back(test::walking_clip(names[i], 480, 0.8 + 0.3 * i, 0.2 * (i - 1)));
   Split split;
   split.validation = {"02"};
   split.test = {};

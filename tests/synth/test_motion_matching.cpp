@@ -4,6 +4,7 @@
 
 #include "motion/features.h"
 #include "motion/synthetic.h"
+#include "synthetic_clips.h"
 #include "synth/footstep_net.h"
 #include "synth/metrics.h"
 #include "synth/motion_matching.h"
@@ -13,13 +14,7 @@ using namespace strider;
 namespace {
 std::vector<DatasetClip> walks() {
   std::vector<DatasetClip> clips;
-  for (int i = 0; i < 4; ++i) {
-    DatasetClip c;
-    c.name = "01_0" + std::to_string(i + 1);
-    c.subject = "01";
-    c.features = compute_features(test::walking_motion(400, 0.7 + 0.4 * i, 0.25 * (i - 1.5)));
-    clips.push_back(std::move(c));
-  }
+  for (int i = 0; i < 4; ++i) clips.push_back(test::walking_clip("01_0" + std::to_string(i + 1), 400, 0.7 + 0.4 * i, 0.25 * (i - 1.5)));
   return clips;
 }
 }  // namespace
