@@ -44,7 +44,7 @@ endfunction()
 strider_stage(core Eigen3::Eigen PkgConfig::LIBZIP Threads::Threads nlohmann_json::nlohmann_json)
 target_include_directories(strider_core PUBLIC ${GLM_INCLUDE_DIR})
 target_compile_definitions(strider_core PUBLIC GLM_FORCE_XYZW_ONLY
-  STRIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  STRIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" STRIDER_VERSION="${PROJECT_VERSION}")
 strider_stage(control strider_core tomlplusplus::tomlplusplus)
 strider_stage(motion strider_control tomlplusplus::tomlplusplus)
 # nn/ is header-only (layers are templates over the scalar type); OpenMP
@@ -59,7 +59,7 @@ target_include_directories(strider_compose PUBLIC /usr/include/stb)
 strider_stage(shot strider_motion strider_synth strider_body strider_render strider_compose)
 
 # ---- executables ----
-add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp tools/cli_body.cpp)
+add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp tools/cli_body.cpp tools/cli_render.cpp)
 target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_shot)
 

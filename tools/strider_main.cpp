@@ -17,10 +17,12 @@
 #include "motion/motion_npz.h"
 #include "motion/pose_fit.h"
 #include "render/embree_scene.h"
+#include "shot/any_motion.h"
 #include "shot/view.h"
 #include "tools/cli_body.h"
 #include "tools/cli_control.h"
 #include "tools/cli_models.h"
+#include "tools/cli_render.h"
 #include "tools/cli_synth.h"
 
 using namespace strider;
@@ -40,18 +42,7 @@ void add_motion_args(CLI::App* cmd, MotionArgs& a) {
   cmd->add_option("--units", a.load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)");
 }
 
-// Any motion the readers take, or an AMASS .npz (its joints through strider's
-// default body; docs/body.md).
-JointMotion load_any_motion(const MotionArgs& a) {
-  std::filesystem::path p = a.clip;
-  if (is_amass_npz(p)) {
-    BodyModel body = read_body_npz(default_body_path());
-    JointMotion m = amass_joints(body, read_amass(p, body), p.stem().string());
-    m.source = a.clip;
-    return m;
-  }
-  return load_motion(a.clip, a.load);
-}
+JointMotion load_any_motion(const MotionArgs& a) { return load_any_motion(a.clip, a.load); }
 
 void parse_frames(const std::string& spec, ViewOptions& o) {
   if (spec.empty()) return;
@@ -137,6 +128,7 @@ int main(int argc, char** argv) {
   auto run_control_command = cli::add_control_command(app);
   auto run_synth_command = cli::add_synth_command(app);
   auto run_body_command = cli::add_body_commands(app);
+  auto run_render_command = cli::add_render_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -146,7 +138,8 @@ int main(int argc, char** argv) {
   }
   set_quiet(quiet);
   try {
-    if (run_model_command() || run_control_command() || run_synth_command() || run_body_command()) {
+    if (run_model_command() || run_control_command() || run_synth_command() || run_body_command() ||
+        run_render_command()) {
     } else if (*view_cmd) {
       parse_frames(frames_spec, view);
       parse_size(size_spec, view);

@@ -245,9 +245,9 @@ void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, i
   }
 }
 
-BodyFit fit_body(const BodyModel& b, const JointMotion& m, bool markers) {
+BodyFit fit_body(const BodyModel& b, const JointMotion& m, bool markers, const std::vector<double>* fixed_betas) {
   BodyFit fit;
-  fit.betas = fit_shape(b, m);
+  fit.betas = fixed_betas ? *fixed_betas : fit_shape(b, m);
   BodyShape s = shape_body(b, fit.betas);
   PosedBody posed;
   for (int f = 0; f < m.frames(); ++f) fit.poses.push_back(fit_pose(b, s, m, f));

@@ -51,6 +51,8 @@ struct BodyFit {
 // Shape, then poses; with `markers`, three rounds of estimating the offsets
 // (the mean target in each joint's frame, over the sequence) and refining
 // the poses with them.
-BodyFit fit_body(const BodyModel& body, const JointMotion& motion, bool markers = true);
+// `fixed_betas`, when given, replaces the shape fit (a user-chosen body shape).
+BodyFit fit_body(const BodyModel& body, const JointMotion& motion, bool markers = true,
+                 const std::vector<double>* fixed_betas = nullptr);
 
 }  // namespace strider

@@ -29,12 +29,15 @@ struct Ctx {
   }
 };
 
-void check_keys(const Ctx& c, const toml::table& t, const std::string& part, std::initializer_list<const char*> allowed) {
+void check_keys(const Ctx& c, const toml::table& t, const std::string& part, std::initializer_list<const char*> allowed,
+                const std::vector<std::string>& also = {}) {
   std::set<std::string> ok(allowed.begin(), allowed.end());
+  ok.insert(also.begin(), also.end());
   for (auto& [k, v] : t) {
     if (ok.count(std::string(k.str()))) continue;
     std::string list;
     for (auto* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+    for (auto& a : also) list += ", " + a;
     c.error(v, part + "." + std::string(k.str()), "unknown key; expected one of: " + list);
   }
 }
@@ -232,7 +235,8 @@ void add_replay(const Ctx& c, const toml::node& where, const std::string& clip_t
 double ease_in_out(double t) { return smoothstep(t); }
 
 ControlSignal parse_control_script(const std::string& text_in, const std::string& name, const std::filesystem::path& base,
-                                   const ReplayLoader& replay, ControlScriptInfo* info) {
+                                   const ReplayLoader& replay, ControlScriptInfo* info,
+                                   const std::vector<std::string>& host_keys) {
   toml::table t;
   try {
     t = toml::parse(text_in, name);
@@ -240,7 +244,7 @@ ControlSignal parse_control_script(const std::string& text_in, const std::string
     fail(Where{name, int(e.source().begin.line)}, std::string(e.description()));
   }
   Ctx c{name, base, info};
-  check_keys(c, t, "script", {"segment", "keyframes", "path", "trace", "replay"});
+  check_keys(c, t, "script", {"segment", "keyframes", "path", "trace", "replay"}, host_keys);
   // Every part with its line, so parts of different kinds play in file order.
   struct Part {
     int line;

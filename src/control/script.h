@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "control/control_signal.h"
 
@@ -27,10 +28,12 @@ struct ControlScriptInfo {
 ControlSignal read_control_script(const std::filesystem::path& path, const ReplayLoader& replay,
                                   ControlScriptInfo* info = nullptr);
 // The same from TOML text (`name` stands for the file in errors; relative
-// paths in it resolve against `base_dir`).
+// paths in it resolve against `base_dir`). `host_keys` are top-level keys
+// of a file that embeds the script (a shot file's [shot], [[subject]], ...):
+// they are left to the host instead of being reported as unknown.
 ControlSignal parse_control_script(const std::string& text, const std::string& name,
                                    const std::filesystem::path& base_dir, const ReplayLoader& replay,
-                                   ControlScriptInfo* info = nullptr);
+                                   ControlScriptInfo* info = nullptr, const std::vector<std::string>& host_keys = {});
 
 // Smooth 0→1 ramp with zero slope at both ends (smoothstep), t clamped to [0, 1].
 double ease_in_out(double t);

@@ -80,6 +80,7 @@ EmbreeScene::EmbreeScene(const SceneDesc& desc) : desc_(desc) {
     add_vertex(c.b, c.radius);
     segments.push_back(a);
     curve_colours_.push_back(c.colour);
+    curve_ids_.push_back(c.id);
   }
   for (const Polyline& line : desc.curves) {
     if (line.points.size() < 2) continue;
@@ -88,6 +89,7 @@ EmbreeScene::EmbreeScene(const SceneDesc& desc) : desc_(desc) {
       add_vertex(line.points[i], line.radius);
       segments.push_back(first + unsigned(i - 1));
       curve_colours_.push_back(line.colour);
+      curve_ids_.push_back(line.id);
     }
   }
   for (size_t m = 0; m < desc.meshes.size(); ++m) {
@@ -132,6 +134,16 @@ Colour EmbreeScene::albedo(unsigned geom_id, unsigned prim_id, const glm::vec3& 
     case Surface::Mesh: return desc_.meshes[size_t(mesh_of_[geom_id])].colour;
   }
   return Colour(1.0f);
+}
+
+uint32_t EmbreeScene::object_id(unsigned geom_id, unsigned prim_id) const {
+  switch (surfaces_[geom_id]) {
+    case Surface::Ground: return 0;
+    case Surface::Sphere: return desc_.spheres[prim_id].id;
+    case Surface::Curve: return curve_ids_[prim_id];
+    case Surface::Mesh: return desc_.meshes[size_t(mesh_of_[geom_id])].id;
+  }
+  return 0;
 }
 
 glm::vec3 EmbreeScene::shading_normal(unsigned geom_id, unsigned prim_id, float u, float v, const glm::vec3& ng) const {

@@ -31,6 +31,8 @@ class EmbreeScene {
   // Shading normal of a hit: interpolated vertex normals on meshes (Embree's
   // barycentrics u, v), the geometric normal `ng` elsewhere.
   glm::vec3 shading_normal(unsigned geom_id, unsigned prim_id, float u, float v, const glm::vec3& ng) const;
+  // The object id (SceneDesc's `id`) of a hit; 0 for the ground.
+  uint32_t object_id(unsigned geom_id, unsigned prim_id) const;
   const SceneDesc& desc() const { return desc_; }
 
  private:
@@ -38,6 +40,7 @@ class EmbreeScene {
   RTCScene scene_ = nullptr;
   std::vector<Surface> surfaces_;       // by geometry id
   std::vector<Colour> curve_colours_;   // by primitive id of the curve geometry
+  std::vector<uint32_t> curve_ids_;     // by primitive id of the curve geometry
   std::vector<int> mesh_of_;            // by geometry id: index into desc_.meshes, or -1
 };
 

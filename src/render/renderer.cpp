@@ -81,6 +81,28 @@ glm::vec3 shade_sample(Tracer& tr, const RenderSettings& s, const Ray& ray, Pcg3
   return colour;
 }
 
+void centre_aovs(Tracer& tr, const CameraRays& rays, int x, int y, AovImage& a) {
+  size_t i = size_t(y) * size_t(a.width) + size_t(x);
+  Ray ray = rays.at(float(x) + 0.5f, float(y) + 0.5f);
+  RTCRayHit rh;
+  if (!tr.intersect(ray.origin, ray.direction, rh)) {
+    a.depth[i] = AovImage::kSkyDepth;
+    return;  // normal, albedo and id stay 0
+  }
+  glm::vec3 p = ray.origin + rh.ray.tfar * ray.direction;
+  glm::vec3 ng = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+  if (glm::dot(ng, ray.direction) > 0) ng = -ng;
+  glm::vec3 n = tr.scene.shading_normal(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, ng);
+  if (glm::dot(n, ng) < 0) n = -n;
+  Colour albedo = tr.scene.albedo(rh.hit.geomID, rh.hit.primID, p);
+  a.depth[i] = glm::dot(p - rays.eye, glm::normalize(rays.forward));
+  for (int c = 0; c < 3; ++c) {
+    a.normal[3 * i + size_t(c)] = n[c];
+    a.albedo[3 * i + size_t(c)] = albedo[c];
+  }
+  a.id[i] = tr.scene.object_id(rh.hit.geomID, rh.hit.primID);
+}
+
 }  // namespace
 
 void set_flush_denormals() {
@@ -89,8 +111,17 @@ void set_flush_denormals() {
 }
 
 Image render_image(const EmbreeScene& scene, const Camera& camera, const RenderSettings& s,
-                   uint32_t frame_seed, RenderStats* stats, std::vector<RayRecord>* record) {
+                   uint32_t frame_seed, RenderStats* stats, std::vector<RayRecord>* record, AovImage* aovs) {
   Image image(s.width, s.height);
+  if (aovs) {
+    size_t n = size_t(s.width) * size_t(s.height);
+    aovs->width = s.width;
+    aovs->height = s.height;
+    aovs->depth.assign(n, 0.0f);
+    aovs->normal.assign(3 * n, 0.0f);
+    aovs->albedo.assign(3 * n, 0.0f);
+    aovs->id.assign(n, 0);
+  }
   const int spp = std::max(s.spp, 1);
   const float cos_sun = std::cos(glm::radians(s.sun_angle_deg));
   std::atomic<uint64_t> primary{0}, shadow{0};
@@ -119,6 +150,7 @@ Image render_image(const EmbreeScene& scene, const Camera& camera, const RenderS
             out[0] = sum.x / float(spp);
             out[1] = sum.y / float(spp);
             out[2] = sum.z / float(spp);
+            if (aovs) centre_aovs(tr, rays, x, y, *aovs);
           }
         }
         primary += tr.primary;

@@ -39,10 +39,24 @@ struct RenderStats {
   uint64_t total() const { return primary_rays + shadow_rays; }
 };
 
-// Renders one image. `record`, when given, receives every ray traced.
+// Arbitrary output variables from one extra ray through each pixel's centre
+// (so they are clean, unfiltered values, as compositors expect):
+//   depth   distance along the camera's forward axis, metres; 1e10 for sky (Blender's convention)
+//   normal  world-space shading normal, unit; 0 for sky
+//   albedo  linear RGB surface colour; 0 for sky
+//   id      the hit's object id (SceneDesc `id`: 0 ground and background, subjects 1, 2, ...)
+struct AovImage {
+  int width = 0, height = 0;
+  std::vector<float> depth, normal, albedo;  // 1, 3, 3 floats per pixel
+  std::vector<uint32_t> id;
+  static constexpr float kSkyDepth = 1e10f;
+};
+
+// Renders one image. `record`, when given, receives every ray traced;
+// `aovs`, when given, is filled (and sized) with the pixel-centre AOVs.
 Image render_image(const EmbreeScene& scene, const Camera& camera, const RenderSettings& settings,
                    uint32_t frame_seed, RenderStats* stats = nullptr,
-                   std::vector<RayRecord>* record = nullptr);
+                   std::vector<RayRecord>* record = nullptr, AovImage* aovs = nullptr);
 
 // Flush denormals to zero for this thread (reproducible floating point).
 void set_flush_denormals();

@@ -1,6 +1,7 @@
 // What the renderer draws, as plain geometry: it knows nothing about motion.
 // shot/ turns joints, bones, contacts and trajectories into these.
 #pragma once
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -8,10 +9,13 @@ namespace strider {
 
 using Colour = glm::vec3;  // linear RGB albedo in [0, 1]
 
+// `id` on every primitive: which object it belongs to, for the body-id AOV
+// (0 is the background: ground, paths; a shot numbers its subjects 1, 2, ...).
 struct Sphere {
   glm::vec3 centre;
   float radius;
   Colour colour;
+  uint32_t id = 0;
 };
 
 // A bone: a round linear curve from a to b (Embree closes it with spheres).
@@ -19,6 +23,7 @@ struct Capsule {
   glm::vec3 a, b;
   float radius;
   Colour colour;
+  uint32_t id = 0;
 };
 
 // A connected curve (e.g. a trajectory on the ground).
@@ -26,6 +31,7 @@ struct Polyline {
   std::vector<glm::vec3> points;
   float radius;
   Colour colour;
+  uint32_t id = 0;
 };
 
 // A triangle mesh (a skinned body): per-vertex normals give smooth shading.
@@ -33,6 +39,7 @@ struct Mesh {
   std::vector<glm::vec3> positions, normals;  // normals: unit, one per position
   std::vector<glm::uvec3> triangles;
   Colour colour{0.8f, 0.8f, 0.8f};
+  uint32_t id = 0;
 };
 
 struct Ground {

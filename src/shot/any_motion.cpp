@@ -1,0 +1,18 @@
+#include "shot/any_motion.h"
+
+#include "body/amass.h"
+#include "body/body_model.h"
+
+namespace strider {
+
+JointMotion load_any_motion(const std::filesystem::path& p, const LoadOptions& options) {
+  if (is_amass_npz(p)) {
+    BodyModel body = read_body_npz(default_body_path());
+    JointMotion m = amass_joints(body, read_amass(p, body), p.stem().string());
+    m.source = p.string();
+    return m;
+  }
+  return load_motion(p, options);
+}
+
+}  // namespace strider

@@ -1,0 +1,219 @@
+#include "shot/batch.h"
+
+#include <fnmatch.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/log.h"
+#include "shot/shot_sidecar.h"
+
+namespace strider {
+namespace {
+
+std::vector<std::filesystem::path> expand_glob(const std::filesystem::path& pattern) {
+  std::vector<std::filesystem::path> out;
+  std::filesystem::path dir = pattern.parent_path().empty() ? "." : pattern.parent_path();
+  const std::string name = pattern.filename().string();
+  std::error_code ec;
+  for (auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.is_regular_file(ec) && fnmatch(name.c_str(), e.path().filename().c_str(), 0) == 0)
+      out.push_back(pattern.parent_path() / e.path().filename());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  if (text.empty()) return s;
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &s.index, &slash, &s.count, &extra) != 3 || slash != '/' || s.count < 1 ||
+      s.index < 1 || s.index > s.count)
+    fail(Where{"", 0, "--shard"}, "expected I/N with 1 <= I <= N (e.g. 2/4), found '" + text + "'");
+  return s;
+}
+
+std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& manifest, std::filesystem::path* out_root) {
+  toml::table t;
+  try {
+    t = toml::parse(read_file(manifest), manifest.string());
+  } catch (const toml::parse_error& e) {
+    fail(Where{manifest.string(), int(e.source().begin.line)}, std::string(e.description()));
+  }
+  const std::filesystem::path base = manifest.parent_path();
+  auto resolve = [&](const std::string& p) { return std::filesystem::path(p).is_relative() ? base / p : std::filesystem::path(p); };
+  for (auto& [k, v] : t)
+    if (k.str() != "out" && k.str() != "shot")
+      fail(Where{manifest.string(), int(v.source().begin.line), std::string(k.str())}, "unknown key; expected out or [[shot]]");
+  if (const toml::node* n = t.get("out")) {
+    auto s = n->value_exact<std::string>();
+    if (!s) fail(Where{manifest.string(), int(n->source().begin.line), "out"}, "expected a folder path");
+    if (out_root) *out_root = resolve(*s);
+  }
+  const toml::array* shots = t.get("shot") ? t.get("shot")->as_array() : nullptr;
+  if (!shots || !shots->is_array_of_tables() || shots->empty())
+    fail(Where{manifest.string(), 0, "shot"}, "expected [[shot]] tables with file = \"...\" or glob = \"...\"");
+  std::vector<std::filesystem::path> out;
+  for (size_t i = 0; i < shots->size(); ++i) {
+    const toml::table& s = *(*shots)[i].as_table();
+    const int line = int(s.source().begin.line);
+    const std::string where = "shot[" + std::to_string(i) + "]";
+    auto file = s.get("file") ? s.get("file")->value_exact<std::string>() : std::nullopt;
+    auto glob = s.get("glob") ? s.get("glob")->value_exact<std::string>() : std::nullopt;
+    for (auto& [k, v] : s)
+      if (k.str() != "file" && k.str() != "glob")
+        fail(Where{manifest.string(), int(v.source().begin.line), where + "." + std::string(k.str())}, "unknown key; expected file or glob");
+    if (bool(file) == bool(glob)) fail(Where{manifest.string(), line, where}, "expected exactly one of file = \"...\" or glob = \"...\"");
+    std::vector<std::filesystem::path> found;
+    if (file) {
+      found.push_back(resolve(*file));
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(found.back(), ec))
+        fail(Where{manifest.string(), line, where + ".file"}, "no such shot file: " + found.back().string());
+    } else {
+      found = expand_glob(resolve(*glob));
+      if (found.empty()) fail(Where{manifest.string(), line, where + ".glob"}, "matches no file: " + resolve(*glob).string());
+    }
+    for (auto& f : found)
+      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<std::filesystem::path> shard_slice(const std::vector<std::filesystem::path>& shots, const Shard& shard) {
+  std::vector<std::filesystem::path> out;
+  for (size_t k = 0; k < shots.size(); ++k)
+    if (int(k % size_t(shard.count)) + 1 == shard.index) out.push_back(shots[k]);
+  return out;
+}
+
+BatchReport run_batch(const std::filesystem::path& manifest, const BatchOptions& o) {
+  std::filesystem::path manifest_out = "renders/batch";
+  const std::vector<std::filesystem::path> all = manifest_shots(manifest, &manifest_out);
+  BatchReport report;
+  report.out_root = o.out_root.empty() ? manifest_out : o.out_root;
+  // Read every shot (also the other shards'): names must be unique across the whole batch.
+  std::vector<ShotSpec> specs;
+  std::map<std::string, std::filesystem::path> names;
+  for (const auto& f : all) {
+    specs.push_back(read_shot(f, o.overrides));
+    auto [it, fresh] = names.emplace(specs.back().name, f);
+    if (!fresh)
+      fail(Where{f.string(), 0, "shot.name"}, "'" + specs.back().name + "' is also the name of " + it->second.string() +
+                                                  "; outputs would collide (set [shot] name)");
+  }
+  std::vector<size_t> mine;
+  for (size_t k = 0; k < all.size(); ++k)
+    if (int(k % size_t(o.shard.count)) + 1 == o.shard.index) mine.push_back(k);
+  report.in_other_shards = int(all.size() - mine.size());
+  log_info("batch " + manifest.string() + ": " + std::to_string(all.size()) + " shots, shard " + std::to_string(o.shard.index) +
+           "/" + std::to_string(o.shard.count) + " renders " + std::to_string(mine.size()) + " into " + report.out_root.string());
+  ensure_directory(report.out_root);
+
+  Progress progress("batch", int64_t(mine.size()), "shots");
+  std::atomic<size_t> next{0};
+  std::mutex mutex;
+  std::vector<std::string> failures;
+  auto worker = [&] {
+    for (size_t i; (i = next++) < mine.size();) {
+      const ShotSpec& spec = specs[mine[i]];
+      try {
+        const std::string hash = shot_input_hash(spec, o.paths);
+        if (!o.force && recorded_input_hash(report.out_root / spec.name / "shot.json") == hash) {
+          std::lock_guard lock(mutex);
+          ++report.skipped;
+          log_info("up to date: " + spec.name);
+        } else {
+          RenderShotOptions ro;
+          ro.out_root = report.out_root;
+          ro.paths = o.paths;
+          render_shot(spec, ro);
+          std::lock_guard lock(mutex);
+          ++report.rendered;
+        }
+      } catch (const std::exception& e) {
+        std::lock_guard lock(mutex);
+        failures.push_back(spec.file.string() + ": " + e.what());
+        log_warn("shot failed: " + failures.back());
+      }
+      progress.advance();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::min<int>(o.jobs, int(mine.size())); ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  progress.finish();
+  report.index = write_batch_index(report.out_root);
+  if (!failures.empty()) {
+    std::string msg = std::to_string(failures.size()) + " of " + std::to_string(mine.size()) + " shots failed:";
+    for (auto& f : failures) msg += "\n  " + f;
+    fail(msg);
+  }
+  return report;
+}
+
+std::filesystem::path write_batch_index(const std::filesystem::path& root) {
+  std::vector<std::filesystem::path> dirs;
+  std::error_code ec;
+  for (auto& e : std::filesystem::directory_iterator(root, ec))
+    if (e.is_directory(ec) && std::filesystem::exists(e.path() / "shot.json", ec)) dirs.push_back(e.path());
+  std::sort(dirs.begin(), dirs.end());
+  std::string csv = "shot,file,frames,panels,prepare_s,skin_s,scene_s,trace_s,write_s,stills_s,video_s,total_s,input_hash\n";
+  std::string html =
+      "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>strider batch</title>\n"
+      "<style>body{font-family:sans-serif;background:#1c1c20;color:#ddd;margin:2em}a{color:#9cf}"
+      "section{margin-bottom:2.5em}img{max-width:100%;border:1px solid #444;margin:.3em 0}"
+      "td,th{padding:.2em .8em;text-align:right}</style></head><body>\n<h1>strider batch</h1>\n"
+      "<p>Timings are in <a href=\"index.csv\">index.csv</a>.</p>\n";
+  for (const auto& d : dirs) {
+    std::ifstream in(d / "shot.json");
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded()) continue;
+    const std::string name = d.filename().string();
+    const auto& t = j["timings_s"];
+    char row[512];
+    std::snprintf(row, sizeof row, "%s,%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%s\n", name.c_str(),
+                  j.value("file", "").c_str(), j.value("frames", 0), j.value("panels", 0), t.value("prepare", 0.0),
+                  t.value("skin", 0.0), t.value("scene", 0.0), t.value("trace", 0.0), t.value("write", 0.0),
+                  t.value("stills", 0.0), t.value("video", 0.0), t.value("total", 0.0), j.value("input_hash", "").c_str());
+    csv += row;
+    html += "<section><h2>" + html_escape(name) + "</h2>\n<p>" + html_escape(j.value("file", "")) + " &middot; " +
+            std::to_string(j.value("frames", 0)) + " frames &middot; " + std::to_string(int(t.value("total", 0.0) + 0.5)) +
+            " s</p>\n";
+    for (const auto& out : j["outputs"]) {
+      const std::string o = out.get<std::string>();
+      const std::string href = html_escape(name + "/" + o);
+      if (o == "strip.png" || o == "sequence.png") html += "<a href=\"" + href + "\"><img src=\"" + href + "\" loading=\"lazy\"></a>\n";
+      else if (o.size() > 4 && o.substr(o.size() - 4) == ".gif") html += "<img src=\"" + href + "\" loading=\"lazy\">\n";
+      else html += "<a href=\"" + href + "\">" + html_escape(o) + "</a> ";
+    }
+    html += "</section>\n";
+  }
+  html += "</body></html>\n";
+  write_file_atomic(root / "index.csv", csv);
+  write_file_atomic(root / "index.html", html);
+  return root / "index.html";
+}
+
+}  // namespace strider

@@ -1,0 +1,333 @@
+#include "shot/shot_file.h"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <set>
+
+#include "body/body_model.h"
+#include "control/script.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "motion/features.h"
+#include "motion/replay_control.h"
+#include "shot/any_motion.h"
+
+namespace strider {
+namespace {
+
+// The shot's own top-level keys: the control parser leaves them to us.
+const std::vector<std::string> kShotKeys = {"control", "shot", "subject", "layout", "output"};
+
+struct Ctx {
+  std::string file;
+  std::filesystem::path base;
+  int line(const toml::node& n) const { return int(n.source().begin.line); }
+  [[noreturn]] void error(const toml::node& n, const std::string& key, const std::string& msg) const {
+    fail(Where{file, line(n), key}, msg);
+  }
+  std::filesystem::path resolve(const std::string& p) const {
+    std::filesystem::path path = p;
+    return path.is_relative() ? base / path : path;
+  }
+};
+
+void check_keys(const Ctx& c, const toml::table& t, const std::string& part, const std::vector<std::string>& allowed) {
+  std::set<std::string> ok(allowed.begin(), allowed.end());
+  for (auto& [k, v] : t) {
+    if (ok.count(std::string(k.str()))) continue;
+    std::string list;
+    for (auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    c.error(v, part + "." + std::string(k.str()), "unknown key; expected one of: " + list);
+  }
+}
+
+double number(const Ctx& c, const toml::table& t, const std::string& part, const char* key, double fallback, double lo, double hi) {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  double v = 0;
+  if (auto f = n->value_exact<double>()) v = *f;
+  else if (auto i = n->value_exact<int64_t>()) v = double(*i);
+  else c.error(*n, part + "." + key, "expected a number");
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "expected a value in [%g, %g], found %g", lo, hi, v);
+    c.error(*n, part + "." + key, msg);
+  }
+  return v;
+}
+
+int integer(const Ctx& c, const toml::table& t, const std::string& part, const char* key, int fallback, int lo, int hi) {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  auto i = n->value_exact<int64_t>();
+  if (!i) c.error(*n, part + "." + key, "expected a whole number");
+  if (*i < lo || *i > hi)
+    c.error(*n, part + "." + key, "expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " + std::to_string(*i));
+  return int(*i);
+}
+
+bool boolean(const Ctx& c, const toml::table& t, const std::string& part, const char* key, bool fallback) {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  auto b = n->value_exact<bool>();
+  if (!b) c.error(*n, part + "." + key, "expected true or false");
+  return *b;
+}
+
+std::string text(const Ctx& c, const toml::table& t, const std::string& part, const char* key, const std::string& fallback) {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  auto s = n->value_exact<std::string>();
+  if (!s) c.error(*n, part + "." + key, "expected a string");
+  return *s;
+}
+
+// One of `choices`, by name.
+template <typename E>
+E choice(const Ctx& c, const toml::table& t, const std::string& part, const char* key, E fallback,
+         const std::vector<std::pair<const char*, E>>& choices) {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  auto s = n->value_exact<std::string>();
+  std::string list;
+  for (auto& [name, e] : choices) {
+    if (s && *s == name) return e;
+    list += std::string(list.empty() ? "" : ", ") + name;
+  }
+  c.error(*n, part + "." + key, "expected one of: " + list + (s ? ", found '" + *s + "'" : ""));
+}
+
+// "#rrggbb" (sRGB, as colour pickers give it) or [r, g, b] in [0, 1] (linear albedo).
+Colour colour_of(const Ctx& c, const toml::node& n, const std::string& key) {
+  if (auto s = n.value_exact<std::string>()) {
+    unsigned r, g, b;
+    if (s->size() != 7 || (*s)[0] != '#' || std::sscanf(s->c_str() + 1, "%2x%2x%2x", &r, &g, &b) != 3)
+      c.error(n, key, "expected \"#rrggbb\" or [r, g, b] in [0, 1], found '" + *s + "'");
+    auto lin = [](unsigned v) {
+      float x = float(v) / 255.0f;
+      return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
+    };
+    return Colour(lin(r), lin(g), lin(b));
+  }
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 3) c.error(n, key, "expected \"#rrggbb\" or [r, g, b] in [0, 1]");
+  Colour out;
+  for (int i = 0; i < 3; ++i) {
+    auto v = (*a)[size_t(i)].value<double>();
+    if (!v || *v < 0 || *v > 1) c.error(n, key, "expected [r, g, b] with each in [0, 1]");
+    out[i] = float(*v);
+  }
+  return out;
+}
+
+struct KindDefaults {
+  SubjectKind kind;
+  const char* name;
+  const char* label;
+  Colour colour;
+};
+const std::vector<KindDefaults> kKinds = {
+    {SubjectKind::Truth, "truth", "ground truth", {0.55f, 0.58f, 0.62f}},
+    {SubjectKind::Tae, "tae", "TransformerAE", {0.80f, 0.45f, 0.22f}},
+    {SubjectKind::ConvAE, "convae", "ConvAE", {0.25f, 0.58f, 0.35f}},
+    {SubjectKind::Nn, "nn", "motion matching", {0.50f, 0.36f, 0.70f}},
+    {SubjectKind::Motion, "motion", "motion", {0.22f, 0.50f, 0.70f}},
+};
+const KindDefaults& defaults_of(SubjectKind k) {
+  for (auto& d : kKinds)
+    if (d.kind == k) return d;
+  return kKinds[0];
+}
+
+SubjectSpec default_subject(SubjectKind k) {
+  SubjectSpec s;
+  s.kind = k;
+  s.label = defaults_of(k).label;
+  s.colour = defaults_of(k).colour;
+  s.body = default_body_path();
+  return s;
+}
+
+SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& part) {
+  check_keys(c, t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "lock_feet", "camera"});
+  if (!t.get("kind")) c.error(t, part + ".kind", "missing (required): one of truth, tae, convae, nn, motion");
+  std::vector<std::pair<const char*, SubjectKind>> kinds;
+  for (auto& d : kKinds) kinds.push_back({d.name, d.kind});
+  SubjectSpec s = default_subject(choice(c, t, part, "kind", SubjectKind::Tae, kinds));
+  s.line = c.line(t);
+  s.label = text(c, t, part, "label", s.label);
+  for (const char* key : {"colour", "color"})
+    if (const toml::node* n = t.get(key)) s.colour = colour_of(c, *n, part + "." + key);
+  s.show = choice(c, t, part, "show", ShowMode::Mesh,
+                  {{"mesh", ShowMode::Mesh}, {"skeleton", ShowMode::Skeleton}, {"both", ShowMode::Both}});
+  if (t.get("body")) s.body = c.resolve(text(c, t, part, "body", ""));
+  if (const toml::node* n = t.get("betas")) {
+    const toml::array* a = n->as_array();
+    if (!a || a->empty() || a->size() > 300) c.error(*n, part + ".betas", "expected a list of numbers (shape coefficients)");
+    std::vector<double> betas;
+    for (auto& v : *a) {
+      auto x = v.value<double>();
+      if (!x || !std::isfinite(*x) || std::abs(*x) > 10) c.error(*n, part + ".betas", "expected numbers in [-10, 10]");
+      betas.push_back(*x);
+    }
+    s.betas = betas;
+  }
+  if (t.get("file")) s.file = c.resolve(text(c, t, part, "file", ""));
+  if (s.kind == SubjectKind::Motion && s.file.empty()) c.error(t, part + ".file", "missing: a motion subject needs a file");
+  s.lock_feet = boolean(c, t, part, "lock_feet", true);
+  if (t.get("camera"))
+    s.camera = choice(c, t, part, "camera", PanelCamera::Follow,
+                      {{"follow", PanelCamera::Follow}, {"fixed", PanelCamera::Fixed}, {"orbit", PanelCamera::Orbit}});
+  return s;
+}
+
+}  // namespace
+
+const char* subject_kind_name(SubjectKind k) { return defaults_of(k).name; }
+
+QualitySettings quality_preset(const std::string& name, const std::string& where) {
+  QualitySettings q;
+  q.preset = name;
+  if (name == "preview") {
+    q.width = 640, q.height = 360, q.spp = 2, q.ao_rays = 1;
+  } else if (name == "final") {
+    q.width = 1280, q.height = 720, q.spp = 16, q.ao_rays = 1;
+  } else {
+    fail(Where{where, 0, "quality"}, "expected preview or final, found '" + name + "'");
+  }
+  return q;
+}
+
+ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
+  ShotSpec shot;
+  shot.file = path;
+  shot.inputs.push_back(path);
+  const std::string text_in = read_file(path);
+  toml::table t;
+  try {
+    t = toml::parse(text_in, path.string());
+  } catch (const toml::parse_error& e) {
+    fail(Where{path.string(), int(e.source().begin.line)}, std::string(e.description()));
+  }
+  Ctx c{path.string(), path.parent_path()};
+
+  // Control: inline parts, or `control = "script.toml"`. Replays are read
+  // with the same loader as ground truth, and remembered as the default truth.
+  int replays = 0;
+  ReplayLoader replay = [&](const std::filesystem::path& clip, int) {
+    ++replays;
+    shot.replay_clip = clip;
+    shot.inputs.push_back(clip);
+    return control_of_features(compute_features(load_any_motion(clip)));
+  };
+  ControlScriptInfo info;
+  if (const toml::node* n = t.get("control")) {
+    auto s = n->value_exact<std::string>();
+    if (!s) c.error(*n, "control", "expected the path of a control script (or put its parts in this file)");
+    for (const char* kind : {"segment", "keyframes", "path", "trace", "replay"})
+      if (const toml::node* m = t.get(kind))
+        c.error(*m, kind, "the control is given twice: by `control = \"...\"` and inline");
+    std::filesystem::path script = c.resolve(*s);
+    shot.inputs.push_back(script);
+    shot.control = read_control_script(script, replay, &info);
+  } else {
+    shot.control = parse_control_script(text_in, path.string(), path.parent_path(), replay, &info, kShotKeys);
+  }
+  if (replays != 1 || info.parts != 1) shot.replay_clip.clear();  // truth needs one whole replayed clip
+
+  const toml::table empty;
+  auto table = [&](const char* key) -> const toml::table& {
+    const toml::node* n = t.get(key);
+    if (!n) return empty;
+    if (!n->is_table()) c.error(*n, key, std::string("expected a [") + key + "] table");
+    return *n->as_table();
+  };
+
+  const toml::table& st = table("shot");
+  check_keys(c, st, "shot", {"name", "quality", "size", "spp", "ao_rays", "fps", "start", "end"});
+  shot.name = text(c, st, "shot", "name", path.stem().string());
+  if (shot.name.empty() || shot.name.find('/') != std::string::npos || shot.name[0] == '.')
+    c.error(st, "shot.name", "expected a plain folder name");
+  std::string preset = ov.quality.empty() ? text(c, st, "shot", "quality", "preview") : ov.quality;
+  if (preset != "preview" && preset != "final") {
+    if (ov.quality.empty() && st.get("quality")) c.error(*st.get("quality"), "shot.quality", "expected preview or final, found '" + preset + "'");
+    fail(Where{"", 0, "--quality"}, "expected preview or final, found '" + preset + "'");
+  }
+  shot.quality = quality_preset(preset);
+  if (const toml::node* n = st.get("size")) {
+    const toml::array* a = n->as_array();
+    auto w = a && a->size() == 2 ? (*a)[0].value_exact<int64_t>() : std::nullopt;
+    auto h = a && a->size() == 2 ? (*a)[1].value_exact<int64_t>() : std::nullopt;
+    if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192)
+      c.error(*n, "shot.size", "expected [width, height] per panel, each 16 to 8192");
+    shot.quality.width = int(*w);
+    shot.quality.height = int(*h);
+  }
+  shot.quality.spp = integer(c, st, "shot", "spp", shot.quality.spp, 1, 4096);
+  shot.quality.ao_rays = integer(c, st, "shot", "ao_rays", shot.quality.ao_rays, 0, 64);
+  shot.quality.fps = number(c, st, "shot", "fps", shot.quality.fps, 1, 60);
+  shot.start_s = number(c, st, "shot", "start", 0, 0, 1e6);
+  shot.end_s = number(c, st, "shot", "end", -1, 0, 1e6);
+  if (shot.end_s >= 0 && shot.end_s <= shot.start_s) c.error(*st.get("end"), "shot.end", "expected an end after shot.start");
+  if (ov.width > 0) shot.quality.width = ov.width, shot.quality.height = ov.height;
+  if (ov.spp > 0) shot.quality.spp = ov.spp;
+  if (ov.fps > 0) shot.quality.fps = ov.fps;
+  if (ov.seconds > 0) shot.end_s = shot.start_s + ov.seconds;
+
+  if (const toml::node* n = t.get("subject")) {
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_array_of_tables()) c.error(*n, "subject", "expected [[subject]] tables");
+    for (size_t i = 0; i < a->size(); ++i)
+      shot.subjects.push_back(read_subject(c, *(*a)[i].as_table(), "subject[" + std::to_string(i) + "]"));
+    if (shot.subjects.empty() || shot.subjects.size() > 16) c.error(*n, "subject", "expected 1 to 16 subjects");
+  } else {
+    // Every control script is a shot: ground truth when it replays a clip, then the three synthesizers.
+    if (!shot.replay_clip.empty()) shot.subjects.push_back(default_subject(SubjectKind::Truth));
+    for (SubjectKind k : {SubjectKind::Tae, SubjectKind::ConvAE, SubjectKind::Nn}) shot.subjects.push_back(default_subject(k));
+  }
+  for (size_t i = 0; i < shot.subjects.size(); ++i) {
+    SubjectSpec& s = shot.subjects[i];
+    if (s.kind == SubjectKind::Truth && s.file.empty()) {
+      if (shot.replay_clip.empty())
+        fail(Where{path.string(), s.line, "subject[" + std::to_string(i) + "].file"},
+             "ground truth needs a clip: give `file`, or make the control one `replay = \"clip\"`");
+      s.file = shot.replay_clip;
+    }
+    if (!s.file.empty() && std::find(shot.inputs.begin(), shot.inputs.end(), s.file) == shot.inputs.end())
+      shot.inputs.push_back(s.file);
+  }
+
+  const toml::table& lt = table("layout");
+  check_keys(c, lt, "layout", {"mode", "camera", "spacing", "orbit_speed"});
+  shot.layout.mode = choice(c, lt, "layout", "mode", LayoutMode::Columns,
+                            {{"columns", LayoutMode::Columns}, {"rows", LayoutMode::Rows}, {"world", LayoutMode::World}});
+  shot.layout.camera = choice(c, lt, "layout", "camera", PanelCamera::Follow,
+                              {{"follow", PanelCamera::Follow}, {"fixed", PanelCamera::Fixed}, {"orbit", PanelCamera::Orbit}});
+  shot.layout.spacing = number(c, lt, "layout", "spacing", 1.5, 0, 100);
+  shot.layout.orbit_speed = number(c, lt, "layout", "orbit_speed", 20, -360, 360);
+
+  const toml::table& ot = table("output");
+  check_keys(c, ot, "output", {"frames", "exr", "strip", "sequence", "sequence_subject", "video", "gif_width"});
+  shot.output.frames = boolean(c, ot, "output", "frames", true);
+  shot.output.exr = boolean(c, ot, "output", "exr", false);
+  shot.output.strip = integer(c, ot, "output", "strip", 8, 0, 32);
+  shot.output.sequence = integer(c, ot, "output", "sequence", 8, 0, 32);
+  shot.output.sequence_subject = integer(c, ot, "output", "sequence_subject", 0, 0, int(shot.subjects.size()) - 1);
+  shot.output.gif_width = integer(c, ot, "output", "gif_width", 480, 16, 4096);
+  if (const toml::node* n = ot.get("video")) {
+    shot.output.video.clear();
+    std::vector<const toml::node*> items;
+    if (n->is_string()) items.push_back(n);
+    else if (const toml::array* a = n->as_array()) for (auto& v : *a) items.push_back(&v);
+    else c.error(*n, "output.video", "expected \"mp4\", \"gif\", a list of them, or []");
+    for (const toml::node* v : items) {
+      auto s = v->value_exact<std::string>();
+      if (!s || (*s != "mp4" && *s != "gif")) c.error(*n, "output.video", "expected \"mp4\" or \"gif\"");
+      shot.output.video.push_back(*s);
+    }
+  }
+  return shot;
+}
+
+}  // namespace strider

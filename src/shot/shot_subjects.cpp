@@ -1,0 +1,102 @@
+#include "shot/shot_subjects.h"
+
+#include <chrono>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "motion/contacts.h"
+#include "motion/foot_lock.h"
+#include "motion/features.h"
+#include "shot/any_motion.h"
+#include "synth/synthesizer.h"
+
+namespace strider {
+namespace {
+
+std::filesystem::path beside_or_source(const std::filesystem::path& here, const std::filesystem::path& in_source) {
+  std::error_code ec;
+  if (std::filesystem::exists(here, ec)) return here;
+  return std::filesystem::path(STRIDER_SOURCE_DIR) / in_source;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+ShotPaths default_shot_paths() {
+  return {beside_or_source("models", "models"), beside_or_source("../shared/mocap/cmu", "../shared/mocap/cmu")};
+}
+
+PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) {
+  PreparedSubjects out;
+  std::map<std::string, std::unique_ptr<Synthesizer>> synthesizers;
+  std::map<std::filesystem::path, std::shared_ptr<const BodyModel>> bodies;
+  for (size_t i = 0; i < shot.subjects.size(); ++i) {
+    const SubjectSpec& spec = shot.subjects[i];
+    SubjectMotion s;
+    s.spec = spec;
+    auto t0 = std::chrono::steady_clock::now();
+    const std::string kind = subject_kind_name(spec.kind);
+    if (spec.kind == SubjectKind::Truth || spec.kind == SubjectKind::Motion) {
+      s.motion = load_any_motion(spec.file);
+      if (std::abs(s.motion.fps - 60) > 1e-6) fail({spec.file.string()}, "expected a 60 fps motion");
+    } else {
+      auto& synth = synthesizers[kind];
+      if (!synth) {
+        SynthesizerPaths sp;
+        sp.models = paths.models;
+        sp.data = paths.data;
+        sp.data_options.skeleton_for_subject["35"] = "09.asf";
+        log_info("loading the " + kind + " synthesizer from " + paths.models.string() +
+                 (spec.kind == SubjectKind::Nn ? " and its clips from " + paths.data.string() : ""));
+        synth = std::make_unique<Synthesizer>(kind, sp);
+        out.model_files.push_back(paths.models / "footsteps.safetensors");
+        if (spec.kind != SubjectKind::Nn) {
+          out.model_files.push_back(paths.models / (kind + "_mapper.safetensors"));
+          out.model_files.push_back(paths.models / (kind + ".safetensors"));
+        }
+      }
+      SynthesisOptions o;
+      o.lock_feet = spec.lock_feet;
+      Synthesis result = synth->synthesize(control_matrix(shot.control), o);
+      place_start(result.features, shot.control);
+      s.motion = integrate_features(result.features);
+      s.motion.name = kind;
+      s.motion.source = shot.file.string();
+    }
+    s.contacts = detect_contacts(s.motion);
+    if (spec.lock_feet && (spec.kind == SubjectKind::Truth || spec.kind == SubjectKind::Motion)) lock_feet(s.motion, s.contacts);
+    s.synth_seconds = seconds_since(t0);
+    if (spec.show != ShowMode::Skeleton) {
+      auto t1 = std::chrono::steady_clock::now();
+      auto& body = bodies[spec.body];
+      if (!body) body = std::make_shared<const BodyModel>(read_body_npz(spec.body));
+      if (spec.betas && spec.betas->size() > size_t(body->shapes()))
+        fail(Where{shot.file.string(), spec.line, "subject[" + std::to_string(i) + "].betas"},
+             "the body " + spec.body.string() + " has " + std::to_string(body->shapes()) + " shapes, " +
+                 std::to_string(spec.betas->size()) + " betas given");
+      s.body = body;
+      std::vector<double> betas;
+      if (spec.betas) {
+        betas = *spec.betas;
+        betas.resize(size_t(body->shapes()), 0.0);
+      }
+      s.fit = fit_body(*body, s.motion, true, spec.betas ? &betas : nullptr);
+      s.shape = shape_body(*body, s.fit.betas);
+      s.fit_seconds = seconds_since(t1);
+    }
+    out.frames = std::max(out.frames, s.motion.frames());
+    out.subjects.push_back(std::move(s));
+  }
+  return out;
+}
+
+PosedBody posed_body(const SubjectMotion& s, int frame) {
+  PosedBody posed;
+  pose_body(*s.body, s.shape, s.fit.poses[size_t(subject_frame(s, frame))], posed);
+  return posed;
+}
+
+}  // namespace strider

@@ -1,0 +1,112 @@
+#include "tools/cli_render.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "render/embree_scene.h"
+#include "shot/batch.h"
+#include "shot/shot_render.h"
+
+namespace strider::cli {
+namespace {
+
+struct OverrideArgs {
+  std::string quality, size;
+  ShotOverrides ov;
+  std::string models, data;
+};
+
+void add_override_options(CLI::App* c, OverrideArgs& a) {
+  c->add_option("--quality", a.quality, "preview (640x360 per panel, 2 spp) or final (1280x720, 16 spp); default: the shot's")
+      ->check(CLI::IsMember({"preview", "final"}));
+  c->add_option("--size", a.size, "panel size WIDTHxHEIGHT, overrides the preset");
+  c->add_option("--spp", a.ov.spp, "camera samples per pixel, overrides the preset")->check(CLI::Range(1, 4096));
+  c->add_option("--fps", a.ov.fps, "rendered frames per second (the motion is 60 fps)")->check(CLI::Range(1.0, 60.0));
+  c->add_option("--seconds", a.ov.seconds, "render only the first SECONDS of each shot (quick looks, tests)")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--models", a.models, "folder with the shipped weights (default: models/)");
+  c->add_option("--data", a.data, "CMU clips for the motion-matching baseline (default: ../shared/mocap/cmu)");
+}
+
+ShotOverrides overrides_of(OverrideArgs& a) {
+  ShotOverrides ov = a.ov;
+  ov.quality = a.quality;
+  if (!a.size.empty()) {
+    char x = 0;
+    if (std::sscanf(a.size.c_str(), "%d%c%d", &ov.width, &x, &ov.height) != 3 || (x != 'x' && x != 'X') || ov.width < 16 ||
+        ov.height < 16 || ov.width > 8192 || ov.height > 8192)
+      fail({"", 0, "--size"}, "expected WIDTHxHEIGHT between 16x16 and 8192x8192, found '" + a.size + "'");
+  }
+  return ov;
+}
+
+ShotPaths paths_of(const OverrideArgs& a) {
+  ShotPaths p = default_shot_paths();
+  if (!a.models.empty()) p.models = a.models;
+  if (!a.data.empty()) p.data = a.data;
+  return p;
+}
+
+}  // namespace
+
+std::function<bool()> add_render_commands(CLI::App& app) {
+  struct RenderArgs {
+    std::string shot, out = "renders";
+    OverrideArgs o;
+  };
+  auto r = std::make_shared<RenderArgs>();
+  auto* rc = app.add_subcommand("render", "render a shot file: comparison frames, strip, sequence still, video (docs/shots.md)");
+  rc->add_option("SHOT", r->shot, "shot file (.toml); every control script is one too")->required()->check(CLI::ExistingFile);
+  rc->add_option("-o,--out", r->out, "output root: the shot goes to OUT/NAME/")->default_val(r->out);
+  add_override_options(rc, r->o);
+
+  struct BatchArgs {
+    std::string manifest, out = "renders/batch", shard;
+    int jobs = 1;
+    bool force = false;
+    OverrideArgs o;
+  };
+  auto b = std::make_shared<BatchArgs>();
+  auto* bc = app.add_subcommand("batch", "render a manifest's shots, skipping up-to-date ones; --shard for clusters (docs/shots.md)");
+  bc->add_option("MANIFEST", b->manifest, "batch manifest (.toml): [[shot]] file = ... or glob = ...")->required()->check(CLI::ExistingFile);
+  bc->add_option("-o,--out", b->out, "output root (default: the manifest's `out`, else renders/batch)");
+  bc->add_option("--shard", b->shard, "I/N: render the I-th of N deterministic slices (1-based), e.g. "
+                                      "$((SLURM_ARRAY_TASK_ID+1))/N or $((JOB_COMPLETION_INDEX+1))/N");
+  bc->add_option("--jobs", b->jobs, "shots rendered at once (each also uses every core)")->default_val(1)->check(CLI::Range(1, 64));
+  bc->add_flag("--force", b->force, "render even the shots whose outputs are up to date");
+  add_override_options(bc, b->o);
+
+  return [r, rc, b, bc]() {
+    if (*rc) {
+      ShotSpec shot = read_shot(r->shot, overrides_of(r->o));
+      RenderShotOptions opts;
+      opts.out_root = r->out;
+      opts.paths = paths_of(r->o);
+      ShotResult res = render_shot(shot, opts);
+      char buf[320];
+      std::snprintf(buf, sizeof buf, "wrote %s/: %d frames x %d panels in %.1f s (prepare %.1f s, trace %.1f s, video %.1f s; Embree %s)",
+                    res.dir.string().c_str(), res.frames, res.panels, res.timings.total, res.timings.prepare,
+                    res.timings.trace, res.timings.video, embree_isa().c_str());
+      log_info(buf);
+      return true;
+    }
+    if (*bc) {
+      BatchOptions opts;
+      opts.overrides = overrides_of(b->o);
+      opts.paths = paths_of(b->o);
+      opts.out_root = b->out;
+      opts.jobs = b->jobs;
+      opts.force = b->force;
+      opts.shard = parse_shard(b->shard);
+      BatchReport rep = run_batch(b->manifest, opts);
+      log_info("batch: " + std::to_string(rep.rendered) + " rendered, " + std::to_string(rep.skipped) + " up to date, " +
+               std::to_string(rep.in_other_shards) + " in other shards; index " + rep.index.string());
+      return true;
+    }
+    return false;
+  };
+}
+
+}  // namespace strider::cli
