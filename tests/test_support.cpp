@@ -23,6 +23,7 @@ ScratchDir::~ScratchDir() {
 
 std::filesystem::path ScratchDir::write(const std::string& name, const std::string& text) const {
   std::filesystem::path p = path_ / name;
+  std::filesystem::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
   return p;
 }

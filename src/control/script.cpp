@@ -243,8 +243,22 @@ ControlSignal parse_control_script(const std::string& text_in, const std::string
   } catch (const toml::parse_error& e) {
     fail(Where{name, int(e.source().begin.line)}, std::string(e.description()));
   }
+  ControlScriptInfo local;
+  if (!info) info = &local;
   Ctx c{name, base, info};
-  check_keys(c, t, "script", {"segment", "keyframes", "path", "trace", "replay"}, host_keys);
+  check_keys(c, t, "script", {"segment", "keyframes", "path", "trace", "replay", "control"}, host_keys);
+  if (const toml::node* n = t.get("control")) {
+    auto other = n->value_exact<std::string>();
+    if (!other) c.error(*n, "control", "expected the path of a control script");
+    for (const char* kind : {"segment", "keyframes", "path", "trace", "replay"})
+      if (const toml::node* m = t.get(kind)) c.error(*m, kind, "the control is given twice: by `control = \"...\"` and here");
+    std::filesystem::path script = *other;
+    if (script.is_relative()) script = base / script;
+    if (info->included.size() >= 16) c.error(*n, "control", "scripts include each other more than 16 deep (a cycle?)");
+    info->included.push_back(script);
+    if (!std::filesystem::exists(script)) c.error(*n, "control", "no such control script: " + script.string());
+    return parse_control_script(read_file(script), script.string(), script.parent_path(), replay, info, host_keys);
+  }
   // Every part with its line, so parts of different kinds play in file order.
   struct Part {
     int line;

@@ -16,9 +16,6 @@
 namespace strider {
 namespace {
 
-// The shot's own top-level keys: the control parser leaves them to us.
-const std::vector<std::string> kShotKeys = {"control", "shot", "subject", "layout", "output"};
-
 struct Ctx {
   std::string file;
   std::filesystem::path base;
@@ -173,7 +170,11 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
     }
     s.betas = betas;
   }
-  if (t.get("file")) s.file = c.resolve(text(c, t, part, "file", ""));
+  if (t.get("file")) {
+    s.file = c.resolve(text(c, t, part, "file", ""));
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(s.file, ec)) c.error(*t.get("file"), part + ".file", "no such motion file: " + s.file.string());
+  }
   if (s.kind == SubjectKind::Motion && s.file.empty()) c.error(t, part + ".file", "missing: a motion subject needs a file");
   s.lock_feet = boolean(c, t, part, "lock_feet", true);
   if (t.get("camera"))
@@ -222,18 +223,8 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
     return control_of_features(compute_features(load_any_motion(clip)));
   };
   ControlScriptInfo info;
-  if (const toml::node* n = t.get("control")) {
-    auto s = n->value_exact<std::string>();
-    if (!s) c.error(*n, "control", "expected the path of a control script (or put its parts in this file)");
-    for (const char* kind : {"segment", "keyframes", "path", "trace", "replay"})
-      if (const toml::node* m = t.get(kind))
-        c.error(*m, kind, "the control is given twice: by `control = \"...\"` and inline");
-    std::filesystem::path script = c.resolve(*s);
-    shot.inputs.push_back(script);
-    shot.control = read_control_script(script, replay, &info);
-  } else {
-    shot.control = parse_control_script(text_in, path.string(), path.parent_path(), replay, &info, kShotKeys);
-  }
+  shot.control = parse_control_script(text_in, path.string(), path.parent_path(), replay, &info, kShotFileKeys);
+  shot.inputs.insert(shot.inputs.end(), info.included.begin(), info.included.end());
   if (replays != 1 || info.parts != 1) shot.replay_clip.clear();  // truth needs one whole replayed clip
 
   const toml::table empty;

@@ -1,6 +1,7 @@
 #include "shot/shot_subjects.h"
 
 #include <chrono>
+#include <mutex>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -23,6 +24,22 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Synthesizers are costly to load (motion matching reads every training clip),
+// so a process keeps one per kind and paths: a batch loads each once. Each
+// has its own lock, as synthesis reuses buffers.
+struct CachedSynthesizer {
+  std::mutex mutex;
+  std::unique_ptr<Synthesizer> synth;
+};
+CachedSynthesizer& cached_synthesizer(const std::string& kind, const ShotPaths& paths) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<CachedSynthesizer>> cache;
+  std::lock_guard lock(mutex);
+  auto& entry = cache[kind + "|" + paths.models.string() + "|" + paths.data.string()];
+  if (!entry) entry = std::make_unique<CachedSynthesizer>();
+  return *entry;
+}
+
 }  // namespace
 
 ShotPaths default_shot_paths() {
@@ -31,7 +48,6 @@ ShotPaths default_shot_paths() {
 
 PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) {
   PreparedSubjects out;
-  std::map<std::string, std::unique_ptr<Synthesizer>> synthesizers;
   std::map<std::filesystem::path, std::shared_ptr<const BodyModel>> bodies;
   for (size_t i = 0; i < shot.subjects.size(); ++i) {
     const SubjectSpec& spec = shot.subjects[i];
@@ -43,7 +59,9 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
       s.motion = load_any_motion(spec.file);
       if (std::abs(s.motion.fps - 60) > 1e-6) fail({spec.file.string()}, "expected a 60 fps motion");
     } else {
-      auto& synth = synthesizers[kind];
+      CachedSynthesizer& cached = cached_synthesizer(kind, paths);
+      std::lock_guard lock(cached.mutex);
+      auto& synth = cached.synth;
       if (!synth) {
         SynthesizerPaths sp;
         sp.models = paths.models;
@@ -52,11 +70,6 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
         log_info("loading the " + kind + " synthesizer from " + paths.models.string() +
                  (spec.kind == SubjectKind::Nn ? " and its clips from " + paths.data.string() : ""));
         synth = std::make_unique<Synthesizer>(kind, sp);
-        out.model_files.push_back(paths.models / "footsteps.safetensors");
-        if (spec.kind != SubjectKind::Nn) {
-          out.model_files.push_back(paths.models / (kind + "_mapper.safetensors"));
-          out.model_files.push_back(paths.models / (kind + ".safetensors"));
-        }
       }
       SynthesisOptions o;
       o.lock_feet = spec.lock_feet;

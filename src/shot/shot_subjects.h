@@ -35,7 +35,6 @@ struct SubjectMotion {
 struct PreparedSubjects {
   std::vector<SubjectMotion> subjects;
   int frames = 0;  // the timeline: the longest subject (shorter ones hold their last pose)
-  std::vector<std::filesystem::path> model_files;  // every model file read, for the sidecar's hashes
 };
 
 PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths);

@@ -1,0 +1,136 @@
+// The batch runner: manifests, deterministic shards that together equal the
+// unsharded batch, skipping up-to-date shots, the index, and its errors.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "shot/batch.h"
+#include "shot/shot_sidecar.h"
+#include "shot_fixtures.h"
+
+using namespace strider;
+
+namespace {
+
+// Every output file under `root` (relative path → bytes), leaving out what
+// legitimately differs between runs: shot.json (timings) and the index.
+std::map<std::string, std::string> outputs_of(const std::filesystem::path& root) {
+  std::map<std::string, std::string> out;
+  for (auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    std::string rel = std::filesystem::relative(e.path(), root).string();
+    std::string name = e.path().filename().string();
+    if (name == "shot.json" || name == "index.html" || name == "index.csv") continue;
+    out[rel] = read_file(e.path());
+  }
+  return out;
+}
+
+void write_batch(const test::ScratchDir& dir) {
+  test::write_walks(dir);
+  for (const char* name : {"a", "b", "c"}) {
+    std::string text = test::tiny_shot(name);
+    for (size_t p; (p = text.find("\"walk_")) != std::string::npos;) text.replace(p, 1, "\"../");
+    dir.write(std::string("shots/") + name + ".toml", text);
+  }
+  dir.write("batch.toml", "[[shot]]\nfile = \"shots/b.toml\"\n[[shot]]\nglob = \"shots/*.toml\"\n");
+}
+
+}  // namespace
+
+TEST(Batch, ManifestOrderGlobsSortedNoRepeats) {
+  test::ScratchDir dir;
+  write_batch(dir);
+  auto shots = manifest_shots(dir / "batch.toml");
+  ASSERT_EQ(shots.size(), 3u);
+  EXPECT_EQ(shots[0].filename(), "b.toml");
+  EXPECT_EQ(shots[1].filename(), "a.toml");
+  EXPECT_EQ(shots[2].filename(), "c.toml");
+  auto one = shard_slice(shots, {1, 2}), two = shard_slice(shots, {2, 2});
+  ASSERT_EQ(one.size(), 2u);
+  ASSERT_EQ(two.size(), 1u);
+  EXPECT_EQ(one[0].filename(), "b.toml");
+  EXPECT_EQ(one[1].filename(), "c.toml");
+  EXPECT_EQ(two[0].filename(), "a.toml");
+}
+
+TEST(Batch, ShardsTogetherEqualTheUnshardedBatch) {
+  test::ScratchDir dir;
+  write_batch(dir);
+  BatchOptions whole;
+  whole.out_root = dir / "whole";
+  BatchReport w = run_batch(dir / "batch.toml", whole);
+  EXPECT_EQ(w.rendered, 3);
+  BatchOptions s1 = whole, s2 = whole;
+  s1.out_root = s2.out_root = dir / "sharded";
+  s1.shard = {1, 2};
+  s2.shard = {2, 2};
+  s2.jobs = 2;
+  BatchReport r1 = run_batch(dir / "batch.toml", s1);
+  BatchReport r2 = run_batch(dir / "batch.toml", s2);
+  EXPECT_EQ(r1.rendered + r2.rendered, 3);
+  EXPECT_EQ(r1.in_other_shards, 1);
+  auto a = outputs_of(dir / "whole"), b = outputs_of(dir / "sharded");
+  EXPECT_GT(a.size(), 30u);
+  ASSERT_EQ(a.size(), b.size());
+  for (auto& [path, bytes] : a) EXPECT_TRUE(b.count(path) && b[path] == bytes) << path;
+  for (const char* shot : {"a", "b", "c"})
+    EXPECT_EQ(recorded_input_hash(dir / "whole" / shot / "shot.json"),
+              recorded_input_hash(dir / "sharded" / shot / "shot.json"));
+  // The last shard's index lists every shot.
+  std::string csv = read_file(dir / "sharded" / "index.csv");
+  for (const char* shot : {"\na,", "\nb,", "\nc,"}) EXPECT_NE(csv.find(shot), std::string::npos) << csv;
+  EXPECT_NE(read_file(dir / "sharded" / "index.html").find("b/strip.png"), std::string::npos);
+}
+
+TEST(Batch, SkipsUpToDateShotsAndRedoesChangedOnes) {
+  test::ScratchDir dir;
+  write_batch(dir);
+  BatchOptions o;
+  o.out_root = dir / "out";
+  EXPECT_EQ(run_batch(dir / "batch.toml", o).rendered, 3);
+  BatchReport again = run_batch(dir / "batch.toml", o);
+  EXPECT_EQ(again.rendered, 0);
+  EXPECT_EQ(again.skipped, 3);
+  dir.write("shots/a.toml", read_file(dir / "shots" / "a.toml") + "# changed\n");
+  BatchReport changed = run_batch(dir / "batch.toml", o);
+  EXPECT_EQ(changed.rendered, 1);
+  EXPECT_EQ(changed.skipped, 2);
+  o.overrides.spp = 2;  // settings are inputs too
+  EXPECT_EQ(run_batch(dir / "batch.toml", o).rendered, 3);
+  o.force = true;
+  EXPECT_EQ(run_batch(dir / "batch.toml", o).rendered, 3);
+}
+
+TEST(Batch, Errors) {
+  EXPECT_THROW(parse_shard("3/2"), InputError);
+  EXPECT_THROW(parse_shard("0/2"), InputError);
+  EXPECT_THROW(parse_shard("1-2"), InputError);
+  EXPECT_EQ(parse_shard("2/3").index, 2);
+  test::ScratchDir dir;
+  write_batch(dir);
+  auto message = [&](const std::string& manifest) {
+    try {
+      manifest_shots(dir.write("m.toml", manifest));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("[[shot]]\nglob = \"shots/*.txt\"\n").find("m.toml:1: shot[0].glob: matches no file"), std::string::npos);
+  EXPECT_NE(message("[[shot]]\nfile = \"nope.toml\"\n").find("shot[0].file: no such shot file"), std::string::npos);
+  EXPECT_NE(message("[[shot]]\nfile = \"a\"\nglob = \"b\"\n").find("exactly one of"), std::string::npos);
+  EXPECT_NE(message("jobs = 2\n").find("m.toml:1: jobs: unknown key"), std::string::npos);
+  // Two shots with one name would overwrite each other's outputs.
+  dir.write("shots/d.toml", read_file(dir / "shots" / "a.toml"));
+  try {
+    BatchOptions o;
+    o.out_root = dir / "out";
+    run_batch(dir.write("dup.toml", "[[shot]]\nglob = \"shots/*.toml\"\n"), o);
+    ADD_FAILURE() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'a' is also the name of"), std::string::npos) << e.what();
+  }
+}

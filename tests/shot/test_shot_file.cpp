@@ -1,0 +1,114 @@
+// Shot files: the demo's keys, defaults, every control script as a shot,
+// and errors that name the file, line and key.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "shot/shot_file.h"
+#include "test_support.h"
+
+using namespace strider;
+
+namespace {
+
+const std::filesystem::path kScenes = std::filesystem::path(STRIDER_TEST_DIR) / ".." / "scenes";
+
+std::string error_of(const std::filesystem::path& path) {
+  try {
+    read_shot(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kWalk = "[[segment]]\nduration = 1.0\nforward = 1.0\n";
+
+}  // namespace
+
+TEST(ShotFile, ReadsTheDemo) {
+  ShotSpec s = read_shot(kScenes / "demo.toml");
+  EXPECT_EQ(s.name, "demo");
+  ASSERT_EQ(s.subjects.size(), 3u);
+  EXPECT_EQ(s.subjects[0].kind, SubjectKind::Tae);
+  EXPECT_EQ(s.subjects[1].kind, SubjectKind::ConvAE);
+  EXPECT_EQ(s.subjects[2].kind, SubjectKind::Nn);
+  EXPECT_EQ(s.subjects[2].label, "motion matching");
+  EXPECT_EQ(s.quality.width, 640);
+  EXPECT_EQ(s.quality.height, 360);
+  EXPECT_EQ(s.output.video, std::vector<std::string>{"mp4"});
+  EXPECT_NEAR(s.control.seconds(), 10.0, 1e-9);
+  EXPECT_EQ(s.layout.mode, LayoutMode::Columns);
+}
+
+TEST(ShotFile, EveryControlScriptIsAShotWithTheThreeSynthesizers) {
+  test::ScratchDir dir;
+  ShotSpec s = read_shot(dir.write("walk.toml", kWalk));
+  EXPECT_EQ(s.name, "walk");
+  ASSERT_EQ(s.subjects.size(), 3u);
+  EXPECT_EQ(s.subjects[0].kind, SubjectKind::Tae);
+  EXPECT_TRUE(s.replay_clip.empty());
+}
+
+TEST(ShotFile, AReplayedClipIsTheDefaultGroundTruth) {
+  if (test::cmu_dir().empty()) GTEST_SKIP() << "no ../shared/mocap/cmu";
+  ShotSpec s = read_shot(kScenes / "replay_16_15.toml");
+  ASSERT_EQ(s.subjects.size(), 4u);
+  EXPECT_EQ(s.subjects[0].kind, SubjectKind::Truth);
+  EXPECT_EQ(s.subjects[0].file.filename(), "16_15.amc");
+  EXPECT_EQ(s.subjects[0].file, s.replay_clip);
+  ShotSpec d = read_shot(kScenes / "control_replay.toml");  // a bare control script: truth comes first
+  ASSERT_EQ(d.subjects.size(), 4u);
+  EXPECT_EQ(d.subjects[0].kind, SubjectKind::Truth);
+}
+
+TEST(ShotFile, OverridesWinOverTheFileAndPresets) {
+  test::ScratchDir dir;
+  auto path = dir.write("s.toml", std::string(kWalk) + "[shot]\nquality = \"final\"\nspp = 3\n");
+  ShotSpec f = read_shot(path);
+  EXPECT_EQ(f.quality.width, 1280);
+  EXPECT_EQ(f.quality.spp, 3);
+  ShotOverrides ov;
+  ov.quality = "preview";
+  ov.width = 100, ov.height = 50, ov.seconds = 0.5;
+  ShotSpec o = read_shot(path, ov);
+  EXPECT_EQ(o.quality.width, 100);
+  EXPECT_EQ(o.quality.spp, 3);  // the file's spp still applies over the preset
+  EXPECT_NEAR(o.end_s, 0.5, 1e-12);
+}
+
+TEST(ShotFile, ControlFromAnotherScriptIsAnInput) {
+  test::ScratchDir dir;
+  dir.write("walk.toml", kWalk);
+  auto path = dir.write("s.toml", "control = \"walk.toml\"\n[[subject]]\nkind = \"tae\"\ncolour = [0.5, 0.2, 0.1]\n");
+  ShotSpec s = read_shot(path);
+  EXPECT_NEAR(s.control.seconds(), 1.0, 1e-9);
+  ASSERT_EQ(s.inputs.size(), 2u);
+  EXPECT_EQ(s.inputs[1].filename(), "walk.toml");
+  EXPECT_FLOAT_EQ(s.subjects[0].colour.y, 0.2f);
+}
+
+TEST(ShotFile, ErrorsNameFileLineAndKey) {
+  test::ScratchDir dir;
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases = {
+      {std::string(kWalk) + "[shot]\nfsp = 30\n", "s.toml:5: shot.fsp: unknown key"},
+      {std::string(kWalk) + "[shot]\nfps = 300\n", "s.toml:5: shot.fps: expected a value in [1, 60]"},
+      {std::string(kWalk) + "[shot]\nquality = \"best\"\n", "shot.quality: expected preview or final"},
+      {std::string(kWalk) + "[[subject]]\nlabel = \"x\"\n", "s.toml:4: subject[0].kind: missing"},
+      {std::string(kWalk) + "[[subject]]\nkind = \"gan\"\n", "subject[0].kind: expected one of: truth, tae"},
+      {std::string(kWalk) + "[[subject]]\nkind = \"tae\"\ncolour = \"red\"\n", "s.toml:6: subject[0].colour: expected \"#rrggbb\""},
+      {std::string(kWalk) + "[[subject]]\nkind = \"truth\"\n", "subject[0].file: ground truth needs a clip"},
+      {std::string(kWalk) + "[[subject]]\nkind = \"motion\"\n", "subject[0].file: missing"},
+      {std::string(kWalk) + "[output]\nvideo = [\"avi\"]\n", "s.toml:5: output.video: expected \"mp4\" or \"gif\""},
+      {std::string(kWalk) + "[layout]\nmode = \"grid\"\n", "layout.mode: expected one of: columns, rows, world"},
+      {"control = \"walk.toml\"\n" + std::string(kWalk), "s.toml:2: segment: the control is given twice"},
+      {std::string(kWalk) + "[shot]\nstart = 2.0\nend = 1.0\n", "shot.end: expected an end after shot.start"},
+      {"[shot]\nname = \"x\"\n", "empty script"},
+  };
+  for (const Case& c : cases) {
+    std::string e = error_of(dir.write("s.toml", c.text));
+    EXPECT_NE(e.find(c.expect), std::string::npos) << "for:\n" << c.text << "got: " << e;
+  }
+}

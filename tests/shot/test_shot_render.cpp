@@ -1,0 +1,135 @@
+// Rendering a shot end to end: every output, their sizes, the AOVs,
+// determinism, and nothing written for bad input.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "compose/exr_aovs.h"
+#include "compose/picture.h"
+#include "compose/video.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "shot/shot_render.h"
+#include "shot/shot_sidecar.h"
+#include "shot_fixtures.h"
+
+using namespace strider;
+
+namespace {
+
+ShotResult render_tiny(const test::ScratchDir& dir, const std::string& name, const std::string& extra = "") {
+  RenderShotOptions o;
+  o.out_root = dir / "out";
+  return render_shot(read_shot(dir.write(name + ".toml", test::tiny_shot(name, extra))), o);
+}
+
+}  // namespace
+
+TEST(ShotRender, WritesFramesStripSequenceAndSidecar) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  ShotResult r = render_tiny(dir, "tiny");
+  EXPECT_EQ(r.frames, 10);  // 1 s at 10 fps
+  EXPECT_EQ(r.panels, 2);
+  Picture f = read_picture(r.dir / "frames" / "frame_00000.png");
+  EXPECT_EQ(f.width, 128);  // two 64-pixel panels side by side
+  EXPECT_EQ(f.height, 36);
+  EXPECT_TRUE(std::filesystem::exists(r.dir / "frames" / "frame_00009.png"));
+  EXPECT_FALSE(std::filesystem::exists(r.dir / "frames" / "frame_00010.png"));
+  Picture strip = read_picture(r.dir / "strip.png");
+  EXPECT_GT(strip.width, 3 * 36);  // three columns
+  Picture seq = read_picture(r.dir / "sequence.png");
+  EXPECT_EQ(seq.width, 128);
+  EXPECT_EQ(seq.height, 64);
+  std::ifstream in(r.dir / "shot.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["input_hash"], r.input_hash);
+  EXPECT_EQ(j["frames"], 10);
+  EXPECT_EQ(j["inputs"].size(), 4u);  // shot, two motions, the body
+  EXPECT_EQ(recorded_input_hash(r.dir / "shot.json"), r.input_hash);
+}
+
+TEST(ShotRender, RowsStackThePanels) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  ShotResult r = render_tiny(dir, "rows", "[layout]\nmode = \"rows\"\ncamera = \"fixed\"\n");
+  Picture f = read_picture(r.dir / "frames" / "frame_00003.png");
+  EXPECT_EQ(f.width, 64);
+  EXPECT_EQ(f.height, 72);
+}
+
+TEST(ShotRender, SameBytesOnRerender) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  ShotResult a = render_tiny(dir, "again", "[layout]\ncamera = \"orbit\"\n");
+  Picture first = read_picture(a.dir / "frames" / "frame_00005.png");
+  std::string strip = read_file(a.dir / "strip.png");
+  ShotResult b = render_tiny(dir, "again", "[layout]\ncamera = \"orbit\"\n");
+  EXPECT_EQ(read_picture(b.dir / "frames" / "frame_00005.png").rgb, first.rgb);
+  EXPECT_EQ(read_file(b.dir / "strip.png"), strip);
+  EXPECT_EQ(a.input_hash, b.input_hash);
+}
+
+TEST(ShotRender, ExrCarriesDepthNormalAlbedoAndBodyIds) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  ShotResult r = render_tiny(dir, "aovs", "exr = true\n[layout]\nmode = \"world\"\nspacing = 1.0\n");
+  ASSERT_EQ(r.panels, 1);
+  ExrChannels e = read_exr_channels(r.dir / "exr" / "00_world" / "frame_00004.exr");
+  EXPECT_EQ(e.width, 64);
+  for (const char* c : {"R", "G", "B", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B", "id"})
+    EXPECT_NE(std::find(e.names.begin(), e.names.end(), c), e.names.end()) << c;
+  int ids[3] = {0, 0, 0};
+  for (int y = 0; y < e.height; ++y)
+    for (int x = 0; x < e.width; ++x) {
+      float id = e.at(x, y, "id");
+      ASSERT_TRUE(id == 0 || id == 1 || id == 2) << id;
+      ids[int(id)]++;
+      float z = e.at(x, y, "Z");
+      EXPECT_GT(z, 0);
+      if (z < 1e9f) {  // a hit: unit normal
+        float nx = e.at(x, y, "N.X"), ny = e.at(x, y, "N.Y"), nz = e.at(x, y, "N.Z");
+        EXPECT_NEAR(nx * nx + ny * ny + nz * nz, 1.0f, 1e-3f);
+      }
+    }
+  EXPECT_GT(ids[0], 0);  // ground and sky
+  EXPECT_GT(ids[1], 0);  // the body
+  EXPECT_GT(ids[2], 0);  // the skeleton
+  // The top row looks at the sky at this camera height: sky depth and zero albedo.
+  EXPECT_FLOAT_EQ(e.at(0, 0, "Z"), AovImage::kSkyDepth);
+}
+
+TEST(ShotRender, VideoThroughFfmpeg) {
+  if (find_ffmpeg().empty()) GTEST_SKIP() << "no ffmpeg on PATH";
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  auto path = dir.write("v.toml", test::tiny_shot("v") + "frames = false\n");
+  std::string text = read_file(path);
+  text.replace(text.find("video = []"), 10, "video = [\"mp4\", \"gif\"]");
+  write_file_atomic(path, text);
+  RenderShotOptions o;
+  o.out_root = dir / "out";
+  ShotResult v = render_shot(read_shot(path), o);
+  EXPECT_GT(std::filesystem::file_size(v.dir / "v.mp4"), 1000u);
+  EXPECT_GT(std::filesystem::file_size(v.dir / "v.gif"), 1000u);
+  EXPECT_FALSE(std::filesystem::exists(v.dir / "frames"));  // frames = false: only the scratch frames, removed
+  for (auto& e : std::filesystem::directory_iterator(v.dir))
+    EXPECT_EQ(e.path().filename().string().rfind(".frames-tmp", 0), std::string::npos) << e.path();
+  // ffprobe, when present, reads the MP4 back as H.264 with 10 frames.
+  std::filesystem::path log = dir / "probe.txt";
+  int rc = run_program({"ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames", "-show_entries",
+                        "stream=codec_name,nb_read_frames", "-of", "csv=p=0", (v.dir / "v.mp4").string()}, log);
+  if (rc != 127) {
+    EXPECT_EQ(rc, 0);
+    EXPECT_EQ(read_file(log), "h264,10\n");
+  }
+}
+
+TEST(ShotRender, BadInputWritesNothing) {
+  test::ScratchDir dir;  // no walks written: the motion files are missing
+  RenderShotOptions o;
+  o.out_root = dir / "out";
+  EXPECT_THROW(render_shot(read_shot(dir.write("bad.toml", test::tiny_shot("bad"))), o), InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "bad"));
+}
