@@ -5,6 +5,7 @@
 //   strider-bench footsteps [--data ../shared/mocap/cmu]  square-wave contact agreement
 //   strider-bench synth [--script scenes/demo.toml] [--models models] [--no-nn]  control → motion ms
 //   strider-bench body [--body smpl/strider_neutral.npz]  skinning/fit ms, fit error, skating
+//   strider-bench shot [--frames 30] [--demo]  body frames vs the render targets; the demo end to end
 //   strider-bench nn-dump DIR                   tensors for tools/torch_check.py
 // Renders the skeleton scene and, in the same run, traces exactly the same
 // rays with a bare Embree loop (rtcIntersect1 / rtcOccluded1 over TBB), so the
@@ -21,6 +22,7 @@
 #include "tools/bench_body.h"
 #include "tools/bench_footsteps.h"
 #include "tools/bench_nn.h"
+#include "tools/bench_shot.h"
 #include "tools/bench_synth.h"
 #include "motion/contacts.h"
 #include "motion/load.h"
@@ -53,31 +55,6 @@ JointMotion default_motion() {
   return m;
 }
 
-double raw_trace(const EmbreeScene& scene, const std::vector<RayRecord>& rays) {
-  auto start = Clock::now();
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
-    set_flush_denormals();
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    for (size_t i = r.begin(); i < r.end(); ++i) {
-      const RayRecord& rr = rays[i];
-      if (rr.shadow) {
-        RTCRay ray{rr.origin.x, rr.origin.y, rr.origin.z, 0, rr.direction.x, rr.direction.y, rr.direction.z, 0,
-                   rr.tfar, 0xffffffffu, 0, 0};
-        rtcOccluded1(scene.handle(), &ctx, &ray);
-      } else {
-        RTCRayHit rh;
-        rh.ray = RTCRay{rr.origin.x, rr.origin.y, rr.origin.z, 0, rr.direction.x, rr.direction.y, rr.direction.z, 0,
-                        rr.tfar, 0xffffffffu, 0, 0};
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(scene.handle(), &ctx, &rh);
-      }
-    }
-  });
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 int bench_render(int width, int height, int spp, int repeat, const std::string& clip) {
   JointMotion m = clip.empty() ? default_motion() : load_motion(clip);
   int frame = m.frames() / 2;
@@ -106,7 +83,7 @@ int bench_render(int width, int height, int spp, int repeat, const std::string& 
       stats = st;
       render_image(scene, cam, s, uint32_t(frame), nullptr, &rays);
     }
-    raw_s.push_back(raw_trace(scene, rays));
+    raw_s.push_back(bench::raw_trace(scene, rays));
   }
   double render = median(render_s), raw = median(raw_s), build = median(build_s);
   double total_rays = double(stats.total());
@@ -198,6 +175,13 @@ int main(int argc, char** argv) {
   body->add_option("--body", body_file, "body .npz")->default_val(body_file);
   body->add_option("--data", body_data, "CMU folder (its test subjects are used)")->default_val(body_data);
   body->add_option("--repeat", body_repeat, "timed skinning runs")->default_val(body_repeat);
+  std::string shot_file = "scenes/demo.toml";
+  int shot_frames = 30;
+  bool shot_demo = false;
+  auto* shot = app.add_subcommand("shot", "body frames of a shot vs the render targets (rays/s, skinning share, fps, final s/frame)");
+  shot->add_option("--shot", shot_file, "shot whose first synthesized subject is rendered")->default_val(shot_file);
+  shot->add_option("--frames", shot_frames, "preview frames timed")->default_val(shot_frames)->check(CLI::Range(2, 600));
+  shot->add_flag("--demo", shot_demo, "also render scenes/demo.toml end to end (about two minutes)");
   CLI11_PARSE(app, argc, argv);
   try {
     int w = 0, h = 0;
@@ -208,6 +192,7 @@ int main(int argc, char** argv) {
     if (*dump) return bench::dump_nn(dump_dir);
     if (*steps) return bench::bench_footsteps(steps_dir);
     if (*body) return bench::bench_body(body_file, body_data, std::max(body_repeat, 1));
+    if (*shot) return bench::bench_shot(shot_file, shot_frames, shot_demo);
     if (*synth) return bench::bench_synth(synth_script, synth_models, synth_data, std::max(synth_repeat, 1), !no_nn);
   } catch (const InputError& e) {
     std::fprintf(stderr, "strider-bench: error: %s\n", e.what());

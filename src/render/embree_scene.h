@@ -6,6 +6,7 @@
 #include <embree3/rtcore.h>
 
 #include <string>
+#include <vector>
 
 #include "render/scene.h"
 
@@ -24,6 +25,11 @@ class EmbreeScene {
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
+  // The next frame: the same ground, new spheres and curves (rebuilt: they
+  // are small), and meshes refitted in place when their vertex and triangle
+  // counts match (a skinned body moving), else rebuilt.
+  void update(SceneDesc next);
+
   RTCScene handle() const { return scene_; }
   Surface surface(unsigned geom_id) const { return surfaces_[geom_id]; }
   // Albedo of a hit at world point p.
@@ -36,7 +42,17 @@ class EmbreeScene {
   const SceneDesc& desc() const { return desc_; }
 
  private:
+  unsigned attach(RTCGeometry g, Surface s);
+  void detach(unsigned& geom_id);
+  void build_ground();
+  void build_spheres();
+  void build_curves();
+  void build_meshes();
+  bool same_topology(const SceneDesc& next) const;
+
   SceneDesc desc_;
+  unsigned sphere_geom_ = RTC_INVALID_GEOMETRY_ID, curve_geom_ = RTC_INVALID_GEOMETRY_ID;
+  std::vector<unsigned> mesh_geoms_;    // by index into desc_.meshes
   RTCScene scene_ = nullptr;
   std::vector<Surface> surfaces_;       // by geometry id
   std::vector<Colour> curve_colours_;   // by primitive id of the curve geometry

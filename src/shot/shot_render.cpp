@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
+#include <memory>
 #include <unistd.h>
 
 #include "compose/exr_aovs.h"
@@ -151,6 +153,8 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
   std::vector<std::vector<Picture>> strip_cells(static_cast<size_t>(P));
 
   Progress progress("shot " + shot.name, int64_t(frames.size()) * P, "panels");
+  std::future<void> pending;
+  std::vector<std::unique_ptr<EmbreeScene>> scenes(panels.size());
   for (size_t k = 0; k < frames.size(); ++k) {
     const int f = frames[k];
     const bool in_strip = std::find(strip_index.begin(), strip_index.end(), int(k)) != strip_index.end();
@@ -160,7 +164,10 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
       auto ts = Clock::now();
       double skin = 0;
       SceneDesc desc = panel_scene(prepared, geometry, panel.subjects, panel.offsets, f, &skin);
-      EmbreeScene scene(desc);
+      // One Embree scene per panel for the whole shot: bodies are refitted, not rebuilt.
+      if (scenes[size_t(p)]) scenes[size_t(p)]->update(std::move(desc));
+      else scenes[size_t(p)] = std::make_unique<EmbreeScene>(desc);
+      const EmbreeScene& scene = *scenes[size_t(p)];
       t.skin += skin;
       t.scene += since(ts) - skin;
       auto tr = Clock::now();
@@ -189,12 +196,15 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
     fill_rect(frame_pic, 6, frame_pic.height - 28, 92, 22, bg);
     draw_text(frame_pic, 12, frame_pic.height - 12, time_text, 13, white);
     if (shot.output.frames || want_video) {
+      // PNG compression is single-threaded: overlap it with the next frame's tracing.
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05zu.png", k);
-      write_picture(frame_dir / name, frame_pic);
+      if (pending.valid()) pending.get();
+      pending = std::async(std::launch::async, [path = frame_dir / name, pic = std::move(frame_pic)] { write_picture(path, pic); });
     }
     t.write += since(tw);
   }
+  if (pending.valid()) pending.get();
   progress.finish();
   if (shot.output.frames) r.outputs.push_back("frames");
   if (shot.output.exr) r.outputs.push_back("exr");
