@@ -8,8 +8,9 @@
 //   strider-bench shot [--frames 30] [--demo]  body frames vs the render targets; the demo end to end
 //   strider-bench nn-dump DIR                   tensors for tools/torch_check.py
 // Renders the skeleton scene and, in the same run, traces exactly the same
-// rays with a bare Embree loop (rtcIntersect1 / rtcOccluded1 over TBB), so the
-// ratio shows what shading, sampling and bookkeeping cost on top of Embree.
+// rays with bare Embree loops (one by one, and through the stream API the
+// renderer uses), so the ratio shows what shading, sampling and bookkeeping
+// cost on top of Embree.
 #include <CLI/CLI.hpp>
 #include <tbb/parallel_for.h>
 
@@ -67,7 +68,7 @@ int bench_render(int width, int height, int spp, int repeat, const std::string& 
   for (int f = 0; f < m.frames(); ++f) targets.emplace_back(float(m.at(f, kHips).x), 0.9f, float(m.at(f, kHips).z));
   Camera cam = follow_cameras(targets, m.fps)[size_t(frame)];
 
-  std::vector<double> build_s, render_s, raw_s;
+  std::vector<double> build_s, render_s, raw_s, stream_s;
   RenderStats stats;
   std::vector<RayRecord> rays;
   for (int i = 0; i < repeat; ++i) {
@@ -84,8 +85,9 @@ int bench_render(int width, int height, int spp, int repeat, const std::string& 
       render_image(scene, cam, s, uint32_t(frame), nullptr, &rays);
     }
     raw_s.push_back(bench::raw_trace(scene, rays));
+    stream_s.push_back(bench::raw_trace_streams(scene, rays));
   }
-  double render = median(render_s), raw = median(raw_s), build = median(build_s);
+  double render = median(render_s), raw = median(raw_s), build = median(build_s), streams = median(stream_s);
   double total_rays = double(stats.total());
   std::printf("render benchmark: skeleton scene %dx%d, %d spp, %d runs (median), Embree ISA %s, %s\n", width, height,
               spp, repeat, embree_isa().c_str(), clip.empty() ? "synthetic pose" : clip.c_str());
@@ -93,8 +95,10 @@ int bench_render(int width, int height, int spp, int repeat, const std::string& 
               double(stats.shadow_rays));
   std::printf("  scene build           %8.3f ms\n", build * 1e3);
   std::printf("  renderer frame        %8.2f ms   %7.2f Mrays/s\n", render * 1e3, total_rays / render * 1e-6);
-  std::printf("  raw Embree same rays  %8.2f ms   %7.2f Mrays/s\n", raw * 1e3, total_rays / raw * 1e-6);
-  std::printf("  renderer / raw rays/s %8.2f\n", raw / render);
+  std::printf("  raw Embree, one by one %7.2f ms   %7.2f Mrays/s (rtcIntersect1/rtcOccluded1)\n", raw * 1e3, total_rays / raw * 1e-6);
+  std::printf("  raw Embree, streams   %8.2f ms   %7.2f Mrays/s (rtcIntersect1M/rtcOccluded1M, as the renderer)\n",
+              streams * 1e3, total_rays / streams * 1e-6);
+  std::printf("  renderer / raw rays/s %8.2f (vs streams; %.2f vs one by one)\n", streams / render, raw / render);
   std::printf("  frames per second     %8.2f (build + render)\n", 1.0 / (render + build));
   return 0;
 }

@@ -150,14 +150,12 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
       shot.output.frames ? r.dir / "frames" : r.dir / (".frames-tmp-" + std::to_string(::getpid()));
   if (shot.output.frames || want_video) ensure_directory(frame_dir);
   std::vector<int> strip_index = evenly_spaced(0, int(frames.size()) - 1, shot.output.strip);
-  std::vector<std::vector<Picture>> strip_cells(static_cast<size_t>(P));
 
   Progress progress("shot " + shot.name, int64_t(frames.size()) * P, "panels");
   std::future<void> pending;
   std::vector<std::unique_ptr<EmbreeScene>> scenes(panels.size());
   for (size_t k = 0; k < frames.size(); ++k) {
     const int f = frames[k];
-    const bool in_strip = std::find(strip_index.begin(), strip_index.end(), int(k)) != strip_index.end();
     Picture frame_pic(rows ? W : W * P, rows ? H * P : H, 0);
     for (int p = 0; p < P; ++p) {
       const Panel& panel = panels[size_t(p)];
@@ -183,7 +181,6 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
         write_exr_aovs(r.dir / "exr" / panel.slug / name, image, aovs);
       }
       Picture pic = to_picture(image, settings.exposure);
-      if (in_strip) strip_cells[size_t(p)].push_back(pic);
       draw_labels(pic, prepared, panel.subjects);
       paste(frame_pic, pic, rows ? 0 : p * W, rows ? p * H : 0);
       t.write += since(tw);
@@ -210,13 +207,22 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
   if (shot.output.exr) r.outputs.push_back("exr");
 
   auto tst = Clock::now();
+  // Stills are looked at closely: they get more samples than the frames.
+  RenderSettings still = settings;
+  still.spp = std::max(8, 4 * settings.spp);
   if (shot.output.strip > 0) {
     std::vector<StripRow> strip_rows;
     for (int p = 0; p < P; ++p) {
       StripRow row;
       row.label = panels[size_t(p)].label;
+      const Panel& panel = panels[size_t(p)];
+      for (int i : strip_index) {
+        const int f = frames[size_t(i)];
+        scenes[size_t(p)]->update(panel_scene(prepared, geometry, panel.subjects, panel.offsets, f));
+        row.pictures.push_back(to_picture(render_image(*scenes[size_t(p)], panel.cameras[size_t(f)], still, uint32_t(f)),
+                                          settings.exposure));
+      }
       if (panels[size_t(p)].subjects.size() == 1) srgb8_of(prepared.subjects[size_t(panels[size_t(p)].subjects[0])].spec.colour, row.swatch);
-      row.pictures = std::move(strip_cells[size_t(p)]);
       strip_rows.push_back(std::move(row));
     }
     std::vector<std::string> captions;
@@ -232,13 +238,12 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
   if (shot.output.sequence > 0) {
     const int s = shot.output.sequence_subject;
     SceneDesc desc = sequence_scene(prepared, geometry, s, frames.front(), frames.back(), shot.output.sequence);
-    RenderSettings still = settings;
-    still.width = 2 * W;
-    still.height = W;
-    still.spp = std::max(8, 4 * settings.spp);  // a still is looked at closely: less noise
+    RenderSettings wide = still;
+    wide.width = 2 * W;
+    wide.height = W;
     Camera cam = framing_camera(prepared, {s}, {glm::vec3(0.0f)}, frames.front(), frames.back(), 2.0f, 0.0f);
     EmbreeScene scene(desc);
-    Picture pic = to_picture(render_image(scene, cam, still, 7u), settings.exposure);
+    Picture pic = to_picture(render_image(scene, cam, wide, 7u), settings.exposure);
     draw_labels(pic, prepared, {s});
     write_picture(r.dir / "sequence.png", pic);
     r.outputs.push_back("sequence.png");
