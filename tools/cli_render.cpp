@@ -1,12 +1,14 @@
 #include "tools/cli_render.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "core/error.h"
 #include "core/log.h"
 #include "render/embree_scene.h"
 #include "shot/batch.h"
+#include "shot/golden.h"
 #include "shot/shot_render.h"
 
 namespace strider::cli {
@@ -78,7 +80,47 @@ std::function<bool()> add_render_commands(CLI::App& app) {
   bc->add_flag("--force", b->force, "render even the shots whose outputs are up to date");
   add_override_options(bc, b->o);
 
-  return [r, rc, b, bc]() {
+  struct GoldenArgs {
+    std::vector<std::string> shots;
+    std::string goldens, report = "renders/golden";
+    bool update = false;
+    GoldenOptions g;
+    OverrideArgs o;
+  };
+  auto g = std::make_shared<GoldenArgs>();
+  auto* gc = app.add_subcommand("golden", "golden-image tests of shots (your models too): render, compare with stored images, "
+                                          "report diffs (docs/shots.md)");
+  gc->add_option("SHOTS", g->shots, "shot files to render and compare")->required()->check(CLI::ExistingFile);
+  gc->add_option("--goldens", g->goldens, "folder of golden images: GOLDENS/SHOT_NAME/...")->required();
+  gc->add_option("--report", g->report, "renders, diffs and index.html go here")->default_val(g->report);
+  gc->add_flag("--update-goldens", g->update, "write the goldens from this render (also: STRIDER_UPDATE_GOLDENS=1)");
+  gc->add_option("--threshold", g->g.pixel_threshold, "a pixel fails when a channel differs by more (0-255)")
+      ->default_val(g->g.pixel_threshold)->check(CLI::Range(0, 255));
+  gc->add_option("--fail-share", g->g.max_failing_share, "a file fails when more than this share of pixels fail")
+      ->default_val(g->g.max_failing_share)->check(CLI::Range(0.0, 1.0));
+  add_override_options(gc, g->o);
+
+  return [r, rc, b, bc, g, gc]() {
+    if (*gc) {
+      GoldenOptions opts = g->g;
+      opts.goldens = g->goldens;
+      opts.report = g->report;
+      const char* env = std::getenv("STRIDER_UPDATE_GOLDENS");
+      opts.update = g->update || (env && std::string(env) == "1");
+      opts.overrides = overrides_of(g->o);
+      opts.paths = paths_of(g->o);
+      std::vector<std::filesystem::path> shots(g->shots.begin(), g->shots.end());
+      GoldenReport rep = run_golden(shots, opts);
+      if (opts.update) {
+        log_info("updated " + std::to_string(rep.updated) + " goldens in " + g->goldens);
+        return true;
+      }
+      const std::string summary = std::to_string(rep.files.size() - size_t(rep.failed)) + " of " +
+                                  std::to_string(rep.files.size()) + " golden images match; report " + rep.index.string();
+      if (rep.failed > 0) fail(summary);
+      log_info(summary);
+      return true;
+    }
     if (*rc) {
       ShotSpec shot = read_shot(r->shot, overrides_of(r->o));
       RenderShotOptions opts;

@@ -1,5 +1,6 @@
-// The `render` and `batch` subcommands: shot files → frames, strip,
-// sequence still, video and shot.json (docs/shots.md).
+// The `render`, `batch` and `golden` subcommands: shot files → frames,
+// strip, sequence still, video and shot.json; many of them; and golden-image
+// tests of them (docs/shots.md).
 #pragma once
 #include <CLI/CLI.hpp>
 #include <functional>
