@@ -65,7 +65,7 @@ std::function<bool()> add_render_commands(CLI::App& app) {
   add_override_options(rc, r->o);
 
   struct BatchArgs {
-    std::string manifest, out = "renders/batch", shard;
+    std::string manifest, out, shard;
     int jobs = 1;
     bool force = false;
     OverrideArgs o;

@@ -33,7 +33,7 @@ int count_files(const std::filesystem::path& dir) {
 TEST(Cli, HelpListsSubcommands) {
   std::string out;
   EXPECT_EQ(test::run_strider("--help", &out), 0);
-  for (const char* cmd : {"view", "features", "convert", "export", "synth", "body", "train", "eval", "control"}) EXPECT_NE(out.find(cmd), std::string::npos) << out;
+  for (const char* cmd : {"render", "batch", "golden", "view", "features", "convert", "export", "synth", "body", "train", "eval", "control"}) EXPECT_NE(out.find(cmd), std::string::npos) << out;
   EXPECT_EQ(test::run_strider("view --help", &out), 0);
   EXPECT_NE(out.find("--camera"), std::string::npos);
 }

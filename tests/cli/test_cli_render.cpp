@@ -1,0 +1,62 @@
+// `strider render`, `strider batch` and `strider golden` from the command
+// line: outputs where the user asked, overrides, exit codes, and errors
+// that name the file, line and key while writing nothing.
+#include <gtest/gtest.h>
+
+#include "compose/picture.h"
+#include "core/files.h"
+#include "shot/shot_fixtures.h"
+
+using namespace strider;
+
+TEST(CliRender, RendersAShotWithOverrides) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  auto shot = dir.write("walks.toml", test::tiny_shot("walks"));
+  std::string out;
+  ASSERT_EQ(test::run_strider("render -q " + shot.string() + " -o " + (dir / "out").string() + " --size 48x32 --seconds 0.5", &out), 0) << out;
+  Picture f = read_picture(dir / "out" / "walks" / "frames" / "frame_00000.png");
+  EXPECT_EQ(f.width, 96);
+  EXPECT_EQ(f.height, 32);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "walks" / "frames" / "frame_00004.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "walks" / "frames" / "frame_00005.png"));  // --seconds 0.5 at 10 fps
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "walks" / "shot.json"));
+  EXPECT_EQ(test::run_strider("render --help", &out), 0);
+  EXPECT_NE(out.find("--quality"), std::string::npos);
+}
+
+TEST(CliRender, BadShotIsAClearErrorAndWritesNothing) {
+  test::ScratchDir dir;
+  auto shot = dir.write("bad.toml", "[[segment]]\nduration = 1\n[output]\nstrip = \"eight\"\n");
+  std::string out;
+  EXPECT_EQ(test::run_strider("render " + shot.string() + " -o " + (dir / "out").string(), &out), 2);
+  EXPECT_NE(out.find("bad.toml:4: output.strip: expected a whole number"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  EXPECT_EQ(test::run_strider("render " + shot.string() + " --size 10x", &out), 2);
+  EXPECT_NE(out.find("--size"), std::string::npos) << out;
+}
+
+TEST(CliRender, BatchShardsAndGolden) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  dir.write("a.toml", test::tiny_shot("a"));
+  dir.write("b.toml", test::tiny_shot("b"));
+  auto manifest = dir.write("m.toml", "out = \"renders\"\n[[shot]]\nglob = \"*.toml\"\n");
+  std::string out;
+  // m.toml matches its own glob but is not a shot: the batch says so and names it.
+  EXPECT_EQ(test::run_strider("batch -q " + manifest.string(), &out), 2);
+  EXPECT_NE(out.find("m.toml"), std::string::npos) << out;
+  manifest = dir.write("m.toml", "out = \"renders\"\n[[shot]]\nglob = \"[ab].toml\"\n");
+  ASSERT_EQ(test::run_strider("batch -q " + manifest.string() + " --shard 2/2", &out), 0) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "renders" / "b" / "shot.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "renders" / "a"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "renders" / "index.html"));
+  EXPECT_EQ(test::run_strider("batch -q " + manifest.string() + " --shard 3/2", &out), 2);
+  // golden: write, then compare clean; the report lands where asked.
+  const std::string golden = "golden -q " + (dir / "a.toml").string() + " --goldens " + (dir / "g").string() +
+                             " --report " + (dir / "report").string();
+  ASSERT_EQ(test::run_strider(golden + " --update-goldens", &out), 0) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "g" / "a" / "strip.png"));
+  EXPECT_EQ(test::run_strider(golden, &out), 0) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "report" / "index.html"));
+}
