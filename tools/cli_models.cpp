@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "shot/any_motion.h"
 #include "core/log.h"
 #include "motion/features.h"
 #include "shot/eval_report.h"
@@ -41,6 +42,7 @@ struct TrainArgs {
 // --skeleton-for SUBJECT=FILE.asf pairs.
 DatasetOptions dataset_options(const std::vector<std::string>& skeleton_for) {
   DatasetOptions o;
+  o.read_clip = [](const std::filesystem::path& p, const LoadOptions& lo) { return load_any_motion(p, lo); };  // AMASS too
   for (const std::string& kv : skeleton_for) {
     size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())

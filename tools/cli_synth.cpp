@@ -10,6 +10,7 @@
 #include "motion/motion_npz.h"
 #include "motion/pose_fit.h"
 #include "motion/replay_control.h"
+#include "shot/any_motion.h"
 #include "synth/control_range.h"
 #include "synth/synthesizer.h"
 
@@ -48,6 +49,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
     paths.models = a->models;
     paths.data = a->data;
     paths.data_options.skeleton_for_subject["35"] = "09.asf";
+    paths.data_options.read_clip = [](const std::filesystem::path& p, const LoadOptions& lo) { return load_any_motion(p, lo); };
     std::error_code ec;
     std::filesystem::path ae = std::filesystem::path(a->models) / "tae.safetensors";
     ControlRange range;

@@ -38,7 +38,10 @@ Picture make_strip(const std::vector<StripPanel>& panels, const std::string& tit
 
 Picture make_grid_strip(const std::vector<StripRow>& rows, const std::vector<std::string>& captions,
                         const std::string& title, int cell_height) {
-  const int title_h = 34, caption_h = 22, gap = 4, label_w = 150;
+  const int title_h = 34, caption_h = 22, gap = 4;
+  size_t longest = 0;
+  for (const StripRow& r : rows) longest = std::max(longest, r.label.size());
+  const int label_w = std::max(150, 36 + 8 * int(longest));  // DejaVu Sans 14 px: about 8 px a character
   int cell_w = cell_height;
   if (!rows.empty() && !rows[0].pictures.empty()) {
     const Picture& p = rows[0].pictures[0];

@@ -1,6 +1,8 @@
 #include "shot/shot_subjects.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <mutex>
 
 #include "core/error.h"
@@ -67,6 +69,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
         sp.models = paths.models;
         sp.data = paths.data;
         sp.data_options.skeleton_for_subject["35"] = "09.asf";
+        sp.data_options.read_clip = [](const std::filesystem::path& p, const LoadOptions& lo) { return load_any_motion(p, lo); };
         log_info("loading the " + kind + " synthesizer from " + paths.models.string() +
                  (spec.kind == SubjectKind::Nn ? " and its clips from " + paths.data.string() : ""));
         synth = std::make_unique<Synthesizer>(kind, sp);
@@ -96,7 +99,13 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
         betas = *spec.betas;
         betas.resize(size_t(body->shapes()), 0.0);
       }
-      s.fit = fit_body(*body, s.motion, true, spec.betas ? &betas : nullptr);
+      // Fit only as far as the shot renders (a quick look at 2 s of a long clip fits 2 s).
+      JointMotion fitted = s.motion;
+      if (shot.end_s >= 0) {
+        const int keep = std::clamp(int(std::lround(shot.end_s * 60)) + 1, 1, s.motion.frames());
+        fitted.positions.resize(size_t(keep) * kJoints);
+      }
+      s.fit = fit_body(*body, fitted, true, spec.betas ? &betas : nullptr);
       s.shape = shape_body(*body, s.fit.betas);
       s.fit_seconds = seconds_since(t1);
     }
@@ -108,7 +117,8 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
 
 PosedBody posed_body(const SubjectMotion& s, int frame) {
   PosedBody posed;
-  pose_body(*s.body, s.shape, s.fit.poses[size_t(subject_frame(s, frame))], posed);
+  const int f = std::min(subject_frame(s, frame), int(s.fit.poses.size()) - 1);
+  pose_body(*s.body, s.shape, s.fit.poses[size_t(f)], posed);
   return posed;
 }
 

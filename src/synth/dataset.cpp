@@ -45,7 +45,7 @@ std::vector<DatasetClip> load_clips(const std::filesystem::path& dir, const Data
       lo.skeleton = (asf.is_absolute() ? asf : p.parent_path() / asf).string();
     }
     try {
-      JointMotion m = load_motion(p, lo);
+      JointMotion m = options.read_clip ? options.read_clip(p, lo) : load_motion(p, lo);
       clips.push_back({p.stem().string(), subject, p, compute_features(m)});
     } catch (const InputError& e) {
       if (!options.skip_unreadable) throw;

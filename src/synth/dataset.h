@@ -3,12 +3,14 @@
 // stride 120 (DESIGN.md "Windows"); per-channel normalization; mirroring.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "motion/features.h"
+#include "motion/load.h"
 #include "nn/tensor.h"
 
 namespace strider {
@@ -26,6 +28,11 @@ struct DatasetOptions {
   // has no ASF of its own (CMU subject 35 uses subject 09's bone set: {"35", "09.asf"}).
   std::map<std::string, std::string> skeleton_for_subject;
   bool skip_unreadable = true;  // warn and go on; false: the first error stops the load
+  // Reads one clip (default: motion/load.h). Layers above synth/ put a wider
+  // reader here: the CLI and shots pass shot/any_motion.h, so AMASS .npz
+  // files (joints through the SMPL-style body, body/ sits above synth/) train
+  // and evaluate like CMU clips.
+  std::function<JointMotion(const std::filesystem::path&, const LoadOptions&)> read_clip;
 };
 
 // The subject id of a clip file name: "16_15.amc" → "16", "105_03.bvh" → "105";

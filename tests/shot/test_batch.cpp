@@ -85,6 +85,28 @@ TEST(Batch, ShardsTogetherEqualTheUnshardedBatch) {
   EXPECT_NE(read_file(dir / "sharded" / "index.html").find("b/strip.png"), std::string::npos);
 }
 
+TEST(Batch, ShippedScenesShardedEqualUnsharded) {
+  // The check on the shipped scenes (every scene in scenes/, the three
+  // synthesizers and the replays' ground truth), at a few pixels and frames.
+  if (test::cmu_dir().empty()) GTEST_SKIP() << "no ../shared/mocap/cmu (motion matching and the replays need it)";
+  test::ScratchDir dir;
+  const std::filesystem::path manifest = std::filesystem::path(STRIDER_TEST_DIR) / ".." / "scenes" / "batches" / "shipped.toml";
+  BatchOptions o;
+  o.overrides.width = 32, o.overrides.height = 18, o.overrides.spp = 1, o.overrides.fps = 5, o.overrides.seconds = 0.4;
+  o.out_root = dir / "whole";
+  BatchReport whole = run_batch(manifest, o);
+  EXPECT_EQ(whole.rendered, int(manifest_shots(manifest).size()));
+  o.out_root = dir / "sharded";
+  o.shard = {1, 2};
+  BatchReport one = run_batch(manifest, o);
+  o.shard = {2, 2};
+  BatchReport two = run_batch(manifest, o);
+  EXPECT_EQ(one.rendered + two.rendered, whole.rendered);
+  auto a = outputs_of(dir / "whole"), b = outputs_of(dir / "sharded");
+  ASSERT_EQ(a.size(), b.size());
+  for (auto& [path, bytes] : a) EXPECT_TRUE(b.count(path) && b[path] == bytes) << path;
+}
+
 TEST(Batch, SkipsUpToDateShotsAndRedoesChangedOnes) {
   test::ScratchDir dir;
   write_batch(dir);
