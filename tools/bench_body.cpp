@@ -22,6 +22,23 @@ using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // Skating (DESIGN.md) of whole motions, as features from their world joints.
+// Mean angle, over frames and joints, of the change in each local rotation's
+// per-frame rotation (an angular acceleration, degrees per frame²); adds the
+// number of terms to `count`.
+double rotation_jitter(const std::vector<BodyPose>& poses, long& count) {
+  double sum = 0;
+  long n = 0;
+  for (size_t f = 1; f + 1 < poses.size(); ++f)
+    for (int j = 0; j < kSmplJoints; ++j) {
+      const Eigen::Matrix3d a = poses[f].rotations[size_t(j)] * poses[f - 1].rotations[size_t(j)].transpose();
+      const Eigen::Matrix3d b = poses[f + 1].rotations[size_t(j)] * poses[f].rotations[size_t(j)].transpose();
+      sum += Eigen::AngleAxisd(b * a.transpose()).angle() * 180 / 3.14159265358979;
+      ++n;
+    }
+  count += n;
+  return sum;
+}
+
 MotionMetrics skating(const std::vector<JointMotion>& motions) {
   std::vector<Features> fs;
   int length = 0;
@@ -41,7 +58,9 @@ int bench_body(const std::string& body_path, const std::string& data, int repeat
   o.skeleton_for_subject["35"] = "09.asf";
   std::vector<DatasetClip> clips = load_clips(data, o);
   Split split;
-  std::vector<JointMotion> raw, locked, fitted;
+  std::vector<JointMotion> raw, locked, fitted, unsmoothed;
+  double jitter = 0, jitter_raw = 0;
+  long jitter_n = 0;
   double fit_ms = 0, skin_ms = 0, sum = 0, worst = 0, target_sum = 0, target_worst = 0;
   long frames = 0, joints = 0;
   for (int id : clips_with_role(clips, split, "test")) {
@@ -74,6 +93,24 @@ int bench_body(const std::string& body_path, const std::string& data, int repeat
     }
     fitted.push_back(f);
     frames += m.frames();
+    // The same fit without the temporal smoothing, side by side.
+    FitOptions plain;
+    plain.smooth_sigma = 0;
+    BodyFit raw_fit = fit_body(body, l, true, nullptr, plain);
+    JointMotion u = m;
+    for (int t = 0; t < m.frames(); ++t) {
+      pose_joints(body, shape, raw_fit.poses[size_t(t)], posed);
+      for (int j = 0; j < kJoints; ++j) {
+        int s = kSmplOf21[size_t(j)];
+        if (s < 0) continue;
+        const Eigen::Vector3d p = posed.joints[size_t(s)] + posed.global_rotations[size_t(s)] * raw_fit.offsets[size_t(j)];
+        u.at(t, j) = Vec3(p.x(), p.y(), p.z());
+      }
+    }
+    unsmoothed.push_back(u);
+    jitter += rotation_jitter(fit.poses, jitter_n);
+    long unused = 0;
+    jitter_raw += rotation_jitter(raw_fit.poses, unused);
   }
   // Skinning + normals of one posed frame, median of `repeat`.
   {
@@ -89,7 +126,7 @@ int bench_body(const std::string& body_path, const std::string& data, int repeat
     std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
     skin_ms = ms[ms.size() / 2];
   }
-  MotionMetrics a = skating(raw), b = skating(locked), c = skating(fitted);
+  MotionMetrics a = skating(raw), b = skating(locked), c = skating(fitted), d = skating(unsmoothed);
   std::printf("test subjects: %zu clips, %ld frames\n", raw.size(), frames);
   std::printf("skinning + normals: %.2f ms per frame (median of %d)\n", skin_ms, repeat);
   std::printf("fit (shape once, pose per frame): %.3f ms per frame\n", fit_ms / double(frames));
@@ -99,6 +136,12 @@ int bench_body(const std::string& body_path, const std::string& data, int repeat
               100 * sum / double(joints), 100 * worst);
   std::printf("foot skating, cm/s (skate ratio): mocap %.2f (%.3f), foot-locked joints %.2f (%.3f), fitted body %.2f (%.3f)\n",
               a.skate_cm_s, a.skate_ratio, b.skate_cm_s, b.skate_ratio, c.skate_cm_s, c.skate_ratio);
+  std::printf("temporal smoothing of the fitted rotations (sigma %.1f frames, then %d LM steps), same clips:\n",
+              FitOptions{}.smooth_sigma, FitOptions{}.refine_after_smoothing);
+  std::printf("  rotation jitter (mean |angular acceleration|, deg/frame^2): smoothed %.3f, unsmoothed %.3f (ratio %.2f)\n",
+              jitter / double(jitter_n), jitter_raw / double(jitter_n), jitter / jitter_raw);
+  std::printf("  fitted body skating, cm/s: smoothed %.2f (%.3f), unsmoothed %.2f (%.3f)\n", c.skate_cm_s, c.skate_ratio,
+              d.skate_cm_s, d.skate_ratio);
   return 0;
 }
 

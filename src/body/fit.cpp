@@ -1,5 +1,7 @@
 #include "body/fit.h"
 
+#include "core/math.h"
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -109,6 +111,27 @@ std::vector<double> fit_shape(const BodyModel& b, const JointMotion& m) {
   return std::vector<double>(beta.data(), beta.data() + B);
 }
 
+// Twist of a limb's root (shoulder or hip) about its bone so the limb's
+// hinge (elbow, knee) lies across the plane the targets bend in. A swing
+// alone leaves the twist to chance: the joints still land, but the elbow or
+// knee then bends about the wrong axis and the skin twists. `rest_hinge`
+// is the hinge in the rest pose, signed by anatomy (a flexed limb bends
+// towards its flexion side); `bend` = (bone) × (next bone) from the targets;
+// `fallback` is the hinge to keep when the limb is nearly straight and the
+// plane is undefined. Between 6° and 17° of bend the two blend smoothly.
+M3 twist_to_bend_plane(const M3& G, const V3& rest_hinge, const V3& bone, const V3& next, const V3& fallback) {
+  const V3 d = bone.normalized();
+  auto across = [&](const V3& v) { return V3(v - d * d.dot(v)); };
+  const V3 bend = d.cross(next.normalized());
+  const double w = smoothstep((bend.norm() - 0.1) / 0.2);
+  V3 want = across(w * (bend.norm() > 1e-9 ? V3(bend.normalized()) : V3::Zero()) + (1 - w) * across(fallback).normalized());
+  V3 have = across(G * rest_hinge);
+  if (want.norm() < 1e-6 || have.norm() < 1e-6) return G;
+  want.normalize(), have.normalize();
+  const double angle = std::atan2(d.dot(have.cross(want)), have.dot(want));
+  return Eigen::AngleAxisd(angle, d).toRotationMatrix() * G;
+}
+
 BodyPose fit_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, int frame) {
   BodyPose pose;
   std::array<M3, kSmplJoints> G;
@@ -169,6 +192,16 @@ BodyPose fit_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, 
       continue;
     }
     G[size_t(j)] = swing(from.normalized(), to.normalized()) * G[size_t(parent)];
+    if (j == kLShoulderS || j == kRShoulderS || j == kLHipS || j == kRHipS) {
+      const bool arm = j == kLShoulderS || j == kRShoulderS;
+      const int mid = of[size_t(child)];  // elbow or knee (21-joint index)
+      const int end = arm ? (j == kLShoulderS ? kLWrist : kRWrist) : (j == kLHipS ? kLAnkle : kRAnkle);
+      // Elbows flex towards the front (+z in the rest pose), knees towards the back.
+      const V3 rest_hinge = (J(child) - J(j)).cross(V3(0, 0, arm ? 1 : -1)).normalized();
+      // Nearly straight: an arm keeps the swing's twist, a leg its knee hinge as the pelvis (the hip line) carries it.
+      const V3 fallback = arm ? V3(G[size_t(j)] * rest_hinge) : V3(G[kPelvis] * rest_hinge);
+      G[size_t(j)] = twist_to_bend_plane(G[size_t(j)], rest_hinge, to, T(end) - T(mid), fallback);
+    }
     if (j == kSpine3) {
       // Twist about the spine so the shoulder line matches too.
       M3 r = frame_of(J(kLShoulderS) - J(kRShoulderS), J(kNeckS) - J(kSpine3));
@@ -245,7 +278,43 @@ void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, i
   }
 }
 
-BodyFit fit_body(const BodyModel& b, const JointMotion& m, bool markers, const std::vector<double>* fixed_betas) {
+// Gaussian smoothing (σ in frames) of every joint's local rotation and of
+// the translation over time: quaternions sign-aligned to their neighbours,
+// weighted, renormalized. The fit follows each frame's targets on its own;
+// this removes the frame-to-frame jitter of what the targets leave open.
+void smooth_poses(std::vector<BodyPose>& poses, double sigma) {
+  const int n = int(poses.size()), radius = int(std::ceil(3 * sigma));
+  if (n < 3 || sigma <= 0) return;
+  std::vector<double> w(static_cast<size_t>(2 * radius + 1));
+  for (int d = -radius; d <= radius; ++d) w[size_t(d + radius)] = std::exp(-0.5 * d * d / (sigma * sigma));
+  const std::vector<BodyPose> in = poses;
+  for (int j = 0; j < kSmplJoints; ++j) {
+    std::vector<Eigen::Quaterniond> q(static_cast<size_t>(n));
+    for (int f = 0; f < n; ++f) {
+      q[size_t(f)] = Eigen::Quaterniond(in[size_t(f)].rotations[size_t(j)]);
+      if (f > 0 && q[size_t(f)].dot(q[size_t(f - 1)]) < 0) q[size_t(f)].coeffs() *= -1;
+    }
+    for (int f = 0; f < n; ++f) {
+      Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+      for (int d = -radius; d <= radius; ++d) sum += w[size_t(d + radius)] * q[size_t(std::clamp(f + d, 0, n - 1))].coeffs();
+      Eigen::Quaterniond r;
+      r.coeffs() = sum.normalized();
+      poses[size_t(f)].rotations[size_t(j)] = r.toRotationMatrix();
+    }
+  }
+  for (int f = 0; f < n; ++f) {
+    V3 sum = V3::Zero();
+    double wsum = 0;
+    for (int d = -radius; d <= radius; ++d) {
+      sum += w[size_t(d + radius)] * in[size_t(std::clamp(f + d, 0, n - 1))].translation;
+      wsum += w[size_t(d + radius)];
+    }
+    poses[size_t(f)].translation = sum / wsum;
+  }
+}
+
+BodyFit fit_body(const BodyModel& b, const JointMotion& m, bool markers, const std::vector<double>* fixed_betas,
+                 const FitOptions& options) {
   BodyFit fit;
   fit.betas = fixed_betas ? *fixed_betas : fit_shape(b, m);
   BodyShape s = shape_body(b, fit.betas);
@@ -264,6 +333,13 @@ BodyFit fit_body(const BodyModel& b, const JointMotion& m, bool markers, const s
     for (auto& o : sum) o /= double(m.frames());
     fit.offsets = sum;
     for (int f = 0; f < m.frames(); ++f) refine_pose(b, s, m, f, fit.poses[size_t(f)], fit.offsets, 3);
+  }
+  if (options.smooth_sigma > 0) {
+    // Smooth over time, then pull each frame back onto its targets: the
+    // refinement restores planted feet (a smoothing alone undid the foot
+    // locking) while its damping keeps the smoothed twists.
+    smooth_poses(fit.poses, options.smooth_sigma);
+    for (int f = 0; f < m.frames(); ++f) refine_pose(b, s, m, f, fit.poses[size_t(f)], fit.offsets, options.refine_after_smoothing);
   }
   double total = 0;
   long n = 0;

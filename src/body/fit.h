@@ -11,7 +11,10 @@
 //     the centroid of pelvis and hips meets the targets'; every other
 //     bone the shortest swing from its parent's frame onto the target
 //     direction (twist inherited down the chain), spine3 twisted to the
-//     shoulder line; then local rotations R_j = G_parentᵀ G_j, refined by a
+//     shoulder line, shoulders and hips twisted so the elbow and knee hinges
+//     lie across the plane their limb bends in (straight limbs: the arm keeps
+//     the swing's twist, the leg the pelvis's); then local rotations
+//     R_j = G_parentᵀ G_j, refined by a
 //     few Levenberg–Marquardt steps on the joint positions
 #pragma once
 #include <vector>
@@ -51,8 +54,19 @@ struct BodyFit {
 // Shape, then poses; with `markers`, three rounds of estimating the offsets
 // (the mean target in each joint's frame, over the sequence) and refining
 // the poses with them.
+// Temporal smoothing after the per-frame fits: a Gaussian of `smooth_sigma`
+// frames over every local rotation (and the translation), then
+// `refine_after_smoothing` LM steps per frame back onto the targets.
+struct FitOptions {
+  double smooth_sigma = 1.5;
+  int refine_after_smoothing = 2;
+};
+
 // `fixed_betas`, when given, replaces the shape fit (a user-chosen body shape).
 BodyFit fit_body(const BodyModel& body, const JointMotion& motion, bool markers = true,
-                 const std::vector<double>* fixed_betas = nullptr);
+                 const std::vector<double>* fixed_betas = nullptr, const FitOptions& options = {});
+
+// The smoothing fit_body applies (exposed for tests).
+void smooth_poses(std::vector<BodyPose>& poses, double sigma);
 
 }  // namespace strider

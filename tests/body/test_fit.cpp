@@ -116,3 +116,71 @@ TEST(BodyFit, MarkerOffsetsAbsorbASkeletonThatPutsJointsElsewhere) {
   EXPECT_LT(markers.max_error_m, 0.005);
   EXPECT_NEAR(markers.offsets[kHips].y(), -0.04, 0.01) << "the offset found is the one put in";
 }
+
+namespace {
+
+// Angle (radians) between two rotations.
+double angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+// Limbs whose roots are twisted about their bones and whose elbows and knees
+// flex about their anatomical hinges (elbows to the front, knees to the back).
+BodyPose twisted_limbs_pose() {
+  BodyPose p;
+  p.rotations[kLShoulderS] = rot(0, 0, -1.1) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  p.rotations[kRShoulderS] = rot(0, 0, 1.0) * Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  p.rotations[kLElbowS] = Eigen::AngleAxisd(1.1, -Eigen::Vector3d::UnitY()).toRotationMatrix();
+  p.rotations[kRElbowS] = Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  p.rotations[kLHipS] = rot(-0.6, 0.45, 0);
+  p.rotations[kRHipS] = rot(-0.3, -0.35, 0);
+  p.rotations[kLKneeS] = Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  p.rotations[kRKneeS] = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return p;
+}
+
+}  // namespace
+
+TEST(BodyFit, LimbTwistComesFromTheBendPlane) {
+  // Joint positions alone do not fix a limb's twist; the bend plane does. The
+  // fitted shoulders, hips, elbows and knees must match the true rotations,
+  // and so must the skin.
+  const BodyModel& b = neutral();
+  BodyShape s = shape_body(b, std::vector<double>(size_t(b.shapes()), 0.0));
+  BodyPose truth = twisted_limbs_pose();
+  PosedBody p, q;
+  pose_body(b, s, truth, p);
+  JointMotion m;
+  m.fps = 60;
+  m.positions.resize(kJoints);
+  for (int t = 0; t < kJoints; ++t) {
+    Eigen::Vector3d x = joint21_of(p, t);
+    m.at(0, t) = Vec3(x.x(), x.y(), x.z());
+  }
+  BodyPose fit = fit_pose(b, s, m, 0);
+  for (int j : {kLShoulderS, kRShoulderS, kLElbowS, kRElbowS, kLHipS, kRHipS, kLKneeS, kRKneeS})
+    EXPECT_LT(angle_between(fit.rotations[size_t(j)], truth.rotations[size_t(j)]), 0.12) << kSmplJointNames[size_t(j)];
+  pose_body(b, s, fit, q);
+  double worst = 0;
+  for (Eigen::Index v = 0; v < p.vertices.rows(); ++v) worst = std::max(worst, (p.vertices.row(v) - q.vertices.row(v)).norm());
+  EXPECT_LT(worst, 0.03) << "metres, worst vertex";
+}
+
+TEST(BodyFit, TemporalSmoothingRemovesJitterAndKeepsSteadyMotion) {
+  // A steady turn of the elbow (a ramp) with twist jitter on the shoulder.
+  std::vector<BodyPose> poses(40);
+  for (int f = 0; f < 40; ++f) {
+    poses[size_t(f)].rotations[kLElbowS] = Eigen::AngleAxisd(0.02 * f, -Eigen::Vector3d::UnitY()).toRotationMatrix();
+    poses[size_t(f)].rotations[kLShoulderS] = Eigen::AngleAxisd(f % 2 ? 0.05 : -0.05, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    poses[size_t(f)].translation = Eigen::Vector3d(0.01 * f, 0, 0);
+  }
+  std::vector<BodyPose> smooth = poses;
+  smooth_poses(smooth, 1.5);
+  for (int f = 10; f < 30; ++f) {
+    // The ramp and the steady walk stay where they were (a Gaussian keeps linear motion)...
+    EXPECT_LT(angle_between(smooth[size_t(f)].rotations[kLElbowS], poses[size_t(f)].rotations[kLElbowS]), 1e-3) << f;
+    EXPECT_NEAR(smooth[size_t(f)].translation.x(), 0.01 * f, 1e-9);
+    // ...and the ±0.05 rad alternation all but vanishes.
+    EXPECT_LT(Eigen::AngleAxisd(smooth[size_t(f)].rotations[kLShoulderS]).angle(), 0.005) << f;
+  }
+}
