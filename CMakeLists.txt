@@ -41,7 +41,7 @@ function(strider_stage name)
   target_link_libraries(strider_${name} PUBLIC ${ARGN})
 endfunction()
 
-strider_stage(core Eigen3::Eigen PkgConfig::LIBZIP Threads::Threads nlohmann_json::nlohmann_json)
+strider_stage(core Eigen3::Eigen PkgConfig::LIBZIP Threads::Threads nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_include_directories(strider_core PUBLIC ${GLM_INCLUDE_DIR})
 target_compile_definitions(strider_core PUBLIC GLM_FORCE_XYZW_ONLY
   STRIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" STRIDER_VERSION="${PROJECT_VERSION}")

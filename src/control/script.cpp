@@ -11,6 +11,7 @@
 #include "core/log.h"
 #include "core/math.h"
 #include "core/text.h"
+#include "core/toml_fields.h"
 
 namespace strider {
 
@@ -19,41 +20,21 @@ namespace {
 constexpr double kFps = 60;
 constexpr double kPi = 3.14159265358979323846;
 
-struct Ctx {
-  std::string file;
-  std::filesystem::path base;
-  ControlScriptInfo* info;
-  int line(const toml::node& n) const { return int(n.source().begin.line); }
-  [[noreturn]] void error(const toml::node& n, const std::string& key, const std::string& msg) const {
-    fail(Where{file, line(n), key}, msg);
-  }
+struct Ctx : TomlFields {
+  ControlScriptInfo* info = nullptr;
 };
 
+// Like TomlFields::check_keys, for a fixed list plus extra keys (a host file's).
 void check_keys(const Ctx& c, const toml::table& t, const std::string& part, std::initializer_list<const char*> allowed,
                 const std::vector<std::string>& also = {}) {
-  std::set<std::string> ok(allowed.begin(), allowed.end());
-  ok.insert(also.begin(), also.end());
-  for (auto& [k, v] : t) {
-    if (ok.count(std::string(k.str()))) continue;
-    std::string list;
-    for (auto* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-    for (auto& a : also) list += ", " + a;
-    c.error(v, part + "." + std::string(k.str()), "unknown key; expected one of: " + list);
-  }
+  std::vector<std::string> keys(allowed.begin(), allowed.end());
+  keys.insert(keys.end(), also.begin(), also.end());
+  c.check_keys(t, part, keys);
 }
 
-// An optional number; integers are accepted where floats are expected.
 double number(const Ctx& c, const toml::table& t, const std::string& part, const char* key, double fallback,
               double lo = -1e9, double hi = 1e9) {
-  const toml::node* n = t.get(key);
-  if (!n) return fallback;
-  double v;
-  if (auto f = n->value_exact<double>()) v = *f;
-  else if (auto i = n->value_exact<int64_t>()) v = double(*i);
-  else c.error(*n, part + "." + key, "expected a number");
-  if (!std::isfinite(v) || v < lo || v > hi)
-    c.error(*n, part + "." + key, "expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " + std::to_string(v));
-  return v;
+  return c.number(t, part, key, fallback, lo, hi);
 }
 
 double required(const Ctx& c, const toml::table& t, const toml::node& where, const std::string& part, const char* key,
@@ -237,15 +218,13 @@ double ease_in_out(double t) { return smoothstep(t); }
 ControlSignal parse_control_script(const std::string& text_in, const std::string& name, const std::filesystem::path& base,
                                    const ReplayLoader& replay, ControlScriptInfo* info,
                                    const std::vector<std::string>& host_keys) {
-  toml::table t;
-  try {
-    t = toml::parse(text_in, name);
-  } catch (const toml::parse_error& e) {
-    fail(Where{name, int(e.source().begin.line)}, std::string(e.description()));
-  }
+  toml::table t = parse_toml(text_in, name);
   ControlScriptInfo local;
   if (!info) info = &local;
-  Ctx c{name, base, info};
+  Ctx c;
+  c.file = name;
+  c.base = base;
+  c.info = info;
   check_keys(c, t, "script", {"segment", "keyframes", "path", "trace", "replay", "control"}, host_keys);
   if (const toml::node* n = t.get("control")) {
     auto other = n->value_exact<std::string>();

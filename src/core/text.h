@@ -36,4 +36,7 @@ std::string format_number(double v, const char* printf_format = "%.3f");
 double parse_double(std::string_view token, const Where& where);
 long long parse_int(std::string_view token, const Where& where);
 
+// Text safe inside HTML element content and attribute values (& < > " escaped).
+std::string html_escape(const std::string& text);
+
 }  // namespace strider

@@ -1,7 +1,6 @@
 #include "shot/batch.h"
 
 #include <fnmatch.h>
-#include <toml++/toml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -12,7 +11,9 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/text.h"
 #include "core/log.h"
+#include "core/toml_fields.h"
 #include "shot/shot_sidecar.h"
 
 namespace strider {
@@ -30,18 +31,6 @@ std::vector<std::filesystem::path> expand_glob(const std::filesystem::path& patt
   return out;
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
-
 }  // namespace
 
 Shard parse_shard(const std::string& text) {
@@ -55,22 +44,11 @@ Shard parse_shard(const std::string& text) {
 }
 
 std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& manifest, std::filesystem::path* out_root) {
-  toml::table t;
-  try {
-    t = toml::parse(read_file(manifest), manifest.string());
-  } catch (const toml::parse_error& e) {
-    fail(Where{manifest.string(), int(e.source().begin.line)}, std::string(e.description()));
-  }
-  const std::filesystem::path base = manifest.parent_path();
-  auto resolve = [&](const std::string& p) { return std::filesystem::path(p).is_relative() ? base / p : std::filesystem::path(p); };
-  for (auto& [k, v] : t)
-    if (k.str() != "out" && k.str() != "shot")
-      fail(Where{manifest.string(), int(v.source().begin.line), std::string(k.str())}, "unknown key; expected out or [[shot]]");
-  if (const toml::node* n = t.get("out")) {
-    auto s = n->value_exact<std::string>();
-    if (!s) fail(Where{manifest.string(), int(n->source().begin.line), "out"}, "expected a folder path");
-    if (out_root) *out_root = resolve(*s);
-  }
+  const toml::table t = parse_toml(read_file(manifest), manifest.string());
+  const TomlFields c{manifest.string(), manifest.parent_path()};
+  auto resolve = [&](const std::string& p) { return c.resolve(p); };
+  c.check_keys(t, "", {"out", "shot"});
+  if (t.get("out") && out_root) *out_root = resolve(c.text(t, "", "out", ""));
   const toml::array* shots = t.get("shot") ? t.get("shot")->as_array() : nullptr;
   if (!shots || !shots->is_array_of_tables() || shots->empty())
     fail(Where{manifest.string(), 0, "shot"}, "expected [[shot]] tables with file = \"...\" or glob = \"...\"");
@@ -79,11 +57,9 @@ std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& m
     const toml::table& s = *(*shots)[i].as_table();
     const int line = int(s.source().begin.line);
     const std::string where = "shot[" + std::to_string(i) + "]";
-    auto file = s.get("file") ? s.get("file")->value_exact<std::string>() : std::nullopt;
-    auto glob = s.get("glob") ? s.get("glob")->value_exact<std::string>() : std::nullopt;
-    for (auto& [k, v] : s)
-      if (k.str() != "file" && k.str() != "glob")
-        fail(Where{manifest.string(), int(v.source().begin.line), where + "." + std::string(k.str())}, "unknown key; expected file or glob");
+    c.check_keys(s, where, {"file", "glob"});
+    auto file = s.get("file") ? std::optional<std::string>(c.text(s, where, "file", "")) : std::nullopt;
+    auto glob = s.get("glob") ? std::optional<std::string>(c.text(s, where, "glob", "")) : std::nullopt;
     if (bool(file) == bool(glob)) fail(Where{manifest.string(), line, where}, "expected exactly one of file = \"...\" or glob = \"...\"");
     std::vector<std::filesystem::path> found;
     if (file) {

@@ -7,6 +7,7 @@
 #include "compose/exr_aovs.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/text.h"
 #include "core/log.h"
 
 namespace strider {
@@ -14,12 +15,6 @@ namespace {
 
 Picture picture_of(const std::filesystem::path& p) {
   return p.extension() == ".exr" ? aov_mosaic(p) : read_picture(p);
-}
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
-  return o;
 }
 
 std::string flat(const std::string& rel) {

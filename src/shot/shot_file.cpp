@@ -1,7 +1,5 @@
 #include "shot/shot_file.h"
 
-#include <toml++/toml.h>
-
 #include <cmath>
 #include <set>
 
@@ -9,6 +7,7 @@
 #include "control/script.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/toml_fields.h"
 #include "motion/features.h"
 #include "motion/replay_control.h"
 #include "shot/any_motion.h"
@@ -16,69 +15,7 @@
 namespace strider {
 namespace {
 
-struct Ctx {
-  std::string file;
-  std::filesystem::path base;
-  int line(const toml::node& n) const { return int(n.source().begin.line); }
-  [[noreturn]] void error(const toml::node& n, const std::string& key, const std::string& msg) const {
-    fail(Where{file, line(n), key}, msg);
-  }
-  std::filesystem::path resolve(const std::string& p) const {
-    std::filesystem::path path = p;
-    return path.is_relative() ? base / path : path;
-  }
-};
-
-void check_keys(const Ctx& c, const toml::table& t, const std::string& part, const std::vector<std::string>& allowed) {
-  std::set<std::string> ok(allowed.begin(), allowed.end());
-  for (auto& [k, v] : t) {
-    if (ok.count(std::string(k.str()))) continue;
-    std::string list;
-    for (auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    c.error(v, part + "." + std::string(k.str()), "unknown key; expected one of: " + list);
-  }
-}
-
-double number(const Ctx& c, const toml::table& t, const std::string& part, const char* key, double fallback, double lo, double hi) {
-  const toml::node* n = t.get(key);
-  if (!n) return fallback;
-  double v = 0;
-  if (auto f = n->value_exact<double>()) v = *f;
-  else if (auto i = n->value_exact<int64_t>()) v = double(*i);
-  else c.error(*n, part + "." + key, "expected a number");
-  if (!std::isfinite(v) || v < lo || v > hi) {
-    char msg[160];
-    std::snprintf(msg, sizeof msg, "expected a value in [%g, %g], found %g", lo, hi, v);
-    c.error(*n, part + "." + key, msg);
-  }
-  return v;
-}
-
-int integer(const Ctx& c, const toml::table& t, const std::string& part, const char* key, int fallback, int lo, int hi) {
-  const toml::node* n = t.get(key);
-  if (!n) return fallback;
-  auto i = n->value_exact<int64_t>();
-  if (!i) c.error(*n, part + "." + key, "expected a whole number");
-  if (*i < lo || *i > hi)
-    c.error(*n, part + "." + key, "expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " + std::to_string(*i));
-  return int(*i);
-}
-
-bool boolean(const Ctx& c, const toml::table& t, const std::string& part, const char* key, bool fallback) {
-  const toml::node* n = t.get(key);
-  if (!n) return fallback;
-  auto b = n->value_exact<bool>();
-  if (!b) c.error(*n, part + "." + key, "expected true or false");
-  return *b;
-}
-
-std::string text(const Ctx& c, const toml::table& t, const std::string& part, const char* key, const std::string& fallback) {
-  const toml::node* n = t.get(key);
-  if (!n) return fallback;
-  auto s = n->value_exact<std::string>();
-  if (!s) c.error(*n, part + "." + key, "expected a string");
-  return *s;
-}
+using Ctx = TomlFields;
 
 // One of `choices`, by name.
 template <typename E>
@@ -147,18 +84,18 @@ SubjectSpec default_subject(SubjectKind k) {
 }
 
 SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& part) {
-  check_keys(c, t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "lock_feet", "camera"});
+  c.check_keys(t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "lock_feet", "camera"});
   if (!t.get("kind")) c.error(t, part + ".kind", "missing (required): one of truth, tae, convae, nn, motion");
   std::vector<std::pair<const char*, SubjectKind>> kinds;
   for (auto& d : kKinds) kinds.push_back({d.name, d.kind});
   SubjectSpec s = default_subject(choice(c, t, part, "kind", SubjectKind::Tae, kinds));
   s.line = c.line(t);
-  s.label = text(c, t, part, "label", s.label);
+  s.label = c.text(t, part, "label", s.label);
   for (const char* key : {"colour", "color"})
     if (const toml::node* n = t.get(key)) s.colour = colour_of(c, *n, part + "." + key);
   s.show = choice(c, t, part, "show", ShowMode::Mesh,
                   {{"mesh", ShowMode::Mesh}, {"skeleton", ShowMode::Skeleton}, {"both", ShowMode::Both}});
-  if (t.get("body")) s.body = c.resolve(text(c, t, part, "body", ""));
+  if (t.get("body")) s.body = c.resolve(c.text(t, part, "body", ""));
   if (const toml::node* n = t.get("betas")) {
     const toml::array* a = n->as_array();
     if (!a || a->empty() || a->size() > 300) c.error(*n, part + ".betas", "expected a list of numbers (shape coefficients)");
@@ -171,12 +108,12 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
     s.betas = betas;
   }
   if (t.get("file")) {
-    s.file = c.resolve(text(c, t, part, "file", ""));
+    s.file = c.resolve(c.text(t, part, "file", ""));
     std::error_code ec;
     if (!std::filesystem::is_regular_file(s.file, ec)) c.error(*t.get("file"), part + ".file", "no such motion file: " + s.file.string());
   }
   if (s.kind == SubjectKind::Motion && s.file.empty()) c.error(t, part + ".file", "missing: a motion subject needs a file");
-  s.lock_feet = boolean(c, t, part, "lock_feet", true);
+  s.lock_feet = c.boolean(t, part, "lock_feet", true);
   if (t.get("camera"))
     s.camera = choice(c, t, part, "camera", PanelCamera::Follow,
                       {{"follow", PanelCamera::Follow}, {"fixed", PanelCamera::Fixed}, {"orbit", PanelCamera::Orbit}});
@@ -205,12 +142,7 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
   shot.file = path;
   shot.inputs.push_back(path);
   const std::string text_in = read_file(path);
-  toml::table t;
-  try {
-    t = toml::parse(text_in, path.string());
-  } catch (const toml::parse_error& e) {
-    fail(Where{path.string(), int(e.source().begin.line)}, std::string(e.description()));
-  }
+  toml::table t = parse_toml(text_in, path.string());
   Ctx c{path.string(), path.parent_path()};
 
   // Control: inline parts, or `control = "script.toml"`. Replays are read
@@ -236,11 +168,11 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
   };
 
   const toml::table& st = table("shot");
-  check_keys(c, st, "shot", {"name", "quality", "size", "spp", "ao_rays", "fps", "start", "end"});
-  shot.name = text(c, st, "shot", "name", path.stem().string());
+  c.check_keys(st, "shot", {"name", "quality", "size", "spp", "ao_rays", "fps", "start", "end"});
+  shot.name = c.text(st, "shot", "name", path.stem().string());
   if (shot.name.empty() || shot.name.find('/') != std::string::npos || shot.name[0] == '.')
     c.error(st, "shot.name", "expected a plain folder name");
-  std::string preset = ov.quality.empty() ? text(c, st, "shot", "quality", "preview") : ov.quality;
+  std::string preset = ov.quality.empty() ? c.text(st, "shot", "quality", "preview") : ov.quality;
   if (preset != "preview" && preset != "final") {
     if (ov.quality.empty() && st.get("quality")) c.error(*st.get("quality"), "shot.quality", "expected preview or final, found '" + preset + "'");
     fail(Where{"", 0, "--quality"}, "expected preview or final, found '" + preset + "'");
@@ -255,11 +187,11 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
     shot.quality.width = int(*w);
     shot.quality.height = int(*h);
   }
-  shot.quality.spp = integer(c, st, "shot", "spp", shot.quality.spp, 1, 4096);
-  shot.quality.ao_rays = integer(c, st, "shot", "ao_rays", shot.quality.ao_rays, 0, 64);
-  shot.quality.fps = number(c, st, "shot", "fps", shot.quality.fps, 1, 60);
-  shot.start_s = number(c, st, "shot", "start", 0, 0, 1e6);
-  shot.end_s = number(c, st, "shot", "end", -1, 0, 1e6);
+  shot.quality.spp = c.integer(st, "shot", "spp", shot.quality.spp, 1, 4096);
+  shot.quality.ao_rays = c.integer(st, "shot", "ao_rays", shot.quality.ao_rays, 0, 64);
+  shot.quality.fps = c.number(st, "shot", "fps", shot.quality.fps, 1, 60);
+  shot.start_s = c.number(st, "shot", "start", 0, 0, 1e6);
+  shot.end_s = c.number(st, "shot", "end", -1, 0, 1e6);
   if (shot.end_s >= 0 && shot.end_s <= shot.start_s) c.error(*st.get("end"), "shot.end", "expected an end after shot.start");
   if (ov.width > 0) shot.quality.width = ov.width, shot.quality.height = ov.height;
   if (ov.spp > 0) shot.quality.spp = ov.spp;
@@ -290,22 +222,22 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
   }
 
   const toml::table& lt = table("layout");
-  check_keys(c, lt, "layout", {"mode", "camera", "spacing", "orbit_speed"});
+  c.check_keys(lt, "layout", {"mode", "camera", "spacing", "orbit_speed"});
   shot.layout.mode = choice(c, lt, "layout", "mode", LayoutMode::Columns,
                             {{"columns", LayoutMode::Columns}, {"rows", LayoutMode::Rows}, {"world", LayoutMode::World}});
   shot.layout.camera = choice(c, lt, "layout", "camera", PanelCamera::Follow,
                               {{"follow", PanelCamera::Follow}, {"fixed", PanelCamera::Fixed}, {"orbit", PanelCamera::Orbit}});
-  shot.layout.spacing = number(c, lt, "layout", "spacing", 1.5, 0, 100);
-  shot.layout.orbit_speed = number(c, lt, "layout", "orbit_speed", 20, -360, 360);
+  shot.layout.spacing = c.number(lt, "layout", "spacing", 1.5, 0, 100);
+  shot.layout.orbit_speed = c.number(lt, "layout", "orbit_speed", 20, -360, 360);
 
   const toml::table& ot = table("output");
-  check_keys(c, ot, "output", {"frames", "exr", "strip", "sequence", "sequence_subject", "video", "gif_width"});
-  shot.output.frames = boolean(c, ot, "output", "frames", true);
-  shot.output.exr = boolean(c, ot, "output", "exr", false);
-  shot.output.strip = integer(c, ot, "output", "strip", 8, 0, 32);
-  shot.output.sequence = integer(c, ot, "output", "sequence", 8, 0, 32);
-  shot.output.sequence_subject = integer(c, ot, "output", "sequence_subject", 0, 0, int(shot.subjects.size()) - 1);
-  shot.output.gif_width = integer(c, ot, "output", "gif_width", 480, 16, 4096);
+  c.check_keys(ot, "output", {"frames", "exr", "strip", "sequence", "sequence_subject", "video", "gif_width"});
+  shot.output.frames = c.boolean(ot, "output", "frames", true);
+  shot.output.exr = c.boolean(ot, "output", "exr", false);
+  shot.output.strip = c.integer(ot, "output", "strip", 8, 0, 32);
+  shot.output.sequence = c.integer(ot, "output", "sequence", 8, 0, 32);
+  shot.output.sequence_subject = c.integer(ot, "output", "sequence_subject", 0, 0, int(shot.subjects.size()) - 1);
+  shot.output.gif_width = c.integer(ot, "output", "gif_width", 480, 16, 4096);
   if (const toml::node* n = ot.get("video")) {
     shot.output.video.clear();
     std::vector<const toml::node*> items;
