@@ -34,6 +34,8 @@ void write_exr_aovs(const std::filesystem::path& path, const Image& beauty, cons
   spec.z_channel = 3;
   spec.attribute("compression", "zip");
   spec.attribute("Software", "strider");
+  // No write time in the header: the same frame must be the same bytes (goldens, batch shards).
+  spec.attribute("DateTime", "");
   if (!writer->open(out.temp().string(), spec) || !writer->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !writer->close())
     fail({path.string()}, "cannot write EXR: " + writer->geterror());
   out.commit();
