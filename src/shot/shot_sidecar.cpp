@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "compose/video.h"
 #include "core/files.h"
 #include "core/hash.h"
 #include "render/embree_scene.h"
@@ -52,6 +53,24 @@ nlohmann::json settings_json(const ShotSpec& s) {
 
 std::string version() { return std::string("strider ") + STRIDER_VERSION; }
 
+// The first line of `ffmpeg -version` (empty without ffmpeg), once per process.
+std::string ffmpeg_version() {
+  static const std::string v = [] {
+    std::filesystem::path ffmpeg = find_ffmpeg();
+    if (ffmpeg.empty()) return std::string();
+    std::filesystem::path log = temp_path_for(std::filesystem::temp_directory_path() / "strider-ffmpeg-version.txt");
+    std::string line;
+    if (run_program({ffmpeg.string(), "-version"}, log) == 0) {
+      std::ifstream in(log);
+      std::getline(in, line);
+    }
+    std::error_code ec;
+    std::filesystem::remove(log, ec);
+    return line;
+  }();
+  return v;
+}
+
 }  // namespace
 
 std::vector<std::filesystem::path> shot_model_files(const ShotSpec& shot, const ShotPaths& paths) {
@@ -93,6 +112,7 @@ void write_shot_json(const std::filesystem::path& path, const ShotSpec& shot, co
   j["inputs"] = inputs;
   j["versions"] = {{"strider", STRIDER_VERSION}, {"embree", RTC_VERSION_STRING}, {"embree_isa", embree_isa()},
                    {"openimageio", OIIO_VERSION_STRING}};
+  if (!shot.output.video.empty()) j["versions"]["ffmpeg"] = ffmpeg_version();
   j["settings"] = settings_json(shot);
   nlohmann::json subjects = nlohmann::json::array();
   for (const SubjectSpec& s : shot.subjects)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "compose/picture.h"
 #include "compose/strip.h"
@@ -83,6 +84,7 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
   auto in_strip = [&](size_t i) {
     return std::find(strip_index.begin(), strip_index.end(), int(i)) != strip_index.end();
   };
+  std::unique_ptr<EmbreeScene> scene;
   Progress progress("rendering " + m.name, int64_t(o.write_frames ? frames.size() : strip_index.size()), "frames");
   for (size_t i = 0; i < frames.size(); ++i) {
     if (!o.write_frames && !in_strip(i)) continue;  // --strip-only renders just the strip's frames
@@ -95,8 +97,10 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
       pose_body(body, shape, fit.poses[size_t(f)], posed);
       desc.meshes.push_back(body_mesh(body, posed, Colour(0.62f, 0.5f, 0.42f)));
     }
-    EmbreeScene scene(desc);
-    Picture pic = to_picture(render_image(scene, cameras[size_t(f)], settings, uint32_t(f)));
+    // One scene for the whole clip: a body is refitted frame to frame, not rebuilt.
+    if (scene) scene->update(std::move(desc));
+    else scene = std::make_unique<EmbreeScene>(desc);
+    Picture pic = to_picture(render_image(*scene, cameras[size_t(f)], settings, uint32_t(f)));
     if (o.write_frames) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05zu.png", i);

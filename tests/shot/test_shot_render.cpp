@@ -114,6 +114,8 @@ TEST(ShotRender, VideoThroughFfmpeg) {
   EXPECT_GT(std::filesystem::file_size(v.dir / "v.mp4"), 1000u);
   EXPECT_GT(std::filesystem::file_size(v.dir / "v.gif"), 1000u);
   EXPECT_FALSE(std::filesystem::exists(v.dir / "frames"));  // frames = false: only the scratch frames, removed
+  std::ifstream sidecar(v.dir / "shot.json");
+  EXPECT_EQ(nlohmann::json::parse(sidecar)["versions"]["ffmpeg"].get<std::string>().rfind("ffmpeg version", 0), 0u);
   for (auto& e : std::filesystem::directory_iterator(v.dir))
     EXPECT_EQ(e.path().filename().string().rfind(".frames-tmp", 0), std::string::npos) << e.path();
   // ffprobe, when present, reads the MP4 back as H.264 with 10 frames.
