@@ -153,6 +153,9 @@ int bench_shot(const std::string& shot_file, int n, bool demo) {
   final_settings.width = fq.width, final_settings.height = fq.height, final_settings.spp = fq.spp, final_settings.ao_rays = fq.ao_rays;
 
   FrameTimes p = time_frames(prepared, geometry, frames, preview, true);
+  RenderSettings white = preview;
+  white.low_discrepancy = false;
+  FrameTimes wn = time_frames(prepared, geometry, frames, white, false);
   std::vector<int> few(frames.begin(), frames.begin() + std::min<size_t>(3, frames.size()));
   FrameTimes f = time_frames(prepared, geometry, few, final_settings, false);
   const double frame = p.skin + p.scene + p.trace;
@@ -173,6 +176,8 @@ int bench_shot(const std::string& shot_file, int n, bool demo) {
   std::printf("    renderer / one by one  %8.2f\n", p.raw / p.trace);
   std::printf("    skin + scene share     %8.1f %%    (target <= 5 %%)\n", 100 * (p.skin + p.scene) / frame);
   std::printf("    frames per second      %8.1f      (target >= 20)\n", 1 / frame);
+  std::printf("    white-noise sampling   %8.2f ms tracing: low-discrepancy / white noise %.2f\n", wn.trace * 1e3,
+              p.trace / wn.trace);
   std::printf("  final %dx%d, %d spp, %d AO\n", final_settings.width, final_settings.height, final_settings.spp,
               final_settings.ao_rays);
   std::printf("    seconds per frame      %8.2f      (target <= 2)\n", f.skin + f.scene + f.trace);

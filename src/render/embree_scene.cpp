@@ -76,31 +76,32 @@ void EmbreeScene::build_spheres() {
 }
 
 // Capsules and polylines share one curve geometry: a segment starts at vertex index[i].
-void EmbreeScene::build_curves() {
-  detach(curve_geom_);
-  curve_colours_.clear();
-  curve_ids_.clear();
+void EmbreeScene::build_curves(const std::vector<Capsule>& capsules, const std::vector<Polyline>& lines, Surface surface,
+                               unsigned& geom, CurveTable& table) {
+  detach(geom);
+  table.colours.clear();
+  table.ids.clear();
   std::vector<float> verts;
   std::vector<unsigned> segments;
   auto add_vertex = [&](const glm::vec3& p, float r) {
     verts.insert(verts.end(), {p.x, p.y, p.z, r});
     return unsigned(verts.size() / 4 - 1);
   };
-  for (const Capsule& c : desc_.capsules) {
+  for (const Capsule& c : capsules) {
     unsigned a = add_vertex(c.a, c.radius);
     add_vertex(c.b, c.radius);
     segments.push_back(a);
-    curve_colours_.push_back(c.colour);
-    curve_ids_.push_back(c.id);
+    table.colours.push_back(c.colour);
+    table.ids.push_back(c.id);
   }
-  for (const Polyline& line : desc_.curves) {
+  for (const Polyline& line : lines) {
     if (line.points.size() < 2) continue;
     unsigned first = add_vertex(line.points[0], line.radius);
     for (size_t i = 1; i < line.points.size(); ++i) {
       add_vertex(line.points[i], line.radius);
       segments.push_back(first + unsigned(i - 1));
-      curve_colours_.push_back(line.colour);
-      curve_ids_.push_back(line.id);
+      table.colours.push_back(line.colour);
+      table.ids.push_back(line.id);
     }
   }
   if (segments.empty()) return;
@@ -109,7 +110,7 @@ void EmbreeScene::build_curves() {
   std::copy(verts.begin(), verts.end(), v);
   auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), segments.size()));
   std::copy(segments.begin(), segments.end(), idx);
-  curve_geom_ = attach(g, Surface::Curve);
+  geom = attach(g, surface);
 }
 
 void EmbreeScene::build_meshes() {
@@ -148,7 +149,8 @@ EmbreeScene::EmbreeScene(const SceneDesc& desc) : desc_(desc) {
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_LOW);
   build_ground();
   build_spheres();
-  build_curves();
+  build_curves(desc_.capsules, desc_.curves, Surface::Curve, curve_geom_, curves_);
+  build_curves({}, desc_.fixed_curves, Surface::FixedCurve, fixed_curve_geom_, fixed_curves_);
   build_meshes();
   rtcCommitScene(scene_);
 }
@@ -169,7 +171,7 @@ void EmbreeScene::update(SceneDesc next) {
   desc_.curves = std::move(next.curves);
   desc_.ground = next.ground;
   build_spheres();
-  build_curves();
+  build_curves(desc_.capsules, desc_.curves, Surface::Curve, curve_geom_, curves_);
   if (refit) {
     // Same meshes, new poses: overwrite the vertices and let Embree refit the BVH.
     for (size_t m = 0; m < next.meshes.size(); ++m) {
@@ -202,7 +204,8 @@ Colour EmbreeScene::albedo(unsigned geom_id, unsigned prim_id, const glm::vec3& 
       return parity ? desc_.ground.a : desc_.ground.b;
     }
     case Surface::Sphere: return desc_.spheres[prim_id].colour;
-    case Surface::Curve: return curve_colours_[prim_id];
+    case Surface::Curve: return curves_.colours[prim_id];
+    case Surface::FixedCurve: return fixed_curves_.colours[prim_id];
     case Surface::Mesh: return desc_.meshes[size_t(mesh_of_[geom_id])].colour;
   }
   return Colour(1.0f);
@@ -212,7 +215,8 @@ uint32_t EmbreeScene::object_id(unsigned geom_id, unsigned prim_id) const {
   switch (surfaces_[geom_id]) {
     case Surface::Ground: return 0;
     case Surface::Sphere: return desc_.spheres[prim_id].id;
-    case Surface::Curve: return curve_ids_[prim_id];
+    case Surface::Curve: return curves_.ids[prim_id];
+    case Surface::FixedCurve: return fixed_curves_.ids[prim_id];
     case Surface::Mesh: return desc_.meshes[size_t(mesh_of_[geom_id])].id;
   }
   return 0;

@@ -16,7 +16,7 @@ namespace strider {
 RTCDevice embree_device();
 std::string embree_isa();
 
-enum class Surface : unsigned { Ground, Sphere, Curve, Mesh };  // capsules and polylines are curves
+enum class Surface : unsigned { Ground, Sphere, Curve, FixedCurve, Mesh };  // capsules and polylines are curves
 
 class EmbreeScene {
  public:
@@ -25,9 +25,10 @@ class EmbreeScene {
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-  // The next frame: the same ground, new spheres and curves (rebuilt: they
-  // are small), and meshes refitted in place when their vertex and triangle
-  // counts match (a skinned body moving), else rebuilt.
+  // The next frame: the same ground and fixed curves (the first scene's),
+  // new spheres and curves (rebuilt: they are small), and meshes refitted in
+  // place when their vertex and triangle counts match (a skinned body
+  // moving), else rebuilt.
   void update(SceneDesc next);
 
   RTCScene handle() const { return scene_; }
@@ -46,17 +47,22 @@ class EmbreeScene {
   void detach(unsigned& geom_id);
   void build_ground();
   void build_spheres();
-  void build_curves();
+  struct CurveTable {
+    std::vector<Colour> colours;  // by primitive id
+    std::vector<uint32_t> ids;
+  };
+  void build_curves(const std::vector<Capsule>& capsules, const std::vector<Polyline>& lines, Surface surface,
+                    unsigned& geom, CurveTable& table);
   void build_meshes();
   bool same_topology(const SceneDesc& next) const;
 
   SceneDesc desc_;
-  unsigned sphere_geom_ = RTC_INVALID_GEOMETRY_ID, curve_geom_ = RTC_INVALID_GEOMETRY_ID;
+  unsigned sphere_geom_ = RTC_INVALID_GEOMETRY_ID, curve_geom_ = RTC_INVALID_GEOMETRY_ID,
+           fixed_curve_geom_ = RTC_INVALID_GEOMETRY_ID;
+  CurveTable curves_, fixed_curves_;
   std::vector<unsigned> mesh_geoms_;    // by index into desc_.meshes
   RTCScene scene_ = nullptr;
   std::vector<Surface> surfaces_;       // by geometry id
-  std::vector<Colour> curve_colours_;   // by primitive id of the curve geometry
-  std::vector<uint32_t> curve_ids_;     // by primitive id of the curve geometry
   std::vector<int> mesh_of_;            // by geometry id: index into desc_.meshes, or -1
 };
 

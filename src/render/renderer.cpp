@@ -77,6 +77,25 @@ void centre_aovs(const EmbreeScene& scene, const CameraRays& rays, int x, int y,
   a.id[i] = scene.object_id(rh.hit.geomID, rh.hit.primID);
 }
 
+// Shading samples (sun and AO directions): the R2 low-discrepancy sequence
+// (Roberts 2018) shifted per pixel by interleaved gradient noise (Jimenez
+// 2014). Neighbouring pixels get well-spread samples, so at 1-2 spp the sun
+// and AO noise is a fine, even grain instead of white-noise speckle; the
+// frame seed turns the pattern from frame to frame.
+inline float fract(float v) { return v - std::floor(v); }
+
+// A pixel's shift of the sequence, for one frame.
+glm::vec2 pixel_shift(int x, int y, uint32_t frame_seed) {
+  auto ign = [](float fx, float fy) { return fract(52.9829189f * fract(0.06711056f * fx + 0.00583715f * fy)); };
+  const float turn = float(hash_u32(frame_seed) & 0xffff) / 65536.0f;
+  return {fract(ign(float(x), float(y)) + turn), ign(float(x) + 47.0f, float(y) + 17.0f)};
+}
+
+// Element `n` of the pixel's shifted sequence.
+glm::vec2 shading_sample(const glm::vec2& shift, int n) {
+  return {fract(shift.x + 0.7548776662f * float(n)), fract(shift.y + 0.5698402910f * float(n))};
+}
+
 // One tile, traced as a wavefront: for each sample index, every pixel's
 // camera ray goes to Embree in one coherent stream, then every sun ray,
 // then every AO ray. Each pixel keeps its own random stream and draws in
@@ -90,6 +109,7 @@ struct TileTracer {
   uint64_t primary = 0, shadow = 0;
 
   std::vector<Pcg32> rng;
+  std::vector<glm::vec2> shift;
   std::vector<int> perm;
   std::vector<glm::vec3> sum;
   std::vector<RTCRayHit> cam;
@@ -101,6 +121,7 @@ struct TileTracer {
   void trace(int x0, int x1, int y0, int y1, uint32_t frame_seed, Image& image) {
     const int w = x1 - x0, n = w * (y1 - y0), spp = std::max(s.spp, 1), nao = std::max(s.ao_rays, 0);
     rng.clear();
+    shift.clear();
     perm.assign(size_t(n) * size_t(spp), 0);
     sum.assign(size_t(n), glm::vec3(0.0f));
     cam.resize(size_t(n)), sun.resize(size_t(n)), ao.resize(size_t(n) * size_t(nao));
@@ -108,6 +129,7 @@ struct TileTracer {
     for (int p = 0; p < n; ++p) {
       const int x = x0 + p % w, y = y0 + p / w;
       rng.emplace_back(hash_u32(uint32_t(x) * 73856093u ^ uint32_t(y) * 19349663u ^ hash_u32(frame_seed)));
+      shift.push_back(pixel_shift(x, y, frame_seed));
       // Latin hypercube: one sample per row and column stratum.
       int* pp = &perm[size_t(p) * size_t(spp)];
       for (int i = 0; i < spp; ++i) pp[i] = i;
@@ -138,16 +160,25 @@ struct TileTracer {
           sun[size_t(p)] = make_ray(glm::vec3(0.0f), glm::vec3(0, 1, 0), -kInf);
           continue;
         }
-        Pcg32& r = rng[size_t(p)];
         const Hit& h = hits[size_t(p)] = surface_hit(scene, rh);
-        glm::vec3 l = sample_cone(s.sun_direction, cos_sun, r.uniform(), r.uniform());
+        const int first = int(frame_seed % 64u) * spp * (1 + nao) + i * (1 + nao);  // this sample's elements
+        Pcg32& r = rng[size_t(p)];
+        auto next2 = [&](int n) {
+          if (s.low_discrepancy) return shading_sample(shift[size_t(p)], n);
+          float u = r.uniform();
+          return glm::vec2(u, r.uniform());
+        };
+        glm::vec2 su = next2(first);
+        glm::vec3 l = sample_cone(s.sun_direction, cos_sun, su.x, su.y);
         ndl[size_t(p)] = glm::dot(h.normal, l);
         lit[size_t(p)] = ndl[size_t(p)] > 0;
         // Inactive rays (tnear > tfar) are skipped by Embree.
         sun[size_t(p)] = make_ray(h.origin, l, lit[size_t(p)] ? kInf : -kInf);
         shadows += lit[size_t(p)];
-        for (int k = 0; k < nao; ++k)
-          ao[size_t(p * nao + k)] = make_ray(h.origin, cosine_hemisphere(h.normal, r.uniform(), r.uniform()), s.ao_distance);
+        for (int k = 0; k < nao; ++k) {
+          glm::vec2 au = next2(first + 1 + k);
+          ao[size_t(p * nao + k)] = make_ray(h.origin, cosine_hemisphere(h.normal, au.x, au.y), s.ao_distance);
+        }
       }
       rtcOccluded1M(scene.handle(), &coherent, sun.data(), unsigned(n), sizeof(RTCRay));
       if (nao > 0) rtcOccluded1M(scene.handle(), &incoherent, ao.data(), unsigned(n * nao), sizeof(RTCRay));

@@ -25,6 +25,9 @@ struct RenderSettings {
   Colour sky_zenith{0.35f, 0.55f, 0.95f}, sky_horizon{0.85f, 0.9f, 1.0f};
   float sky_light = 0.55f;  // ambient strength from the sky dome
   float exposure = 1.0f;
+  // Sun and AO directions from a per-pixel-shifted R2 sequence (even grain);
+  // false: from each pixel's white-noise stream (speckle), for comparison.
+  bool low_discrepancy = true;
 };
 
 // Rays the renderer traced, for the benchmark's raw-Embree comparison.

@@ -52,6 +52,9 @@ struct SceneDesc {
   std::vector<Sphere> spheres;
   std::vector<Capsule> capsules;
   std::vector<Polyline> curves;
+  // Curves that stay for a whole shot (a requested path): built once, kept
+  // by EmbreeScene::update, so a frame only rebuilds what moves.
+  std::vector<Polyline> fixed_curves;
   std::vector<Mesh> meshes;
   Ground ground;
 };

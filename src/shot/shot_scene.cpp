@@ -78,7 +78,7 @@ SceneDesc panel_scene(const PreparedSubjects& prepared, const ShotGeometry& g, c
     const glm::vec3 o = offsets[k];
     Polyline requested{{}, 0.010f, kRequested};
     for (size_t p = 0; p < g.requested.size(); p += 2) requested.points.push_back(g.requested[p] + o);
-    d.curves.push_back(std::move(requested));
+    d.fixed_curves.push_back(std::move(requested));
     Polyline achieved{{}, 0.013f, s.spec.colour * 0.8f};
     for (int p = 0; p <= f; p += 2) achieved.points.push_back(g.achieved[size_t(i)][size_t(p)] + o + glm::vec3(0, 0.002f, 0));
     d.curves.push_back(std::move(achieved));
