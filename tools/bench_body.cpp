@@ -39,6 +39,24 @@ double rotation_jitter(const std::vector<BodyPose>& poses, long& count) {
   return sum;
 }
 
+// The fitted body's markers (each SMPL joint plus its fitted offset) as a
+// 21-joint motion; joints without an SMPL counterpart (hand tips) keep `m`'s.
+JointMotion markers_of(const BodyModel& body, const BodyFit& fit, const JointMotion& m) {
+  BodyShape shape = shape_body(body, fit.betas);
+  JointMotion out = m;
+  PosedBody posed;
+  for (int t = 0; t < m.frames(); ++t) {
+    pose_joints(body, shape, fit.poses[size_t(t)], posed);
+    for (int j = 0; j < kJoints; ++j) {
+      const int s = kSmplOf21[size_t(j)];
+      if (s < 0) continue;
+      const Eigen::Vector3d p = posed.joints[size_t(s)] + posed.global_rotations[size_t(s)] * fit.offsets[size_t(j)];
+      out.at(t, j) = Vec3(p.x(), p.y(), p.z());
+    }
+  }
+  return out;
+}
+
 MotionMetrics skating(const std::vector<JointMotion>& motions) {
   std::vector<Features> fs;
   int length = 0;
@@ -74,40 +92,22 @@ int bench_body(const std::string& body_path, const std::string& data, int repeat
     fit_ms += ms_since(t0);
     target_sum += fit.mean_error_m * m.frames();
     target_worst = std::max(target_worst, fit.max_error_m);
-    BodyShape shape = shape_body(body, fit.betas);
-    JointMotion f = m;
-    PosedBody posed;
-    for (int t = 0; t < m.frames(); ++t) {
-      pose_joints(body, shape, fit.poses[size_t(t)], posed);
+    JointMotion f = markers_of(body, fit, m);
+    for (int t = 0; t < m.frames(); ++t)
       for (int j = 0; j < kJoints; ++j) {
-        int s = kSmplOf21[size_t(j)];
-        if (s < 0) continue;
-        // The body's marker for this joint: the SMPL joint plus the fitted offset.
-        const Eigen::Vector3d p = posed.joints[size_t(s)] + posed.global_rotations[size_t(s)] * fit.offsets[size_t(j)];
-        f.at(t, j) = Vec3(p.x(), p.y(), p.z());
+        if (kSmplOf21[size_t(j)] < 0) continue;
         double e = glm::length(f.at(t, j) - m.at(t, j));
         sum += e;
         worst = std::max(worst, e);
         ++joints;
       }
-    }
     fitted.push_back(f);
     frames += m.frames();
     // The same fit without the temporal smoothing, side by side.
     FitOptions plain;
     plain.smooth_sigma = 0;
     BodyFit raw_fit = fit_body(body, l, true, nullptr, plain);
-    JointMotion u = m;
-    for (int t = 0; t < m.frames(); ++t) {
-      pose_joints(body, shape, raw_fit.poses[size_t(t)], posed);
-      for (int j = 0; j < kJoints; ++j) {
-        int s = kSmplOf21[size_t(j)];
-        if (s < 0) continue;
-        const Eigen::Vector3d p = posed.joints[size_t(s)] + posed.global_rotations[size_t(s)] * raw_fit.offsets[size_t(j)];
-        u.at(t, j) = Vec3(p.x(), p.y(), p.z());
-      }
-    }
-    unsmoothed.push_back(u);
+    unsmoothed.push_back(markers_of(body, raw_fit, m));
     jitter += rotation_jitter(fit.poses, jitter_n);
     long unused = 0;
     jitter_raw += rotation_jitter(raw_fit.poses, unused);

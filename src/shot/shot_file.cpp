@@ -1,7 +1,6 @@
 #include "shot/shot_file.h"
 
 #include <cmath>
-#include <set>
 
 #include "body/body_model.h"
 #include "control/script.h"
