@@ -30,7 +30,8 @@ double median_ms(int repeat, const std::function<void()>& f) {
   return ms[ms.size() / 2];
 }
 
-constexpr double kTargetMs = 50;  // issue 4: a 10 s script on this machine
+constexpr double kTargetMs = 50;           // issue 4: a 10 s script on this machine, raw pipeline
+constexpr double kConstrainedTargetMs = 1000;  // issue 12: the same with the constrained refinement
 
 }  // namespace
 
@@ -46,7 +47,10 @@ int bench_synth(const std::string& script, const std::string& models, const std:
   for (const char* kind : {"tae", "convae"}) {
     Pipeline p = load_pipeline(std::filesystem::path(models) / (std::string(kind) + "_mapper.safetensors"),
                                std::filesystem::path(models) / "footsteps.safetensors");
-    double total = median_ms(repeat, [&] { synthesize(p, control); });
+    SynthesisOptions raw;
+    raw.constrain.enabled = false;
+    double total = median_ms(repeat, [&] { synthesize(p, control, raw); });
+    double constrained = median_ms(std::max(1, repeat / 4), [&] { synthesize(p, control); });
     // Stages, each on its own, on the same input.
     FootstepParams g;
     Contacts c;
@@ -54,7 +58,7 @@ int bench_synth(const std::string& script, const std::string& models, const std:
       g = p.footsteps.predict(control);
       c = square_wave_contacts(g, 0.0);
     });
-    Synthesis s = synthesize(p, control);
+    Synthesis s = synthesize(p, control, raw);
     const int stride = p.autoencoder.model->latent_stride(), windows = int(s.window_starts.size());
     int padded = std::max(control.rows(), Eigen::Index(240));
     padded = (padded + stride - 1) / stride * stride;
@@ -62,6 +66,13 @@ int bench_synth(const std::string& script, const std::string& models, const std:
     double mapper = median_ms(repeat, [&] { p.mapper.mapper.forward(in, 1, z); });
     zw = MatrixF::Zero(Eigen::Index(windows) * (240 / stride), z.cols());
     double decoder = median_ms(repeat, [&] { p.autoencoder.model->decode(zw, windows, y, nullptr); });
+    MatrixF dy, dz;
+    double backward = median_ms(repeat, [&] {
+      p.autoencoder.model->decode(zw, windows, y, nullptr);
+      dy = MatrixF::Ones(y.rows(), y.cols());
+      p.autoencoder.model->decode_backward(dy, windows, dz);
+    });
+    p.autoencoder.model->zero_grad();
     double rest = std::max(0.0, total - steps - mapper - decoder);
     double lock = median_ms(repeat, [&] {
       JointMotion world = integrate_features(s.features);
@@ -72,6 +83,10 @@ int bench_synth(const std::string& script, const std::string& models, const std:
     std::printf("%-16s %10.2f %12.2f %9.2fx  %.2f / %.2f / %.2f (%d windows) / %.2f; + foot locking %.2f\n",
                 p.name == "tae" ? "TransformerAE" : "ConvAE", total, total * scale, total * scale / kTargetMs, steps, mapper,
                 decoder, windows, rest, lock);
+    const int iterations = SynthesisOptions{}.constrain.iterations;
+    std::printf("%-16s %10.2f %12.2f %9.2fx  constrained (%d iterations); per window: decode %.2f ms, decode + backward %.2f ms\n",
+                "  + refinement", constrained, constrained * scale,
+                constrained * scale / kConstrainedTargetMs, iterations, decoder / windows, backward / windows);
   }
   if (with_nn) {
     SynthesizerPaths paths;
@@ -83,7 +98,8 @@ int bench_synth(const std::string& script, const std::string& models, const std:
     std::printf("%-16s %10.2f %12.2f %9.2fx  (brute-force search every 10 frames)\n", "motion matching", total, total * scale,
                 total * scale / kTargetMs);
   }
-  std::printf("target: a 10 s script in <= %.0f ms (ratio <= 1.00x)\n", kTargetMs);
+  std::printf("targets: a 10 s script in <= %.0f ms raw, <= %.0f ms with the refinement (ratio <= 1.00x)\n", kTargetMs,
+              kConstrainedTargetMs);
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "shot/any_motion.h"
 #include "core/log.h"
 #include "motion/features.h"
@@ -17,6 +18,7 @@
 #include "synth/footstep_net.h"
 #include "synth/mapper_training.h"
 #include "synth/training_run.h"
+#include "tools/cli_synth.h"
 
 namespace strider::cli {
 
@@ -178,13 +180,15 @@ struct EvalArgs {
   double latent_sigma = 0;
   int hop = SynthesisOptions{}.hop, overlap = SynthesisOptions{}.overlap;
   bool lock_feet = true;
+  ConstrainOptions constrain;
   std::string synthesis = "auto";
   std::string cmu = "../shared/mocap/cmu";  // its test subjects are evaluated, its training ones form the nn database
 };
 
 // Control → motion on the same clips: every pipeline whose files are in
 // --models, and motion matching over the training subjects.
-void run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
+// Returns the control → motion Markdown ("" when it did not run).
+std::string run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
   SynthesizerPaths paths;
   paths.models = a.models;
   paths.data = a.cmu;
@@ -194,7 +198,7 @@ void run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
   if (!std::filesystem::exists(paths.models / "footsteps.safetensors", ec)) {
     if (a.synthesis == "on") fail(Where{(paths.models / "footsteps.safetensors").string(), 0, "--synthesis"}, "no FootstepNet here");
     log_info("no " + (paths.models / "footsteps.safetensors").string() + ": skipping the control → motion evaluation");
-    return;
+    return "";
   }
   std::vector<DatasetClip> clips;
   for (int i : data.evaluated)
@@ -211,6 +215,12 @@ void run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
     so.extra_latent_sigma = a.latent_sigma;
     so.hop = a.hop;
     so.overlap = a.overlap;
+    so.constrain = a.constrain;
+    if (k != "nn" && so.constrain.enabled) {
+      SynthesisOptions raw = so;  // the raw pipeline beside the constrained one
+      raw.constrain.enabled = false;
+      evals.push_back(evaluate_synthesizer(s, clips, norm, raw));
+    }
     evals.push_back(evaluate_synthesizer(s, clips, norm, so));
     if (a.lock_feet) {
       so.lock_feet = true;
@@ -222,6 +232,7 @@ void run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
   std::string list;
   for (auto& f : r.files) list += " " + f.string();
   log_info("wrote" + list);
+  return r.markdown;
 }
 
 void run_eval(const EvalArgs& a) {
@@ -253,14 +264,19 @@ void run_eval(const EvalArgs& a) {
     log_info("evaluating " + f.string() + " on " + std::to_string(data.windows.count()) + " windows");
     evals.push_back(evaluate_model(f, data.windows));
   }
+  std::string reconstruction;
   if (a.synthesis != "only") {
     EvalReport r = write_eval_report(data, evals, a.out, a.figure_window);
     std::printf("%s", r.markdown.c_str());
+    reconstruction = r.markdown;
     std::string list;
     for (auto& f : r.files) list += " " + f.string();
     log_info("wrote" + list);
   }
-  if (a.synthesis != "off") run_synthesis_eval(a, data);
+  std::string synthesis = a.synthesis != "off" ? run_synthesis_eval(a, data) : "";
+  // eval.md holds both tables, the worst clips included.
+  if (!reconstruction.empty() && !synthesis.empty())
+    write_file_atomic(std::filesystem::path(a.out) / "eval.md", reconstruction + "\n## Control → motion\n\n" + synthesis);
 }
 
 }  // namespace
@@ -336,6 +352,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   ev->add_option("--overlap", e->overlap, "blend frames at window edges (0: hard cuts)")->default_val(e->overlap)
       ->check(CLI::NonNegativeNumber);
   ev->add_flag("!--no-lock-feet", e->lock_feet, "leave out the rows with foot locking");
+  add_constrain_options(ev, e->constrain);
   ev->add_option("--figure-clip", e->figure_clip, "clip index the control figure shows (default: the longest)");
   ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one without padding)");
   std::string command = join_args(argc, argv);

@@ -16,6 +16,22 @@
 
 namespace strider::cli {
 
+void add_constrain_options(CLI::App* c, ConstrainOptions& o) {
+  c->add_flag("!--no-constrain", o.enabled, "the raw pipeline: no constrained refinement of the latent (docs/synthesis.md)");
+  c->add_option("--constrain-iterations", o.iterations, "Adam steps of the constrained refinement")
+      ->default_val(o.iterations)->check(CLI::NonNegativeNumber);
+}
+
+std::string describe_refinement(const Synthesis& s, const ConstrainOptions& o) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "constrained refinement, %d iterations in %.0f ms: foot skate %.2f → %.2f cm²/frame², hips off the root "
+                "%.2f → %.2f cm², facing %.4f → %.4f, root channels %.3f → %.3f, bones %.2f → %.2f cm²",
+                o.iterations, s.refine_ms, s.before.skate, s.after.skate, s.before.hips, s.after.hips, s.before.facing,
+                s.after.facing, s.before.root, s.after.root, s.before.bones, s.after.bones);
+  return buf;
+}
+
 std::function<bool()> add_synth_command(CLI::App& app) {
   struct Args {
     std::string script, model = "tae", models = "models", out, data = "../shared/mocap/cmu";
@@ -37,6 +53,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
   c->add_flag("--no-lock-feet", a->raw, "the network's raw output: no foot locking (docs/synthesis.md)");
   c->add_option("--extra-latent-sigma", a->synth.extra_latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
       ->default_val(0)->check(CLI::NonNegativeNumber);
+  add_constrain_options(c, a->synth.constrain);
   return [a, c]() {
     if (!*c) return false;
     std::filesystem::path out = a->out;
@@ -70,11 +87,12 @@ std::function<bool()> add_synth_command(CLI::App& app) {
     } else {
       write_bvh(out, joints_to_clip(motion));
     }
-    char buf[256];
+    char buf[512];
     std::snprintf(buf, sizeof buf, "wrote %s: %s, %d frames (%.1f s at 60 fps), %zu decoder windows, synthesized in %.1f ms",
                   out.string().c_str(), synth.label().c_str(), s.features.frames(), s.features.frames() / 60.0,
                   s.window_starts.size(), ms);
     log_info(buf);
+    if (s.refine_ms > 0) log_info(describe_refinement(s, a->synth.constrain));
     return true;
   };
 }

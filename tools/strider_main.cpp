@@ -40,6 +40,8 @@ void add_motion_args(CLI::App* cmd, MotionArgs& a) {
   cmd->add_option("--joint-map", a.load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
   cmd->add_option("--source-fps", a.load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120);
   cmd->add_option("--units", a.load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)");
+  cmd->add_flag("--keep-first-frame", a.load.keep_first_frame,
+                "keep a first frame that looks like a bind pose (T-pose, or a jump into frame 1); dropped by default");
 }
 
 JointMotion load_any_motion(const MotionArgs& a) { return load_any_motion(a.clip, a.load); }

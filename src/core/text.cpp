@@ -73,6 +73,13 @@ std::string format_number(double v, const char* printf_format) {
   return buf;
 }
 
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 std::string html_escape(const std::string& text) {
   std::string out;
   for (char c : text) {

@@ -38,5 +38,8 @@ long long parse_int(std::string_view token, const Where& where);
 
 // Text safe inside HTML element content and attribute values (& < > " escaped).
 std::string html_escape(const std::string& text);
+// A CSV field (RFC 4180): quoted, with quotes doubled, when it holds a comma,
+// a quote or a line break; as it is otherwise.
+std::string csv_field(const std::string& text);
 
 }  // namespace strider

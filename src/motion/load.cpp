@@ -4,10 +4,12 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/log.h"
 #include "core/npz.h"
 #include "core/text.h"
 #include "motion/asf_amc.h"
 #include "motion/bvh.h"
+#include "motion/clip_checks.h"
 
 namespace strider {
 namespace {
@@ -85,9 +87,45 @@ void place_on_ground(JointMotion& m) {
   for (Vec3& p : m.positions) p.y -= floor;
 }
 
+namespace {
+
+// Drops a bind-pose frame 0 (unless asked to keep it) and reports teleports,
+// on world joints at the file's rate. Returns whether frame 0 went.
+bool check_frames(JointMotion& raw, const std::filesystem::path& path, const LoadOptions& o) {
+  bool dropped = false;
+  if (BindPoseCheck c = check_first_frame(raw); c.bind_pose) {
+    if (o.keep_first_frame) {
+      log_info(path.string() + ": frame 0 looks like a bind pose (" + c.reason + "); kept (--keep-first-frame)");
+    } else {
+      drop_first_frame(raw);
+      dropped = true;
+      log_info(path.string() + ": dropped frame 0, " + c.reason + " (--keep-first-frame keeps it)");
+    }
+  }
+  std::vector<Teleport> jumps = find_teleports(raw);
+  for (Teleport& t : jumps) t.frame += dropped;  // the file's own frame numbers
+  if (!jumps.empty()) log_warn(describe_teleports(path.string(), jumps, raw.fps));
+  return dropped;
+}
+
+}  // namespace
+
 JointMotion load_motion(const std::filesystem::path& path, const LoadOptions& o) {
-  if (to_lower(path.extension().string()) == ".npz") return load_npz_motion(path, o.fps);
+  if (to_lower(path.extension().string()) == ".npz") {
+    JointMotion m = load_npz_motion(path, o.fps);
+    check_frames(m, path, o);
+    return m;
+  }
   LoadedClip lc = load_clip(path, o);
+  {
+    JointMotion raw = extract_joints(lc.clip, lc.rig);
+    raw.fps = lc.clip.fps;
+    if (check_frames(raw, path, o)) {
+      const size_t per = size_t(lc.clip.skeleton.size());
+      lc.clip.translations.erase(lc.clip.translations.begin(), lc.clip.translations.begin() + per);
+      lc.clip.rotations.erase(lc.clip.rotations.begin(), lc.clip.rotations.begin() + per);
+    }
+  }
   Clip clip = resample(lc.clip, o.fps);
   JointMotion m = extract_joints(clip, lc.rig);
   for (const Vec3& p : m.positions)

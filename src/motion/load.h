@@ -17,6 +17,7 @@ struct LoadOptions {
   double source_fps = 120;    // AMC rate (the file stores none; CMU is 120)
   double metres_per_unit = 0; // BVH unit override (0: joint map's, else guessed)
   double fps = 60;            // canonical rate (DESIGN.md)
+  bool keep_first_frame = false;  // keep a bind-pose first frame (motion/clip_checks.h)
 };
 
 struct LoadedClip {
@@ -28,6 +29,8 @@ struct LoadedClip {
 LoadedClip load_clip(const std::filesystem::path& path, const LoadOptions& options = {});
 
 // Any supported motion file -> 21 joints at options.fps, ground at y = 0.
+// A bind-pose first frame is dropped (one log line) unless
+// options.keep_first_frame; root teleports are reported, never smoothed.
 JointMotion load_motion(const std::filesystem::path& path, const LoadOptions& options = {});
 
 // Shifts a motion so its lowest foot joint over the whole clip sits at y = 0.

@@ -83,7 +83,7 @@ SubjectSpec default_subject(SubjectKind k) {
 }
 
 SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& part) {
-  c.check_keys(t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "lock_feet", "camera"});
+  c.check_keys(t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "lock_feet", "constrain", "camera"});
   if (!t.get("kind")) c.error(t, part + ".kind", "missing (required): one of truth, tae, convae, nn, motion");
   std::vector<std::pair<const char*, SubjectKind>> kinds;
   for (auto& d : kKinds) kinds.push_back({d.name, d.kind});
@@ -113,6 +113,7 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
   }
   if (s.kind == SubjectKind::Motion && s.file.empty()) c.error(t, part + ".file", "missing: a motion subject needs a file");
   s.lock_feet = c.boolean(t, part, "lock_feet", true);
+  s.constrain = c.boolean(t, part, "constrain", true);
   if (t.get("camera"))
     s.camera = choice(c, t, part, "camera", PanelCamera::Follow,
                       {{"follow", PanelCamera::Follow}, {"fixed", PanelCamera::Fixed}, {"orbit", PanelCamera::Orbit}});

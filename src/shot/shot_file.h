@@ -5,7 +5,7 @@
 // own keys (docs/shots.md documents each, scenes/demo.toml shows them):
 //   control = "script.toml"   control from another file instead of inline
 //   [shot]       name, quality, size, spp, ao_rays, fps, start, end
-//   [[subject]]  kind, label, colour, show, body, betas, file, lock_feet, camera
+//   [[subject]]  kind, label, colour, show, body, betas, file, lock_feet, constrain, camera
 //   [layout]     mode (columns|rows|world), camera (follow|fixed|orbit), spacing, orbit_speed
 //   [output]     frames, exr, strip, sequence, sequence_subject, video, gif_width
 // Relative paths resolve against the shot file's folder. Errors name the
@@ -37,6 +37,7 @@ struct SubjectSpec {
   std::optional<std::vector<double>> betas;  // fixed shape; default: fitted to the motion's bone lengths
   std::filesystem::path file;     // truth: the clip (default: the replayed clip); motion: required
   bool lock_feet = true;
+  bool constrain = true;  // tae/convae: constrained latent refinement (synth/synthesize.h)
   std::optional<PanelCamera> camera;  // this panel's camera (default: the layout's)
   int line = 0;                   // where it was declared, for errors
 };

@@ -1,5 +1,6 @@
 #include "shot/synthesis_report.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "compose/picture.h"
@@ -40,6 +41,7 @@ std::string synthesis_markdown(const std::vector<DatasetClip>& clips, const Synt
   };
   row(truth, true);
   for (auto& e : evals) row(e, false);
+  md += worst_clips_markdown(evals, 3);
   md += "\nSeam ratios: the mean root-local joint acceleration (and squared frame-to-frame displacement) over the "
         "frames where two decoder windows mix, divided by the same frames synthesized with the window grid shifted by "
         "half a hop (where they lie inside windows), both ways round, in one long synthesis from all the clips' "
@@ -66,6 +68,41 @@ std::string synthesis_csv(const SynthesisEval& truth, const std::vector<Synthesi
   return csv;
 }
 
+std::string worst_clips_markdown(const std::vector<SynthesisEval>& evals, int count) {
+  std::string md = "\nWorst clips by MPJPE (every clip and metric: synthesis_clips.csv):\n\n";
+  bool any = false;
+  for (auto& e : evals) {
+    std::vector<const ClipScore*> order;
+    for (auto& c : e.per_clip) order.push_back(&c);
+    std::sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->motion.mpjpe_cm > b->motion.mpjpe_cm; });
+    if (order.empty()) continue;
+    any = true;
+    md += "- " + e.label + ":";
+    for (size_t i = 0; i < order.size() && int(i) < count; ++i)
+      md += std::string(i ? "," : "") + " " + order[i]->clip + " (" + fmt(order[i]->motion.mpjpe_cm, "%.1f") + " cm, skate ratio " +
+            fmt(order[i]->motion.skate_ratio, "%.2f") + ", sideways " + fmt(order[i]->control.sideways_cm_s, "%.0f") + " cm/s)";
+    md += "\n";
+  }
+  return any ? md : "";
+}
+
+std::string synthesis_clips_csv(const SynthesisEval& truth, const std::vector<SynthesisEval>& evals) {
+  std::string csv =
+      "clip,synthesizer,mpjpe_cm,msd_cm2,mac_cm,accel_cm,skate_cm_s,skate_ratio,sideways_rmse_cm_s,forward_rmse_cm_s,"
+      "turn_rmse_deg_s\n";
+  auto rows = [&](const SynthesisEval& e, bool reference) {
+    auto v = [&](double x) { return reference ? std::string("") : fmt(x, "%.6g"); };
+    for (auto& c : e.per_clip)
+      csv += csv_field(c.clip) + "," + e.name + "," + v(c.motion.mpjpe_cm) + "," + fmt(c.motion.msd_cm2, "%.6g") + "," +
+             v(c.motion.mac_cm) + "," + fmt(c.motion.accel_cm, "%.6g") + "," + fmt(c.motion.skate_cm_s, "%.6g") + "," +
+             fmt(c.motion.skate_ratio, "%.6g") + "," + v(c.control.sideways_cm_s) + "," + v(c.control.forward_cm_s) + "," +
+             v(c.control.turn_deg_s) + "\n";
+  };
+  rows(truth, true);
+  for (auto& e : evals) rows(e, false);
+  return csv;
+}
+
 SynthesisReport write_synthesis_report(const std::vector<DatasetClip>& clips, const SynthesisEval& truth,
                                        const std::vector<SynthesisEval>& evals, const std::filesystem::path& out_dir,
                                        int figure_clip) {
@@ -74,7 +111,8 @@ SynthesisReport write_synthesis_report(const std::vector<DatasetClip>& clips, co
   r.markdown = synthesis_markdown(clips, truth, evals);
   write_file_atomic(out_dir / "synthesis.md", r.markdown);
   write_file_atomic(out_dir / "synthesis.csv", synthesis_csv(truth, evals));
-  r.files = {out_dir / "synthesis.md", out_dir / "synthesis.csv"};
+  write_file_atomic(out_dir / "synthesis_clips.csv", synthesis_clips_csv(truth, evals));
+  r.files = {out_dir / "synthesis.md", out_dir / "synthesis.csv", out_dir / "synthesis_clips.csv"};
   if (clips.empty() || evals.empty()) return r;
   int c = figure_clip;
   if (c < 0) {

@@ -130,7 +130,14 @@ void ControlMapper::backward(const MatrixF& dz) {
 }
 
 MatrixF mapper_inputs(const MatrixF& normalized_features) {
-  return normalized_features.middleCols(kMapperFirstChannel, kMapperChannels);
+  MatrixF x = normalized_features.middleCols(kMapperFirstChannel, kMapperChannels);
+  // Saturate the control (not the contacts) at the training range; NaN → the mean.
+  for (Eigen::Index t = 0; t < x.rows(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      float& v = x(t, k);
+      v = std::isfinite(v) ? std::clamp(v, -kMapperControlLimit, kMapperControlLimit) : (std::isnan(v) ? 0.f : std::copysign(kMapperControlLimit, v));
+    }
+  return x;
 }
 
 }  // namespace strider

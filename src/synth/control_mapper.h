@@ -67,7 +67,12 @@ class ControlMapper {
 void smooth_time(const MatrixF& x, int batch, double sigma, MatrixF& y);
 void smooth_time_backward(const MatrixF& dy, int batch, double sigma, MatrixF& dx);
 
-// Copies the mapper's input channels [66:73] out of normalized feature rows.
+// Copies the mapper's input channels [66:73] out of normalized feature rows,
+// saturating the three control channels at ±kMapperControlLimit standard
+// deviations (NaN becomes the mean). The limit covers the training range
+// (docs/synthesis.md measures it); beyond it the mapper has never seen
+// anything, and a 40 m/s request would otherwise send it far outside.
+constexpr float kMapperControlLimit = 5.0f;
 MatrixF mapper_inputs(const MatrixF& normalized_features);
 
 }  // namespace strider

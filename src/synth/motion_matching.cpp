@@ -103,13 +103,24 @@ Features MotionMatcher::synthesize(const MatrixF& control, const Contacts& conta
   out.values.assign(size_t(n) * kFeatures, 0.0);
   std::vector<float> query(kQueryDims), offset(63, 0.f);
   int cur = -1, age = o_.blend, count = 0;
+  // The query saturates at the database's control range: a request beyond
+  // it matches the fastest frames there are, and overflows nothing.
+  float lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = db_.col(kFeatVelX + k).minCoeff();
+    hi[k] = db_.col(kFeatVelX + k).maxCoeff();
+  }
+  auto asked = [&](int t, int k) {
+    float v = control(std::min(t, n - 1), k);
+    return std::isfinite(v) ? std::clamp(v, lo[k], hi[k]) : 0.f;
+  };
   for (int t = 0; t < n; ++t) {
     int next = cur + 1;
     bool due = cur < 0 || t % o_.search_every == 0 || next_ok_[size_t(cur)] == 0;
     if (due) {
       int q = 0;
       for (int i = 0; i < kControlTaps; ++i)
-        for (int k = 0; k < 3; ++k, ++q) query[size_t(q)] = control(std::min(t + i * kTapStep, n - 1), k) * scale_[size_t(q)];
+        for (int k = 0; k < 3; ++k, ++q) query[size_t(q)] = asked(t + i * kTapStep, k) * scale_[size_t(q)];
       for (int i = 0; i < kContactTaps; ++i)
         for (int j = 0; j < 4; ++j, ++q)
           query[size_t(q)] = float(contacts[size_t(std::min(t + i * kTapStep, n - 1))][size_t(j)]) * scale_[size_t(q)];

@@ -104,6 +104,8 @@ SynthesisEval evaluate_truth(const std::vector<DatasetClip>& truth) {
     length = std::max(length, c.features.frames());
   }
   e.motion = reference_metrics(whole_clip_windows(fs, length));
+  for (size_t i = 0; i < truth.size(); ++i)
+    e.per_clip.push_back({truth[i].name, reference_metrics(whole_clip_windows({fs[i]}, fs[i].frames())), {}});
   e.clips = fs;
   return e;
 }
@@ -111,8 +113,9 @@ SynthesisEval evaluate_truth(const std::vector<DatasetClip>& truth) {
 SynthesisEval evaluate_synthesizer(Synthesizer& synth, const std::vector<DatasetClip>& truth, const Normalization& norm,
                                    const SynthesisOptions& o) {
   SynthesisEval e;
-  e.name = synth.kind() + (o.lock_feet ? "+lock" : "");
-  e.label = synth.label() + (o.lock_feet ? " + foot locking" : "");
+  const bool raw = synth.kind() != "nn" && !o.constrain.enabled;
+  e.name = synth.kind() + (raw ? "-raw" : "") + (o.lock_feet ? "+lock" : "");
+  e.label = synth.label() + (raw ? " unconstrained" : "") + (o.lock_feet ? " + foot locking" : "");
   std::vector<Features> fs;
   int length = 0;
   long frames = 0;
@@ -126,6 +129,10 @@ SynthesisEval evaluate_synthesizer(Synthesizer& synth, const std::vector<Dataset
     s.features.start_position = c.features.start_position;
     s.features.start_heading = c.features.start_heading;
     ControlFollowing cf = control_following(s.features, control);
+    ClipScore score{c.name, motion_metrics(whole_clip_windows({c.features}, c.features.frames()),
+                                           whole_clip_windows({s.features}, c.features.frames()).data, norm),
+                    cf};
+    e.per_clip.push_back(score);
     // Frame-weighted mean square over clips.
     const int n = c.features.frames();
     following[0] += cf.sideways_cm_s * cf.sideways_cm_s * n;

@@ -48,6 +48,13 @@ struct SeamSums {
   SeamRatio ratio() const;
 };
 
+// One clip's scores (the per-clip CSV and the worst clips of eval.md).
+struct ClipScore {
+  std::string clip;
+  MotionMetrics motion;
+  ControlFollowing control;
+};
+
 struct SynthesisEval {
   std::string name, label;        // "tae", "TransformerAE" ("tae+lock", "TransformerAE + foot locking"); "truth"
   MotionMetrics motion;
@@ -56,6 +63,7 @@ struct SynthesisEval {
   bool has_seams = false;
   double ms_per_10s = 0;          // synthesis time per 600 frames
   std::vector<Features> clips;    // synthesized features per clip (start placed)
+  std::vector<ClipScore> per_clip;  // in the order of the evaluation clips
 };
 
 // `truth`: the evaluation clips; `data.windows` is not used.

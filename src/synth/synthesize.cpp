@@ -1,14 +1,124 @@
 #include "synth/synthesize.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/error.h"
 #include "core/math.h"
+#include "nn/adam.h"
 
 namespace strider {
 
 namespace {
+
+// Per window w and frame t of it, the weight of its decoded row in the
+// blended frame (rows w·window + t): smoothstep ramps over `overlap` frames
+// at inner edges, normalized to sum 1 per frame; with no overlap, 1 for the
+// last window covering the frame (hard cuts).
+std::vector<float> blend_coefficients(const std::vector<int>& starts, int window, int overlap, int padded) {
+  const int windows = int(starts.size());
+  std::vector<double> raw(size_t(windows) * size_t(window), 0.0), total(size_t(padded), 0.0);
+  std::vector<int> last(size_t(padded), -1);
+  for (int w = 0; w < windows; ++w) {
+    const int s = starts[size_t(w)], e = s + window;
+    for (int t = s; t < e; ++t) {
+      double wt = 1;
+      if (overlap > 0) {
+        if (w > 0) wt *= smoothstep((t - s + 0.5) / overlap);
+        if (w + 1 < windows) wt *= smoothstep((e - t - 0.5) / overlap);
+      }
+      raw[size_t(w) * size_t(window) + size_t(t - s)] = wt;
+      total[size_t(t)] += wt;
+      last[size_t(t)] = w;
+    }
+  }
+  std::vector<float> c(raw.size(), 0.f);
+  for (int w = 0; w < windows; ++w)
+    for (int i = 0; i < window; ++i) {
+      const int t = starts[size_t(w)] + i;
+      const size_t k = size_t(w) * size_t(window) + size_t(i);
+      c[k] = overlap > 0 ? float(raw[k] / total[size_t(t)]) : float(last[size_t(t)] == w);
+    }
+  return c;
+}
+
+// The frozen decoder over the window grid: latent sequence (padded/stride,
+// latent) → blended raw features (padded, 73), and the adjoint of the same.
+struct WindowDecoder {
+  Autoencoder& ae;
+  const Normalization& norm;
+  const std::vector<int>& starts;
+  int window, stride;
+  std::vector<float> coef;
+  MatrixF zw, y, dy, dzw;
+
+  void decode(const MatrixF& z, MatrixF& seq) {
+    const int windows = int(starts.size()), steps = window / stride;
+    zw.resize(Eigen::Index(windows) * steps, z.cols());
+    for (int w = 0; w < windows; ++w)
+      zw.middleRows(Eigen::Index(w) * steps, steps) = z.middleRows(starts[size_t(w)] / stride, steps);
+    ae.decode(zw, windows, y, nullptr);
+    MatrixF raw = y;
+    norm.invert(raw);
+    seq = MatrixF::Zero(z.rows() * stride, raw.cols());
+    for (int w = 0; w < windows; ++w)
+      for (int i = 0; i < window; ++i) {
+        const float c = coef[size_t(w) * size_t(window) + size_t(i)];
+        if (c != 0.f) seq.row(starts[size_t(w)] + i) += c * raw.row(Eigen::Index(w) * window + i);
+      }
+  }
+  // After decode: d cost / d seq (raw units) → d cost / d z.
+  void backward(const MatrixF& dseq, MatrixF& dz) {
+    const int windows = int(starts.size()), steps = window / stride;
+    dy.resize(y.rows(), y.cols());
+    for (int w = 0; w < windows; ++w)
+      for (int i = 0; i < window; ++i) {
+        const float c = coef[size_t(w) * size_t(window) + size_t(i)];
+        for (Eigen::Index k = 0; k < y.cols(); ++k)
+          dy(Eigen::Index(w) * window + i, k) = c * dseq(starts[size_t(w)] + i, k) * norm.std[size_t(k)];
+      }
+    ae.decode_backward(dy, windows, dzw);
+    dz = MatrixF::Zero(Eigen::Index(dseq.rows() / stride), dzw.cols());
+    for (int w = 0; w < windows; ++w) dz.middleRows(starts[size_t(w)] / stride, steps) += dzw.middleRows(Eigen::Index(w) * steps, steps);
+  }
+};
+
+// Adam through the decoder (synthesize.h step 5) on an offset δ that passes
+// the mapper's own low-pass: z = z_mapper + G_σ δ. Updates to a per-frame
+// latent are otherwise free to jitter from frame to frame, and the decoder
+// turns that jitter into joint acceleration and velocity error. The prior
+// is on the smoothed offset. Costs count frames [lead, lead + n) of the
+// padded timeline. On return `seq` is the decode of the refined z.
+void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const ConstraintTargets& targets,
+                   const ConstrainOptions& o, double sigma, bool non_negative, ConstraintTerms& before,
+                   ConstraintTerms& after, MatrixF& seq) {
+  nn::Param<float> offset("latent offset", z.rows(), z.cols());
+  const MatrixF z0 = z;
+  nn::Adam<float> adam(nn::AdamConfig{o.step});
+  MatrixF grad, dseq, dz, smoothed, current = z0;
+  const double prior = o.prior / double(z.rows());
+  for (int it = 0; it <= o.iterations; ++it) {
+    dec.decode(current, seq);
+    ConstraintTerms terms = constraint_cost(seq.middleRows(lead, n), targets, o.weights, &grad);
+    if (it == 0) before = terms;
+    after = terms;
+    if (it == o.iterations) break;
+    dseq = MatrixF::Zero(seq.rows(), seq.cols());
+    dseq.middleRows(lead, n) = grad;
+    dec.backward(dseq, dz);
+    dz += float(2 * prior) * (current - z0);
+    if (sigma > 0) smooth_time_backward(dz, 1, sigma, offset.grad);
+    else offset.grad = dz;
+    adam.step({&offset});
+    if (sigma > 0) smooth_time(offset.value, 1, sigma, smoothed);
+    else smoothed = offset.value;
+    current = z0 + smoothed;
+    if (non_negative) current = current.cwiseMax(0.f);
+  }
+  dec.ae.zero_grad();  // decode_backward accumulated the frozen decoder's gradients
+  z = current;
+}
 
 }  // namespace
 
@@ -79,7 +189,7 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
     for (int j = 0; j < 4; ++j) rows(t, kFeatContacts + j) = out.contacts[size_t(src)][size_t(j)];
   }
   p.autoencoder.norm.apply(rows);
-  MatrixF z, zw, y;
+  MatrixF z;
   p.mapper.mapper.forward(mapper_inputs(rows), 1, z);
   if (o.extra_latent_sigma > 0) {
     MatrixF raw = z;
@@ -87,45 +197,39 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
   }
 
   out.window_starts = window_starts(padded, o.window, o.hop, stride);
-  const int windows = int(out.window_starts.size()), steps = o.window / stride;
-  zw.resize(Eigen::Index(windows) * steps, z.cols());
-  for (int w = 0; w < windows; ++w)
-    zw.middleRows(Eigen::Index(w) * steps, steps) = z.middleRows(out.window_starts[size_t(w)] / stride, steps);
-  ae.decode(zw, windows, y, nullptr);
-  p.autoencoder.norm.invert(y);
-
-  std::vector<double> acc(size_t(padded) * kFeatures, 0.0), weight(size_t(padded), 0.0);
-  for (int w = 0; w < windows; ++w) {
-    const int s = out.window_starts[size_t(w)], e = s + o.window;
-    for (int t = s; t < e; ++t) {
-      double wt = 1;
-      if (o.overlap > 0) {
-        if (w > 0) wt *= smoothstep((t - s + 0.5) / o.overlap);
-        if (w + 1 < windows) wt *= smoothstep((e - t - 0.5) / o.overlap);
-      }
-      const float* src = y.row(Eigen::Index(w) * o.window + (t - s)).data();
-      double* dst = acc.data() + size_t(t) * kFeatures;
-      for (int k = 0; k < kFeatures; ++k) dst[k] += wt * src[k];
-      weight[size_t(t)] += wt;
-    }
-    if (w + 1 < windows) {
-      // Where the two windows mix; for hard cuts, the frames around the cut.
-      int next = out.window_starts[size_t(w) + 1];
-      int a = o.overlap > 0 ? next : next - 2, b = o.overlap > 0 ? e : next + 2;
-      a -= lead;
-      b -= lead;
-      if (a < n && b > 0) out.blends.push_back({std::max(a, 0), std::min(b, n)});
-    }
+  const int windows = int(out.window_starts.size());
+  for (int w = 0; w + 1 < windows; ++w) {
+    // Where two windows mix; for hard cuts, the frames around the cut.
+    int next = out.window_starts[size_t(w) + 1], e = out.window_starts[size_t(w)] + o.window;
+    int a = (o.overlap > 0 ? next : next - 2) - lead, b = (o.overlap > 0 ? e : next + 2) - lead;
+    if (a < n && b > 0) out.blends.push_back({std::max(a, 0), std::min(b, n)});
   }
-  if (o.overlap == 0) {
-    // Hard cuts: each frame comes from the last window that covers it.
-    std::fill(acc.begin(), acc.end(), 0.0);
-    for (int w = 0; w < windows; ++w) {
-      const int s = out.window_starts[size_t(w)];
-      for (int t = s; t < s + o.window; ++t)
-        for (int k = 0; k < kFeatures; ++k) acc[size_t(t) * kFeatures + k] = y(Eigen::Index(w) * o.window + (t - s), k);
-    }
-    std::fill(weight.begin(), weight.end(), 1.0);
+  WindowDecoder dec{ae, p.autoencoder.norm, out.window_starts, o.window, stride,
+                    blend_coefficients(out.window_starts, o.window, o.overlap, padded)};
+  MatrixF seq;
+  auto t0 = std::chrono::steady_clock::now();
+  dec.decode(z, seq);
+  out.decode_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (o.constrain.enabled && o.constrain.iterations > 0) {
+    auto t1 = std::chrono::steady_clock::now();
+    const Normalization& norm = p.autoencoder.norm;
+    // The costs see the request as the mapper does, saturated at the
+    // training range: feet cannot stay planted under a root that moves 40 m/s,
+    // and chasing that would tear the body apart (the root itself stays the
+    // request, step 6).
+    MatrixF bounded = control;
+    for (Eigen::Index t = 0; t < bounded.rows(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const float m = norm.mean[size_t(kFeatVelX + k)], sd = norm.std[size_t(kFeatVelX + k)];
+        bounded(t, k) = std::clamp(bounded(t, k), m - kMapperControlLimit * sd, m + kMapperControlLimit * sd);
+      }
+    ConstraintTargets targets = constraint_targets(
+        bounded, out.contacts, {norm.std[kFeatVelX], norm.std[kFeatVelZ], norm.std[kFeatYaw]});
+    targets.bone_cm = median_bone_lengths(seq.middleRows(lead, n));
+    const ControlMapperConfig& mc = p.mapper.mapper.config();
+    refine_latent(dec, z, lead, n, targets, o.constrain, o.constrain.smooth ? mc.latent_sigma / stride : 0.0,
+                  mc.relu_output, out.before, out.after, seq);
+    out.refine_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   }
 
   Features& f = out.features;
@@ -134,7 +238,7 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
   for (int t = 0; t < n; ++t) {
     double* row = f.row(t);
     const size_t at = size_t(t + lead);
-    for (int k = 0; k < kFeatures; ++k) row[k] = acc[at * kFeatures + k] / weight[at];
+    for (int k = 0; k < kFeatures; ++k) row[k] = seq(Eigen::Index(at), k);
     row[0] = row[1] = row[2] = 0;
     for (int k = 0; k < 3; ++k) row[kFeatVelX + k] = control(t, k);
     for (int j = 0; j < 4; ++j) row[kFeatContacts + j] = out.contacts[size_t(t)][size_t(j)];

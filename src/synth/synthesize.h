@@ -7,7 +7,15 @@
 //      decoded as one batch
 //   4. blend: each window's weight ramps in and out (smoothstep) over
 //      `overlap` frames at its inner edges; frames take the weighted mean
-//   5. the root channels [66:69] are the requested control exactly and the
+//   5. constrained synthesis (synth/constraints.h, on by default): Adam on
+//      the latent sequence (an offset smoothed by the mapper's own
+//      low-pass) through the frozen decoder, `iterations` steps,
+//      each decoding every window, blending, and taking the gradient of
+//      the constraint costs of the blended sequence back to the latent,
+//      plus a prior `prior`·mean|z − z_mapper|² that keeps it near the
+//      mapper's (Holden 2016 §7 on the whole sequence at once, so windows
+//      that share frames agree)
+//   6. the root channels [66:69] are the requested control exactly and the
 //      contacts [69:73] the square waves; integration places the root.
 // Deterministic: inference mode throughout.
 #pragma once
@@ -18,6 +26,7 @@
 
 #include "control/control_signal.h"
 #include "motion/features.h"
+#include "synth/constraints.h"
 #include "synth/control_mapper_file.h"
 #include "synth/footstep_net.h"
 #include "synth/footsteps.h"
@@ -35,11 +44,21 @@ struct Pipeline {
 // The mapper's file names its autoencoder; FootstepNet is separate.
 Pipeline load_pipeline(const std::filesystem::path& mapper, const std::filesystem::path& footsteps);
 
+struct ConstrainOptions {
+  bool enabled = true;   // --no-constrain: the raw pipeline
+  int iterations = 40;   // --constrain-iterations
+  double step = 0.03;    // Adam learning rate on the (normalized) latent
+  double prior = 1;      // weight of mean |z − z_mapper|² per latent step
+  bool smooth = true;    // the update passes the mapper's low-pass (σ latent_sigma)
+  ConstraintWeights weights;
+};
+
 struct SynthesisOptions {
   int window = 240, hop = 180, overlap = 60;  // frames; overlap 0: hard cuts (ablation)
   double extra_latent_sigma = 0;  // frames of Gaussian smoothing on top of the mapper's own (ablation)
   int phase = 0;  // the window grid starts this many frames before the first frame (seam measurement)
   bool lock_feet = false;  // motion/foot_lock.h on the result, with its contact channels
+  ConstrainOptions constrain;  // the autoencoder pipelines only (motion matching has no latent)
 };
 
 struct Synthesis {
@@ -48,6 +67,8 @@ struct Synthesis {
   Contacts contacts;         // the square waves fed to the mapper
   std::vector<std::pair<int, int>> blends;  // [first, last) frames where two windows mix
   std::vector<int> window_starts;  // in the padded timeline (frame 0 = `phase` frames before the first)
+  ConstraintTerms before, after;   // constraint costs of the raw and the refined pose (refinement on)
+  double decode_ms = 0, refine_ms = 0;  // one decode of all windows; the whole refinement
 };
 
 // control: (N, 3) sideways m/frame, forward m/frame, yaw rad/frame at 60 fps.

@@ -1,5 +1,7 @@
 #include "synth/synthesizer.h"
 
+#include <cmath>
+
 #include "core/error.h"
 #include "core/log.h"
 #include "motion/foot_lock.h"
@@ -31,7 +33,13 @@ std::string Synthesizer::label() const {
   return kind_ == "tae" ? "TransformerAE" : kind_ == "convae" ? "ConvAE" : "motion matching";
 }
 
-Synthesis Synthesizer::synthesize(const MatrixF& control, const SynthesisOptions& options, const Contacts* contacts) {
+Synthesis Synthesizer::synthesize(const MatrixF& requested, const SynthesisOptions& options, const Contacts* contacts) {
+  // A non-finite request cannot place a root: it becomes standing still, said once.
+  MatrixF control = requested;
+  long bad = 0;
+  for (Eigen::Index i = 0; i < control.size(); ++i)
+    if (!std::isfinite(control.data()[i])) control.data()[i] = 0.f, ++bad;
+  if (bad) log_warn("control has " + std::to_string(bad) + " non-finite values; synthesized as 0 (standing still)");
   Synthesis out;
   if (pipeline_) {
     out = strider::synthesize(*pipeline_, control, options, contacts);

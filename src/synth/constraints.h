@@ -1,0 +1,66 @@
+// Constrained synthesis (issue 12; Holden et al. 2016 §7, their
+// constraints.py): costs on a decoded feature sequence that a latent
+// refinement through the frozen decoder drives down. Positions in cm, the
+// root placed by the requested control (integrate_root), n frames:
+//   W_tj = R_t · P_tj + T_t          world joint j at frame t (P root-local)
+//   skate   mean |W_{t+1,i} − W_{t,i}|²  over foot joints i (heels, toes)
+//           planted at t and t+1: in contact by the square waves, or below
+//           5 cm (DESIGN.md's skating gate; the set is fixed per evaluation,
+//           its edges carry no gradient). Planted feet stay put in the world,
+//           the root's translation and rotation included
+//   ground  mean min(0, P_ti.y)²          feet above the floor
+//   hips    mean (P_t,hips.x² + P_t,hips.z²)  the hips over the root: features
+//           put the root at the hips' ground projection, so any offset is drift
+//   hips_velocity  mean |Δ_t P_hips.xz|²  (cm/frame)²: the offset's change,
+//           which is the error of the root velocity the body shows
+//   facing  mean s_t², s = G_σ20 * sin φ_t, φ_t the angle of the local across
+//           vector (l_shoulder − r_shoulder) + (l_hip − r_hip) from +x: the
+//           body faces where the root faces, smoothed as features smooth it
+//   root    mean Σ_k ((y_t,66+k − c_t,k) / std_k)²  the decoder's own root
+//           channels agree with the request (normalized units)
+//   bones   mean (|P_tj − P_t,parent(j)| − L_j)²  constant bone lengths L
+// Each term is a mean over what it counts, so weights do not depend on length.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "motion/features.h"
+#include "nn/tensor.h"
+#include "synth/footsteps.h"
+
+namespace strider {
+
+using MatrixF = nn::Matrix<float>;
+
+struct ConstraintWeights {
+  double skate = 30, ground = 1, hips = 1, hips_velocity = 100, facing = 100, root = 1, bones = 1;
+};
+
+struct ConstraintTerms {
+  double skate = 0, ground = 0, hips = 0, hips_velocity = 0, facing = 0, root = 0, bones = 0;
+  double total(const ConstraintWeights& w) const {
+    return w.skate * skate + w.ground * ground + w.hips * hips + w.hips_velocity * hips_velocity + w.facing * facing +
+           w.root * root + w.bones * bones;
+  }
+};
+
+struct ConstraintTargets {
+  std::vector<RootFrame> root;         // n frames, from the control
+  Contacts contacts;                   // n frames
+  MatrixF control;                     // (n, 3) feature units
+  std::array<float, 3> control_std{1, 1, 1};  // the autoencoder's std of channels 66..68
+  std::array<double, kJoints> bone_cm{};      // L_j (cm) of joint j to its parent; [0] unused
+};
+
+// Targets for `control` (n, 3) from the root at the origin (costs do not
+// depend on where the root starts).
+ConstraintTargets constraint_targets(const MatrixF& control, const Contacts& contacts, const std::array<float, 3>& std);
+// Per-bone median length (cm) over the frames of `seq` (n, 73 raw features).
+std::array<double, kJoints> median_bone_lengths(const MatrixF& seq);
+
+// The terms for `seq` (n, 73, raw feature units); with `grad`, also
+// d(Σ w·term)/d seq (n, 73) in raw units.
+ConstraintTerms constraint_cost(const MatrixF& seq, const ConstraintTargets& targets, const ConstraintWeights& weights,
+                                MatrixF* grad = nullptr);
+
+}  // namespace strider
