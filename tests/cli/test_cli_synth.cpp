@@ -125,12 +125,32 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   ASSERT_EQ(test::run_strider("eval --synthesis only" + models_arg() + " --cmu " + test::cmu_dir().string() + " -o " +
                                   dir.path().string(), &out), 0) << out;
   std::string md = read_file(dir / "synthesis.md");
-  for (const char* row : {"| ground truth |", "| TransformerAE |", "| ConvAE |", "| motion matching |",
-                          "| TransformerAE + foot locking |"})
+  for (const char* row : {"| ground truth |", "| TransformerAE |", "| TransformerAE unconstrained |", "| ConvAE |",
+                          "| ConvAE unconstrained |", "| motion matching |", "| TransformerAE + foot locking |",
+                          "Worst clips by MPJPE", "- TransformerAE:"})
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
   std::string csv = read_file(dir / "synthesis.csv");
   EXPECT_EQ(csv.rfind("synthesizer,mpjpe_cm,", 0), 0u);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 8) << "header, ground truth, three synthesizers raw and locked";
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10)
+      << "header, ground truth, both pipelines unconstrained, constrained and locked, motion matching and locked";
   EXPECT_NE(csv.find("\ntae+lock,"), std::string::npos) << csv;
+  // The refinement makes the body follow its root: the constrained rows'
+  // sideways and forward RMSE (columns 7, 8) are below the raw rows'.
+  auto column = [&](const std::string& name, int k) {
+    size_t at = csv.find("\n" + name + ",");
+    EXPECT_NE(at, std::string::npos) << name;
+    std::string line = csv.substr(at + 1, csv.find('\n', at + 1) - at - 1);
+    for (int i = 0; i < k; ++i) line = line.substr(line.find(',') + 1);
+    return std::stod(line.substr(0, line.find(',')));
+  };
+  for (const char* kind : {"tae", "convae"})
+    for (int k : {7, 8}) EXPECT_LT(column(kind, k), 0.6 * column(std::string(kind) + "-raw", k)) << kind << " column " << k;
   EXPECT_TRUE(std::filesystem::exists(dir / "synthesis_control.png"));
+  // One row per clip and synthesizer, ground truth included.
+  std::string clips = read_file(dir / "synthesis_clips.csv");
+  EXPECT_EQ(clips.rfind("clip,synthesizer,mpjpe_cm,", 0), 0u);
+  long rows = std::count(clips.begin(), clips.end(), '\n') - 1;
+  EXPECT_EQ(rows % 9, 0) << "ground truth and eight synthesizer rows per clip\n" << clips;
+  EXPECT_GE(rows, 9 * 10) << "at least ten clips";
+  EXPECT_NE(clips.find(",tae-raw,"), std::string::npos);
 }
