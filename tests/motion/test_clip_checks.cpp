@@ -96,3 +96,15 @@ TEST(ClipChecks, CgspeedFilesLoseTheirTPoseFrame) {
     EXPECT_LT(glm::length(dropped.at(1, kHips) - dropped.at(0, kHips)), 0.1) << name;
   }
 }
+
+TEST(ClipChecks, CliSaysWhatItDroppedAndKeepsItWhenAsked) {
+  auto cmu = test::cmu_dir();
+  if (cmu.empty()) GTEST_SKIP() << "../shared/mocap/cmu not found";
+  test::ScratchDir dir;
+  std::string out;
+  const std::string clip = (cmu / "cgspeed_mb" / "08_05.bvh").string();
+  ASSERT_EQ(test::run_strider("features " + clip + " -o " + (dir / "a.npz").string(), &out), 0) << out;
+  EXPECT_NE(out.find("08_05.bvh: dropped frame 0, a T-pose"), std::string::npos) << out;
+  ASSERT_EQ(test::run_strider("features " + clip + " --keep-first-frame -o " + (dir / "b.npz").string(), &out), 0) << out;
+  EXPECT_NE(out.find("kept (--keep-first-frame)"), std::string::npos) << out;
+}
