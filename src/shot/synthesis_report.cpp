@@ -16,6 +16,17 @@ namespace {
 
 std::string fmt(double v, const char* f = "%.3f") { return format_number(v, f); }
 
+// The metric columns both CSVs share, and their values; ground truth leaves
+// the error columns empty (they are zero by definition).
+constexpr const char* kMetricColumns =
+    "mpjpe_cm,msd_cm2,mac_cm,accel_cm,skate_cm_s,skate_ratio,sideways_rmse_cm_s,forward_rmse_cm_s,turn_rmse_deg_s";
+std::string metric_fields(const MotionMetrics& m, const ControlFollowing& c, bool reference) {
+  auto v = [&](double x) { return reference ? std::string("") : fmt(x, "%.6g"); };
+  return v(m.mpjpe_cm) + "," + fmt(m.msd_cm2, "%.6g") + "," + v(m.mac_cm) + "," + fmt(m.accel_cm, "%.6g") + "," +
+         fmt(m.skate_cm_s, "%.6g") + "," + fmt(m.skate_ratio, "%.6g") + "," + v(c.sideways_cm_s) + "," + v(c.forward_cm_s) +
+         "," + v(c.turn_deg_s);
+}
+
 const std::array<uint8_t, 3> kPalette[] = {{20, 20, 20}, {214, 39, 40}, {31, 119, 180}, {44, 160, 44}, {148, 103, 189}};
 
 }  // namespace
@@ -52,16 +63,11 @@ std::string synthesis_markdown(const std::vector<DatasetClip>& clips, const Synt
 }
 
 std::string synthesis_csv(const SynthesisEval& truth, const std::vector<SynthesisEval>& evals) {
-  std::string csv =
-      "synthesizer,mpjpe_cm,msd_cm2,mac_cm,accel_cm,skate_cm_s,skate_ratio,sideways_rmse_cm_s,forward_rmse_cm_s,"
-      "turn_rmse_deg_s,seam_accel_ratio,seam_msd_ratio,ms_per_10s\n";
+  std::string csv = "synthesizer," + std::string(kMetricColumns) + ",seam_accel_ratio,seam_msd_ratio,ms_per_10s\n";
   auto row = [&](const SynthesisEval& e, bool reference) {
-    auto v = [&](double x) { return reference ? std::string("") : fmt(x, "%.6g"); };
-    csv += e.name + "," + v(e.motion.mpjpe_cm) + "," + fmt(e.motion.msd_cm2, "%.6g") + "," + v(e.motion.mac_cm) + "," +
-           fmt(e.motion.accel_cm, "%.6g") + "," + fmt(e.motion.skate_cm_s, "%.6g") + "," + fmt(e.motion.skate_ratio, "%.6g") +
-           "," + v(e.control.sideways_cm_s) + "," + v(e.control.forward_cm_s) + "," + v(e.control.turn_deg_s) + "," +
+    csv += e.name + "," + metric_fields(e.motion, e.control, reference) + "," +
            (e.has_seams ? fmt(e.seams.accel, "%.6g") : "") + "," + (e.has_seams ? fmt(e.seams.msd, "%.6g") : "") + "," +
-           v(e.ms_per_10s) + "\n";
+           (reference ? std::string("") : fmt(e.ms_per_10s, "%.6g")) + "\n";
   };
   row(truth, true);
   for (auto& e : evals) row(e, false);
@@ -87,16 +93,9 @@ std::string worst_clips_markdown(const std::vector<SynthesisEval>& evals, int co
 }
 
 std::string synthesis_clips_csv(const SynthesisEval& truth, const std::vector<SynthesisEval>& evals) {
-  std::string csv =
-      "clip,synthesizer,mpjpe_cm,msd_cm2,mac_cm,accel_cm,skate_cm_s,skate_ratio,sideways_rmse_cm_s,forward_rmse_cm_s,"
-      "turn_rmse_deg_s\n";
+  std::string csv = "clip,synthesizer," + std::string(kMetricColumns) + "\n";
   auto rows = [&](const SynthesisEval& e, bool reference) {
-    auto v = [&](double x) { return reference ? std::string("") : fmt(x, "%.6g"); };
-    for (auto& c : e.per_clip)
-      csv += csv_field(c.clip) + "," + e.name + "," + v(c.motion.mpjpe_cm) + "," + fmt(c.motion.msd_cm2, "%.6g") + "," +
-             v(c.motion.mac_cm) + "," + fmt(c.motion.accel_cm, "%.6g") + "," + fmt(c.motion.skate_cm_s, "%.6g") + "," +
-             fmt(c.motion.skate_ratio, "%.6g") + "," + v(c.control.sideways_cm_s) + "," + v(c.control.forward_cm_s) + "," +
-             v(c.control.turn_deg_s) + "\n";
+    for (auto& c : e.per_clip) csv += csv_field(c.clip) + "," + e.name + "," + metric_fields(c.motion, c.control, reference) + "\n";
   };
   rows(truth, true);
   for (auto& e : evals) rows(e, false);

@@ -89,7 +89,8 @@ struct WindowDecoder {
 // latent are otherwise free to jitter from frame to frame, and the decoder
 // turns that jitter into joint acceleration and velocity error. The prior
 // is on the smoothed offset. Costs count frames [lead, lead + n) of the
-// padded timeline. On return `seq` is the decode of the refined z.
+// padded timeline. `seq` comes in as the decode of z (the decoder's caches
+// still hold it) and goes out as the decode of the refined z.
 void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const ConstraintTargets& targets,
                    const ConstrainOptions& o, double sigma, bool non_negative, ConstraintTerms& before,
                    ConstraintTerms& after, MatrixF& seq) {
@@ -99,7 +100,7 @@ void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const Constr
   MatrixF grad, dseq, dz, smoothed, current = z0;
   const double prior = o.prior / double(z.rows());
   for (int it = 0; it <= o.iterations; ++it) {
-    dec.decode(current, seq);
+    if (it > 0) dec.decode(current, seq);
     ConstraintTerms terms = constraint_cost(seq.middleRows(lead, n), targets, o.weights, &grad);
     if (it == 0) before = terms;
     after = terms;
