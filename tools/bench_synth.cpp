@@ -2,9 +2,13 @@
 
 #include <omp.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <vector>
 
@@ -28,6 +32,67 @@ double median_ms(int repeat, const std::function<void()>& f) {
   }
   std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
   return ms[ms.size() / 2];
+}
+
+// Runs a shell command; its stdout, or "" when it fails or exits 77 (skip).
+std::string run_quietly(const std::string& cmd, bool* skipped) {
+  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
+  if (!p) return "";
+  std::string out;
+  char buf[512];
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  int rc = pclose(p);
+  if (WIFEXITED(rc) && WEXITSTATUS(rc) == 77) *skipped = true;
+  return WIFEXITED(rc) && WEXITSTATUS(rc) == 0 ? out : "";
+}
+
+double number_after(const std::string& text, const std::string& key) {
+  size_t at = text.find(key + "=");
+  return at == std::string::npos ? 0 : std::atof(text.c_str() + at + key.size() + 1);
+}
+
+// ONNX Runtime's forward of the same TransformerAE (tools/torch_check.py onnx
+// exports it, tools/ort_bench.js times it with as many threads), beside
+// strider's, timed before and after it so both see the same machine.
+void compare_with_onnx_runtime(Autoencoder& tae, const std::filesystem::path& weights, int repeat) {
+  const std::string src = STRIDER_SOURCE_DIR;
+  const int threads = omp_get_max_threads();
+  MatrixF x = MatrixF::Random(240, kFeatures), z, y;
+  tae.encode(x, 1, z, nullptr);
+  auto forward = [&] { tae.reconstruct(x, 1, y); };
+  auto decode = [&] { tae.decode(z, 1, y, nullptr); };
+  const double f1 = median_ms(repeat, forward), d1 = median_ms(repeat, decode);
+
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("strider-onnx-" + std::to_string(getpid()));
+  bool skipped = false;
+  std::string exported = run_quietly("/usr/bin/python3 '" + src + "/tools/torch_check.py' onnx '" + weights.string() + "' '" +
+                                         dir.string() + "'", &skipped);
+  std::string ort;
+  if (!exported.empty()) {
+    const char* node_path = std::getenv("NODE_PATH");
+    std::string env = "NODE_PATH='" + src + "/build/ort/node_modules" + (node_path ? std::string(":") + node_path : "") + "'";
+    ort = run_quietly(env + " node '" + src + "/tools/ort_bench.js' --threads " + std::to_string(threads) + " --repeat " +
+                          std::to_string(std::max(repeat, 10)) + " '" + (dir / "tae_forward.onnx").string() + "' '" +
+                          (dir / "tae_decoder.onnx").string() + "'",
+                      &skipped);
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  const double ort_forward = number_after(ort, "tae_forward_ms"), ort_decoder = number_after(ort, "tae_decoder_ms");
+  if (ort_forward <= 0 || ort_decoder <= 0) {
+    std::printf("ONNX Runtime: skipped (%s)\n",
+                exported.empty() ? "needs Debian's python3-torch to export the model"
+                                 : "needs onnxruntime-node: npm install --prefix build/ort --ignore-scripts onnxruntime-node");
+    return;
+  }
+  // strider's figure is the mean of its medians just before and just after
+  // ONNX Runtime's run, so both see the same machine.
+  const double fwd = 0.5 * (f1 + median_ms(repeat, forward)), dec = 0.5 * (d1 + median_ms(repeat, decode));
+  const std::string version = ort.substr(0, ort.find(','));
+  std::printf("TransformerAE, one 240-frame window, %d threads: forward %.2f ms vs %s %.2f ms (%.2fx its speed), "
+              "decoder %.2f vs %.2f ms (%.2fx); target: forward >= 1.00x\n",
+              threads, fwd, version.c_str(), ort_forward, ort_forward / fwd, dec, ort_decoder, ort_decoder / dec);
 }
 
 constexpr double kTargetMs = 50;           // issue 4: a 10 s script on this machine, raw pipeline
@@ -87,6 +152,11 @@ int bench_synth(const std::string& script, const std::string& models, const std:
     std::printf("%-16s %10.2f %12.2f %9.2fx  constrained (%d iterations); per window: decode %.2f ms, decode + backward %.2f ms\n",
                 "  + refinement", constrained, constrained * scale,
                 constrained * scale / kConstrainedTargetMs, iterations, decoder / windows, backward / windows);
+  }
+  {
+    Pipeline p = load_pipeline(std::filesystem::path(models) / "tae_mapper.safetensors",
+                               std::filesystem::path(models) / "footsteps.safetensors");
+    compare_with_onnx_runtime(*p.autoencoder.model, p.mapper.autoencoder, repeat);
   }
   if (with_nn) {
     SynthesizerPaths paths;

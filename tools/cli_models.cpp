@@ -36,7 +36,7 @@ struct TrainArgs {
   int hidden = 64, width1 = 5, width2 = 3;
   std::string autoencoder;
   int context = 12;
-  double l2 = 1e-4, mapper_sigma = 4;
+  double l2 = 1e-4, mapper_sigma = 4, constraint_loss = 0;
   int channels = 256, kernel = 25, dim = 128, heads = 4, ff = 256, enc_layers = 2, dec_layers = 2, latent = 64;
   bool no_mirror = false, resume = false, no_encoder_attention = false;
 };
@@ -108,6 +108,7 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
   if (t.out.extension() != ".safetensors") t.out += ".safetensors";
   t.context = a.context;
   t.latent_sigma = a.mapper_sigma;
+  t.constraint_loss = a.constraint_loss;
   t.epochs = a.epochs;
   t.batch = a.batch;
   t.patience = a.patience;
@@ -118,7 +119,7 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
   t.mirror = !a.no_mirror;
   if (a.threads > 0) omp_set_num_threads(a.threads);
   t.info = {{"data", a.data}, {"command", command}, {"seed", a.seed}, {"lr", t.lr}, {"l2", t.weight_decay},
-            {"threads", omp_get_max_threads()},
+            {"constraint_loss", t.constraint_loss}, {"threads", omp_get_max_threads()},
             {"subjects", {{"validation", a.validation}, {"test", a.test}}}};
   MapperTrainResult r = train_control_mapper(clips, split, t);
   MapperFile f = load_control_mapper(t.out);
@@ -319,6 +320,9 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   map->add_option("--latent-sigma", a->mapper_sigma, "the mapper's fixed Gaussian low-pass over time (frames; 0: off)")
       ->default_val(a->mapper_sigma)->check(CLI::NonNegativeNumber);
+  map->add_option("--constraint-loss", a->constraint_loss,
+                  "weight of the refinement's costs (skate, ground, hips, facing, root, bones) in the loss; 0: off")
+      ->default_val(a->constraint_loss)->check(CLI::NonNegativeNumber);
   map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")->default_val(a->l2)
       ->check(CLI::NonNegativeNumber);
   auto* tae = t->add_option_group("TransformerAE");

@@ -3,6 +3,10 @@
 
   tools/torch_check.py check DIR   compare with tensors from `strider-bench nn-dump DIR`
   tools/torch_check.py bench       time PyTorch models equivalent to strider's defaults
+  tools/torch_check.py onnx WEIGHTS DIR
+                                   export a TransformerAE's forward (encode + decode) and
+                                   decoder, one 240-frame window, to DIR/tae_forward.onnx and
+                                   DIR/tae_decoder.onnx (for tools/ort_bench.js)
 
 Exits 77 (the CTest skip code) when torch is not installed. Not a dependency
 of strider: it only reads strider's safetensors files (own reader below, so
@@ -180,7 +184,45 @@ def bench(batch, repeat):
     return 0
 
 
+def export_onnx(weights, folder):
+    """The same functions as the cross-check, traced with the file's weights as constants."""
+    p, meta = load_safetensors(weights)
+    cfg = json.loads(meta["config"])
+    if cfg.get("kind") != "tae":
+        print(f"{weights}: not a TransformerAE (kind {cfg.get('kind')})")
+        return 2
+    p = {k: v for k, v in p.items() if not k.startswith("norm.")}
+    t = 240
+
+    class Forward(torch.nn.Module):
+        def forward(self, x):
+            return tae_forward(p, cfg, x, 1)
+
+    class Decoder(torch.nn.Module):
+        def forward(self, z):
+            h = F.linear(z, p["decoder.in.weight"], p["decoder.in.bias"])
+            pos = p["decoder.pos"] if "decoder.pos" in p else sinusoid(cfg["max_time"], h.shape[1])
+            h = h + pos[:t]
+            for i in range(cfg["decoder_layers"]):
+                h = encoder_layer(p, f"decoder.layers.{i}", h, 1, cfg["heads"], True)
+            h = F.layer_norm(h, (h.shape[1],), p["decoder.norm.weight"], p["decoder.norm.bias"], 1e-5)
+            return F.linear(h, p["decoder.out.weight"], p["decoder.out.bias"])
+
+    os.makedirs(folder, exist_ok=True)
+    x = torch.randn(t, 73)
+    z = torch.randn(t, cfg["latent"])
+    with torch.no_grad():
+        for name, module, arg in (("tae_forward", Forward(), x), ("tae_decoder", Decoder(), z)):
+            path = f"{folder}/{name}.onnx"
+            torch.onnx.export(module, (arg,), path + ".tmp", input_names=["x"], output_names=["y"], opset_version=17)
+            os.replace(path + ".tmp", path)
+            print(f"wrote {path}")
+    return 0
+
+
 if __name__ == "__main__":
+    if len(sys.argv) >= 4 and sys.argv[1] == "onnx":
+        sys.exit(export_onnx(sys.argv[2], sys.argv[3]))
     if len(sys.argv) >= 3 and sys.argv[1] == "check":
         sys.exit(check(sys.argv[2]))
     if len(sys.argv) >= 2 and sys.argv[1] == "bench":

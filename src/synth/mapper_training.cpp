@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/log.h"
+#include "core/text.h"
 #include "nn/adam.h"
 #include "nn/loss.h"
 #include "synth/control_mapper_file.h"
@@ -26,10 +27,23 @@ using Clock = std::chrono::steady_clock;
 struct MapperData {
   MatrixF inputs, targets;
   int windows = 0, length = 240;
+  std::vector<ConstraintTargets> constraints;  // per window, when the loss has them
 };
 
+// The refinement's targets for one raw window: its control, the contacts it
+// is fed (square waves) and the captured window's bone lengths.
+ConstraintTargets window_constraints(const MatrixF& truth, const MatrixF& fed, const Normalization& norm) {
+  Contacts contacts(size_t(truth.rows()));
+  for (Eigen::Index t = 0; t < truth.rows(); ++t)
+    for (int j = 0; j < 4; ++j) contacts[size_t(t)][size_t(j)] = fed(t, kFeatContacts + j) > 0.5f;
+  ConstraintTargets c = constraint_targets(truth.middleCols(kFeatVelX, 3), contacts,
+                                           {norm.std[kFeatVelX], norm.std[kFeatVelZ], norm.std[kFeatYaw]});
+  c.bone_cm = median_bone_lengths(truth);
+  return c;
+}
+
 MapperData mapper_data(const std::vector<DatasetClip>& clips, const std::vector<DatasetClip>& regenerated,
-                       const std::vector<int>& ids, const Normalization& norm, bool mirror) {
+                       const std::vector<int>& ids, const Normalization& norm, bool mirror, bool constraints) {
   WindowSet truth = make_windows(clips, ids), fed = make_windows(regenerated, ids);
   MapperData d;
   d.windows = truth.count() * (mirror ? 2 : 1);
@@ -43,27 +57,59 @@ MapperData mapper_data(const std::vector<DatasetClip>& clips, const std::vector<
     d.targets.bottomRows(truth.data.rows()) = truth.data;
     in.bottomRows(truth.data.rows()) = fed.data;
   }
+  if (constraints)
+    for (int w = 0; w < d.windows; ++w) {
+      const Eigen::Index at = Eigen::Index(w) * truth.length;
+      d.constraints.push_back(window_constraints(d.targets.middleRows(at, truth.length), in.middleRows(at, truth.length), norm));
+    }
   norm.apply(d.targets);
   norm.apply(in);
   d.inputs = mapper_inputs(in);
   return d;
 }
 
-double validation_loss(ControlMapper& mapper, Autoencoder& ae, const MapperData& d, int batch) {
-  if (d.windows == 0) return 0;
+// Σ_b cost_b over the n decoded windows y (normalized) of order[first..];
+// with dy, adds `scale` · d cost_b / d y_b to it.
+double constraint_loss(const MatrixF& y, const std::vector<int>& order, size_t first, int n, const MapperData& d,
+                       const Normalization& norm, const ConstraintWeights& w, double scale, MatrixF* dy) {
+  double sum = 0;
+  MatrixF raw, g;
+  for (int b = 0; b < n; ++b) {
+    const Eigen::Index at = Eigen::Index(b) * d.length;
+    raw = y.middleRows(at, d.length);
+    norm.invert(raw);
+    sum += constraint_cost(raw, d.constraints[size_t(order[first + size_t(b)])], w, dy ? &g : nullptr).total(w);
+    if (!dy) continue;
+    for (Eigen::Index k = 0; k < g.cols(); ++k)
+      dy->block(at, k, d.length, 1) += float(scale * norm.std[size_t(k)]) * g.col(k);  // raw = y·std + mean
+  }
+  return sum;
+}
+
+struct LossParts {
+  double mse = 0, constraint = 0;
+  double total(double lambda) const { return mse + lambda * constraint; }
+};
+
+LossParts validation_loss(ControlMapper& mapper, Autoencoder& ae, const MapperData& d, const Normalization& norm,
+                          const MapperTraining& t) {
+  LossParts l;
+  if (d.windows == 0) return l;
   std::vector<int> order(size_t(d.windows));
   std::iota(order.begin(), order.end(), 0);
   MatrixF x, target, z, y;
-  double sum = 0;
-  for (size_t first = 0; first < order.size(); first += size_t(batch)) {
-    int n = int(std::min<size_t>(size_t(batch), order.size() - first));
+  for (size_t first = 0; first < order.size(); first += size_t(t.batch)) {
+    int n = int(std::min<size_t>(size_t(t.batch), order.size() - first));
     gather_windows(d.inputs, d.length, order, first, n, x);
     gather_windows(d.targets, d.length, order, first, n, target);
     mapper.forward(x, n, z);
     ae.decode(z, n, y, nullptr);
-    sum += double((y - target).squaredNorm());
+    l.mse += double((y - target).squaredNorm());
+    if (!d.constraints.empty()) l.constraint += constraint_loss(y, order, first, n, d, norm, t.constraint_weights, 0, nullptr);
   }
-  return sum / double(d.targets.size());
+  l.mse /= double(d.targets.size());
+  l.constraint /= double(d.windows);
+  return l;
 }
 
 }  // namespace
@@ -72,8 +118,9 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
   ModelFile ae = load_model(t.autoencoder);
   std::vector<DatasetClip> regenerated = clips;
   for (auto& c : regenerated) set_feature_contacts(c.features, regenerated_contacts(c.features));
-  MapperData train = mapper_data(clips, regenerated, clips_with_role(clips, split, "train"), ae.norm, t.mirror);
-  MapperData val = mapper_data(clips, regenerated, clips_with_role(clips, split, "validation"), ae.norm, false);
+  const bool constrained = t.constraint_loss > 0;
+  MapperData train = mapper_data(clips, regenerated, clips_with_role(clips, split, "train"), ae.norm, t.mirror, constrained);
+  MapperData val = mapper_data(clips, regenerated, clips_with_role(clips, split, "validation"), ae.norm, false, true);
   if (train.windows == 0) fail(Where{"", 0, "--data"}, "no training windows for the control mapper");
 
   ControlMapperConfig mc = mapper_config_for(*ae.model, t.context);
@@ -85,11 +132,12 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
   std::mt19937_64 rng(t.seed * 0x9E3779B97F4A7C15ull + 3);
   std::filesystem::path csv_path = t.out;
   csv_path.replace_extension(".csv");
-  std::string csv = "epoch,train_loss,validation_loss,seconds,windows_per_second\n";
+  std::string csv = "epoch,train_loss,validation_loss,seconds,windows_per_second,train_constraint,validation_constraint\n";
 
   log_info("training a control mapper for " + ae.model->kind() + " (" + t.autoencoder.string() + ", frozen) on " +
            std::to_string(train.windows) + " windows" + (t.mirror ? " (with mirrors)" : "") + ", validating on " +
-           std::to_string(val.windows));
+           std::to_string(val.windows) +
+           (constrained ? ", with the refinement's costs as a loss (weight " + format_number(t.constraint_loss, "%g") + ")" : ""));
   MapperTrainResult r;
   double best = INFINITY, train_seconds = 0;
   int stale = 0;
@@ -102,7 +150,7 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
     auto epoch_start = Clock::now();
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), rng);
-    double sum = 0;
+    double sum = 0, sum_constraint = 0;
     int steps = 0;
     for (size_t first = 0; first < order.size(); first += size_t(t.batch), ++steps) {
       int n = int(std::min<size_t>(size_t(t.batch), order.size() - first));
@@ -110,7 +158,12 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
       gather_windows(train.targets, train.length, order, first, n, target);
       mapper.forward(x, n, z);
       ae.model->decode(z, n, y, nullptr);  // frozen: inference mode
-      float loss = nn::mse_loss(y, target, dy);
+      double loss = nn::mse_loss(y, target, dy);
+      if (constrained) {
+        double c = constraint_loss(y, order, first, n, train, ae.norm, t.constraint_weights, t.constraint_loss / n, &dy) / n;
+        sum_constraint += c;
+        loss += t.constraint_loss * c;
+      }
       if (!std::isfinite(loss)) fail(Where{t.out.string(), 0, "--lr"}, "training diverged (loss is not finite); lower the learning rate");
       ae.model->decode_backward(dy, n, dz);  // its own gradients are never applied
       for (auto* p : params) p->zero_grad();
@@ -121,27 +174,36 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
     }
     double secs = std::chrono::duration<double>(Clock::now() - epoch_start).count();
     train_seconds += secs;
-    double v = val.windows ? validation_loss(mapper, *ae.model, val, t.batch) : sum / steps;
+    LossParts vp = val.windows ? validation_loss(mapper, *ae.model, val, ae.norm, t) : LossParts{sum / steps, 0};
+    const double v = vp.total(t.constraint_loss);
     r.epochs_run = epoch + 1;
     if (v < best) {
       best = v;
       r.best_epoch = epoch + 1;
+      r.best_validation_mse = vp.mse;
+      r.best_validation_constraint = vp.constraint;
       stale = 0;
       nlohmann::json info = t.info;
       info["epoch"] = r.best_epoch;
       info["validation_loss"] = best;
+      if (constrained) info["validation_parts"] = {{"mse", vp.mse}, {"constraint", vp.constraint}};
       info["windows"] = {{"train", train.windows}, {"validation", val.windows}};
       save_control_mapper(t.out, mapper, t.autoencoder, info);
     } else {
       ++stale;
     }
-    char row[160];
-    std::snprintf(row, sizeof row, "%d,%.6g,%.6g,%.1f,%.1f\n", epoch + 1, sum / steps, v,
-                  std::chrono::duration<double>(Clock::now() - start).count(), train.windows / secs);
+    char row[200];
+    std::snprintf(row, sizeof row, "%d,%.6g,%.6g,%.1f,%.1f,%.6g,%.6g\n", epoch + 1, sum / steps, v,
+                  std::chrono::duration<double>(Clock::now() - start).count(), train.windows / secs,
+                  sum_constraint / steps, vp.constraint);
     csv += row;
     write_file_atomic(csv_path, csv);
-    std::snprintf(row, sizeof row, "train %.4f  val %.4f  best %.4f @%d  %.0f win/s", sum / steps, v, best, r.best_epoch,
-                  train.windows / secs);
+    if (constrained)
+      std::snprintf(row, sizeof row, "train %.4f (costs %.3f)  val %.4f (costs %.3f)  best %.4f @%d  %.0f win/s", sum / steps,
+                    sum_constraint / steps, v, vp.constraint, best, r.best_epoch, train.windows / secs);
+    else
+      std::snprintf(row, sizeof row, "train %.4f  val %.4f  best %.4f @%d  %.0f win/s", sum / steps, v, best, r.best_epoch,
+                    train.windows / secs);
     progress.set_status(row);
     progress.advance();
     if (stale >= t.patience) {

@@ -4,11 +4,19 @@
 // contacts regenerated from its own footstep parameters (what synthesis
 // feeds), and X the window itself. Only the mapper's weights move; the
 // autoencoder's stay as shipped. Mirror augmentation as for the autoencoders.
+// With constraint_loss λ > 0 (issue 12, item 4) the loss gains the costs the
+// latent refinement minimizes (synth/constraints.h), per decoded window:
+//   loss = ‖y − X‖²/N + λ · mean_b cost(denormalize(y_b); targets_b)
+// where targets_b are the window's own control, its square-wave contacts and
+// the median bone lengths of the captured window. Epochs are chosen by the
+// same sum on the validation windows. The validation costs are measured and
+// logged (CSV column validation_constraint) whatever λ is.
 #pragma once
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "synth/constraints.h"
 #include "synth/dataset.h"
 
 namespace strider {
@@ -19,6 +27,8 @@ struct MapperTraining {
   int context = 12, epochs = 100, batch = 32, patience = 20;
   double latent_sigma = 4;  // frames: the mapper's fixed low-pass (control_mapper.h)
   double lr = 1e-4, weight_decay = 1e-4, clip_norm = 1.0;
+  double constraint_loss = 0;        // λ; 0: the thesis's reconstruction loss alone
+  ConstraintWeights constraint_weights;
   uint64_t seed = 1;
   bool mirror = true;
   nlohmann::json info;  // copied into the weights file
@@ -27,6 +37,7 @@ struct MapperTraining {
 struct MapperTrainResult {
   int epochs_run = 0, best_epoch = 0;
   double best_validation = 0, seconds = 0, windows_per_second = 0;
+  double best_validation_mse = 0, best_validation_constraint = 0;  // the two parts of best_validation
 };
 
 // Trains on the clips whose subject has role "train", keeps the weights of

@@ -213,4 +213,18 @@ TEST(ControlMapper, TrainingAgainstAFrozenDecoderLowersTheLossAndLeavesTheDecode
   EXPECT_EQ(read_file(dir / "tae.safetensors"), before) << "the decoder stays frozen";
   MapperFile f = load_control_mapper(t.out);
   EXPECT_EQ(f.info["epoch"].get<int>(), r.best_epoch);
+  EXPECT_GT(r.best_validation_constraint, 0) << "the validation costs are measured even without the constraint loss";
+
+  // The refinement's costs as a loss (issue 12, item 4): the same run with
+  // them ends with far lower costs on the unseen walk, and the epoch is
+  // chosen by the sum.
+  t.out = dir / "map_constrained.safetensors";
+  t.constraint_loss = 1;
+  MapperTrainResult rc = train_control_mapper(clips, split, t);
+  EXPECT_LT(rc.best_validation_constraint, 0.7 * r.best_validation_constraint)
+      << rc.best_validation_constraint << " vs " << r.best_validation_constraint;
+  EXPECT_NEAR(rc.best_validation, rc.best_validation_mse + rc.best_validation_constraint, 1e-9);
+  EXPECT_EQ(read_file(dir / "tae.safetensors"), before);
+  csv = read_file(dir / "map_constrained.csv");
+  EXPECT_NE(csv.find("train_constraint,validation_constraint"), std::string::npos) << csv;
 }
