@@ -20,14 +20,29 @@ void add_constrain_options(CLI::App* c, ConstrainOptions& o) {
   c->add_flag("!--no-constrain", o.enabled, "the raw pipeline: no constrained refinement of the latent (docs/synthesis.md)");
   c->add_option("--constrain-iterations", o.iterations, "Adam steps of the constrained refinement")
       ->default_val(o.iterations)->check(CLI::NonNegativeNumber);
+  c->add_option("--constrain-step", o.step, "Adam step of the constrained refinement")->default_val(o.step)
+      ->check(CLI::PositiveNumber);
+  std::string names;
+  for (const ConstraintTermInfo& t : kConstraintTerms) names += std::string(names.empty() ? "" : ", ") + t.name;
+  c->add_option_function<std::vector<std::string>>(
+       "--constrain-weight",
+       [&o](const std::vector<std::string>& items) {
+         for (const std::string& item : items)
+           if (!set_constraint_weight(o.weights, item))
+             throw CLI::ValidationError("--constrain-weight", "expected TERM=WEIGHT (a number >= 0), got '" + item + "'");
+       },
+       "TERM=WEIGHT for a refinement cost (" + names + "; defaults in docs/synthesis.md)")
+      ->type_name("TERM=W ...");
 }
 
 std::string describe_refinement(const Synthesis& s, const ConstrainOptions& o) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "constrained refinement, %d iterations in %.0f ms: foot skate %.2f → %.2f cm²/frame², hips off the root "
-                "%.2f → %.2f cm², facing %.4f → %.4f, root channels %.3f → %.3f, bones %.2f → %.2f cm²",
-                o.iterations, s.refine_ms, s.before.skate, s.after.skate, s.before.hips, s.after.hips, s.before.facing,
+                "%.2f → %.2f cm², planted feet hovering %.2f → %.2f cm², facing %.4f → %.4f, root channels %.3f → %.3f, "
+                "bones %.2f → %.2f cm²",
+                o.iterations, s.refine_ms, s.before.skate, s.after.skate, s.before.hips, s.after.hips, s.before.lift,
+                s.after.lift, s.before.facing,
                 s.after.facing, s.before.root, s.after.root, s.before.bones, s.after.bones);
   return buf;
 }

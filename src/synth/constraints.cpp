@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "core/math.h"
 #include "synth/control_mapper.h"
@@ -25,6 +26,21 @@ void add_grad(MatrixF& g, int t, int j, const Vec3& d_cm) {
 }
 
 }  // namespace
+
+bool set_constraint_weight(ConstraintWeights& w, const std::string& assignment) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos) return false;
+  const std::string name = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(v) || v < 0) return false;
+  for (const ConstraintTermInfo& t : kConstraintTerms)
+    if (name == t.name) {
+      w.*t.weight = v;
+      return true;
+    }
+  return false;
+}
 
 ConstraintTargets constraint_targets(const MatrixF& control, const Contacts& contacts, const std::array<float, 3>& std) {
   ConstraintTargets t;
@@ -83,6 +99,19 @@ ConstraintTerms constraint_cost(const MatrixF& s, const ConstraintTargets& tg, c
         }
       }
   }
+  // lift: planted feet on the floor
+  long in_contact = 0;
+  for (int t = 0; t < n; ++t)
+    for (int i = 0; i < 4; ++i) in_contact += tg.contacts[size_t(t)][size_t(i)] != 0;
+  if (in_contact)
+    for (int t = 0; t < n; ++t)
+      for (int i = 0; i < 4; ++i) {
+        if (!tg.contacts[size_t(t)][size_t(i)]) continue;
+        double e = local_cm(s, t, kFeet[i]).y - kPlantedFootCm[size_t(i)];
+        if (e <= 0) continue;
+        c.lift += e * e / double(in_contact);
+        if (grad) add_grad(*grad, t, kFeet[i], Vec3(0, 2 * w.lift * e / double(in_contact), 0));
+      }
   // ground, hips, root, bones: per frame
   const double per_foot = 1.0 / (4.0 * n), per_frame = 1.0 / n, per_bone = 1.0 / (double(kJoints - 1) * n);
   for (int t = 0; t < n; ++t) {

@@ -9,6 +9,10 @@
 //           its edges carry no gradient). Planted feet stay put in the world,
 //           the root's translation and rotation included
 //   ground  mean min(0, P_ti.y)²          feet above the floor
+//   lift    mean max(0, P_ti.y − h_i)²  over foot joints in contact by the
+//           square waves: a planted foot is on the floor, not hovering.
+//           h_i is what the capture shows (ground truth's 90th percentile
+//           while in contact, rounded up: heel 8 cm, toe 4 cm; docs/synthesis.md)
 //   hips    mean (P_t,hips.x² + P_t,hips.z²)  the hips over the root: features
 //           put the root at the hips' ground projection, so any offset is drift
 //   hips_velocity  mean |Δ_t P_hips.xz|²  (cm/frame)²: the offset's change,
@@ -22,6 +26,7 @@
 // Each term is a mean over what it counts, so weights do not depend on length.
 #pragma once
 #include <array>
+#include <string>
 #include <vector>
 
 #include "motion/features.h"
@@ -33,16 +38,33 @@ namespace strider {
 using MatrixF = nn::Matrix<float>;
 
 struct ConstraintWeights {
-  double skate = 30, ground = 1, hips = 1, hips_velocity = 100, facing = 100, root = 1, bones = 1;
+  double skate = 30, ground = 1, lift = 0, hips = 1, hips_velocity = 100, facing = 100, root = 1, bones = 1;
 };
 
+// The terms by name, for options and reports: one table, in the order above.
+struct ConstraintTermInfo {
+  const char* name;
+  double ConstraintWeights::*weight;
+};
+constexpr ConstraintTermInfo kConstraintTerms[] = {
+    {"skate", &ConstraintWeights::skate}, {"ground", &ConstraintWeights::ground},
+    {"lift", &ConstraintWeights::lift},   {"hips", &ConstraintWeights::hips},
+    {"hips_velocity", &ConstraintWeights::hips_velocity}, {"facing", &ConstraintWeights::facing},
+    {"root", &ConstraintWeights::root},   {"bones", &ConstraintWeights::bones}};
+// Sets the weight of term `name` from "NAME=VALUE"; false when the name is
+// not a term or the value not a finite number ≥ 0.
+bool set_constraint_weight(ConstraintWeights& w, const std::string& assignment);
+
 struct ConstraintTerms {
-  double skate = 0, ground = 0, hips = 0, hips_velocity = 0, facing = 0, root = 0, bones = 0;
+  double skate = 0, ground = 0, lift = 0, hips = 0, hips_velocity = 0, facing = 0, root = 0, bones = 0;
   double total(const ConstraintWeights& w) const {
-    return w.skate * skate + w.ground * ground + w.hips * hips + w.hips_velocity * hips_velocity + w.facing * facing +
+    return w.skate * skate + w.ground * ground + w.lift * lift + w.hips * hips + w.hips_velocity * hips_velocity + w.facing * facing +
            w.root * root + w.bones * bones;
   }
 };
+
+// Highest a planted heel and toe (l_heel, l_toe, r_heel, r_toe) sit, cm.
+constexpr std::array<double, 4> kPlantedFootCm = {8, 4, 8, 4};
 
 struct ConstraintTargets {
   std::vector<RootFrame> root;         // n frames, from the control

@@ -116,6 +116,10 @@ TEST(CliSynth, BadInputIsAClearErrorAndLeavesNoOutput) {
   EXPECT_EQ(test::run_strider("synth " + bad.string() + models_arg() + " -o " + (dir / "b.npz").string(), &out), 2);
   EXPECT_NE(out.find("bad.toml:2"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "b.npz"));
+  EXPECT_EQ(test::run_strider("synth " + script.string() + models_arg() + " --constrain-weight lfit=1 -o " + (dir / "c.npz").string(), &out), 2);
+  EXPECT_NE(out.find("--constrain-weight"), std::string::npos) << out;
+  EXPECT_NE(out.find("'lfit=1'"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.npz"));
 }
 
 TEST(CliSynth, EvalWritesTheControlToMotionTable) {

@@ -52,7 +52,7 @@ Case make_case(int n) {
 TEST(Constraints, GradientMatchesFiniteDifferences) {
   Case c = make_case(50);
   ConstraintWeights w;
-  w.skate = 1.3, w.ground = 0.7, w.hips = 1.1, w.hips_velocity = 30, w.facing = 90, w.root = 0.9, w.bones = 1.2;
+  w.skate = 1.3, w.ground = 0.7, w.lift = 0.8, w.hips = 1.1, w.hips_velocity = 30, w.facing = 90, w.root = 0.9, w.bones = 1.2;
   MatrixF grad;
   constraint_cost(c.seq, c.targets, w, &grad);
   double worst = 0;
@@ -91,6 +91,7 @@ TEST(Constraints, EachTermVanishesOnMotionThatMeetsIt) {
   ConstraintTerms z = constraint_cost(seq, tg, {});
   EXPECT_LT(z.skate, 1e-9);
   EXPECT_LT(z.ground, 1e-9);
+  EXPECT_LT(z.lift, 1e-9);
   EXPECT_LT(z.hips, 1e-9);
   EXPECT_LT(z.facing, 1e-9);
   EXPECT_LT(z.root, 1e-9);
@@ -104,6 +105,16 @@ TEST(Constraints, EachTermVanishesOnMotionThatMeetsIt) {
   ConstraintTerms m = constraint_cost(seq, moving, {});
   EXPECT_NEAR(std::sqrt(m.skate), 100.0 / 60, 0.3);  // ≈ the root's 1.67 cm per frame
   EXPECT_GT(m.root, 0);
+  // Lifted 10 cm while the square waves say contact: every foot joint
+  // hovers above the height a planted heel and toe may have.
+  MatrixF lifted = seq;
+  for (int t = 0; t < n; ++t)
+    for (int j = 0; j < kJoints; ++j) lifted(t, 4 + 3 * j) += 0.10f;
+  ConstraintTerms l = constraint_cost(lifted, tg, {});
+  const double heel = test::standing_pose()[kLAnkle].y * 100 + 10 - kPlantedFootCm[0],
+               toe = test::standing_pose()[kLToe].y * 100 + 10 - kPlantedFootCm[1];
+  EXPECT_NEAR(l.lift, 0.5 * (heel * heel + toe * toe), 1.0);
+  EXPECT_LT(l.ground, 1e-9);
 }
 
 TEST(Constraints, RefinementMakesTheShippedBodyFollowItsRoot) {
@@ -137,4 +148,24 @@ TEST(Constraints, RefinementMakesTheShippedBodyFollowItsRoot) {
   // Same input, same output.
   Synthesis again = synthesize(p, control, refined);
   EXPECT_EQ(again.features.values, b.features.values);
+}
+
+TEST(Constraints, WeightsAreSetByTermName) {
+  ConstraintWeights w;
+  EXPECT_TRUE(set_constraint_weight(w, "lift=2.5"));
+  EXPECT_EQ(w.lift, 2.5);
+  EXPECT_TRUE(set_constraint_weight(w, "hips_velocity=0"));
+  EXPECT_EQ(w.hips_velocity, 0);
+  for (const char* bad : {"lfit=2", "skate=-1", "skate=abc", "skate=", "skate", "=3", "skate=nan", "skate=1e400"})
+    EXPECT_FALSE(set_constraint_weight(w, bad)) << bad;
+  EXPECT_EQ(w.skate, ConstraintWeights{}.skate) << "a rejected assignment changes nothing";
+  // Every term in the table reaches its own weight.
+  for (const ConstraintTermInfo& t : kConstraintTerms) {
+    ConstraintWeights x;
+    ASSERT_TRUE(set_constraint_weight(x, std::string(t.name) + "=123"));
+    EXPECT_EQ(x.*t.weight, 123) << t.name;
+    int changed = 0;
+    for (const ConstraintTermInfo& u : kConstraintTerms) changed += x.*u.weight == 123;
+    EXPECT_EQ(changed, 1) << t.name;
+  }
 }
