@@ -37,6 +37,7 @@ struct TrainArgs {
   std::string autoencoder;
   int context = 12;
   double l2 = 1e-4, mapper_sigma = 4, constraint_loss = 0;
+  std::vector<std::string> constraint_weights;
   int channels = 256, kernel = 25, dim = 128, heads = 4, ff = 256, enc_layers = 2, dec_layers = 2, latent = 64;
   bool no_mirror = false, resume = false, no_encoder_attention = false;
 };
@@ -109,6 +110,9 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
   t.context = a.context;
   t.latent_sigma = a.mapper_sigma;
   t.constraint_loss = a.constraint_loss;
+  for (const std::string& item : a.constraint_weights)
+    if (!set_constraint_weight(t.constraint_weights, item))
+      fail(Where{"", 0, "--constraint-weight"}, "expected TERM=WEIGHT (a number >= 0), got '" + item + "'");
   t.epochs = a.epochs;
   t.batch = a.batch;
   t.patience = a.patience;
@@ -119,7 +123,7 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
   t.mirror = !a.no_mirror;
   if (a.threads > 0) omp_set_num_threads(a.threads);
   t.info = {{"data", a.data}, {"command", command}, {"seed", a.seed}, {"lr", t.lr}, {"l2", t.weight_decay},
-            {"constraint_loss", t.constraint_loss}, {"threads", omp_get_max_threads()},
+            {"constraint_loss", t.constraint_loss}, {"constraint_weights", a.constraint_weights}, {"threads", omp_get_max_threads()},
             {"subjects", {{"validation", a.validation}, {"test", a.test}}}};
   MapperTrainResult r = train_control_mapper(clips, split, t);
   MapperFile f = load_control_mapper(t.out);
@@ -323,6 +327,8 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   map->add_option("--constraint-loss", a->constraint_loss,
                   "weight of the refinement's costs (skate, ground, hips, facing, root, bones) in the loss; 0: off")
       ->default_val(a->constraint_loss)->check(CLI::NonNegativeNumber);
+  map->add_option("--constraint-weight", a->constraint_weights,
+                  "TERM=WEIGHT of one of those costs in the loss (as synth's --constrain-weight; defaults: the refinement's)");
   map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")->default_val(a->l2)
       ->check(CLI::NonNegativeNumber);
   auto* tae = t->add_option_group("TransformerAE");

@@ -12,7 +12,7 @@
 //   lift    mean max(0, P_ti.y − h_i)²  over foot joints in contact by the
 //           square waves: a planted foot is on the floor, not hovering.
 //           h_i is what the capture shows (ground truth's 90th percentile
-//           while in contact, rounded up: heel 8 cm, toe 4 cm; docs/synthesis.md)
+//           while in contact, rounded up: heel 8 cm, toe 3 cm; docs/synthesis.md)
 //   hips    mean (P_t,hips.x² + P_t,hips.z²)  the hips over the root: features
 //           put the root at the hips' ground projection, so any offset is drift
 //   hips_velocity  mean |Δ_t P_hips.xz|²  (cm/frame)²: the offset's change,
@@ -64,7 +64,7 @@ struct ConstraintTerms {
 };
 
 // Highest a planted heel and toe (l_heel, l_toe, r_heel, r_toe) sit, cm.
-constexpr std::array<double, 4> kPlantedFootCm = {8, 4, 8, 4};
+constexpr std::array<double, 4> kPlantedFootCm = {8, 3, 8, 3};
 
 struct ConstraintTargets {
   std::vector<RootFrame> root;         // n frames, from the control

@@ -17,7 +17,7 @@ constexpr int kSkateStep = 3;
 
 struct Smoothness {
   double msd = 0, accel = 0, skate_speed = 0;
-  long frames = 0, accel_frames = 0, skate_pairs = 0, skating = 0;
+  long frames = 0, accel_frames = 0, skate_pairs = 0, skating = 0, foot_frames = 0, feet_down = 0;
 };
 
 void add_smoothness(const std::vector<Vec3>& p, int length, Smoothness& s) {
@@ -32,6 +32,11 @@ void add_smoothness(const std::vector<Vec3>& p, int length, Smoothness& s) {
       Vec3 a = p[size_t(t + 1) * kJoints + j] - 2.0 * p[size_t(t) * kJoints + j] + p[size_t(t - 1) * kJoints + j];
       s.accel += glm::length(a) * kCm;
       ++s.accel_frames;
+    }
+  for (int j : kFootJoints)
+    for (int t = 0; t < length; ++t) {
+      s.feet_down += p[size_t(t) * kJoints + j].y < kFootHeight;
+      ++s.foot_frames;
     }
   for (int j : kFootJoints)
     for (int t = 0; t + kSkateStep < length; ++t) {
@@ -50,6 +55,7 @@ void finish_smoothness(const Smoothness& s, MotionMetrics& m) {
   m.accel_cm = s.accel_frames ? s.accel / double(s.accel_frames) : 0;
   m.skate_cm_s = s.skate_pairs ? s.skate_speed / double(s.skate_pairs) : 0;
   m.skate_ratio = s.skate_pairs ? double(s.skating) / double(s.skate_pairs) : 0;
+  m.feet_down = s.foot_frames ? double(s.feet_down) / double(s.foot_frames) : 0;
 }
 
 }  // namespace

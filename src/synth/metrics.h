@@ -11,6 +11,9 @@
 //                1/20 s apart where the joint is below 5 cm in both frames
 //   skate_ratio  share of those pairs faster than 0.5 m/s (GMD / OmniControl, at
 //                their 20 fps)
+//   feet_down    share of heel and toe frames below 5 cm: feet that hover
+//                escape the skating measure, and this shows it (ground truth
+//                has its own share to compare with)
 #pragma once
 #include <vector>
 
@@ -20,7 +23,7 @@ namespace strider {
 
 struct MotionMetrics {
   double mpjpe_cm = 0, mae_norm = 0, rmse_norm = 0, mae_cm = 0, rmse_cm = 0;
-  double msd_cm2 = 0, mac_cm = 0, accel_cm = 0, skate_cm_s = 0, skate_ratio = 0;
+  double msd_cm2 = 0, mac_cm = 0, accel_cm = 0, skate_cm_s = 0, skate_ratio = 0, feet_down = 0;
   bool has_reference = true;  // false for ground truth itself (errors are 0 by definition)
 };
 

@@ -60,6 +60,23 @@ TEST(Metrics, ASlidingPlantedFootSkates) {
   EXPECT_GT(sliding.skate_cm_s, still.skate_cm_s + 20);
 }
 
+TEST(Metrics, HoveringFeetEscapeTheSkateMeasureAndFeetDownShowsIt) {
+  // The same sliding toe 10 cm higher: it no longer counts as skating, and
+  // the share of foot frames below 5 cm drops by exactly its frames.
+  JointMotion m = test::walking_motion(240, 0.0, 0.0);
+  JointMotion low = m, high = m;
+  for (int f = 0; f < m.frames(); ++f) {
+    low.at(f, kLToe).y = 0.01;
+    high.at(f, kLToe).y = 0.11;
+    low.at(f, kLToe).x += f * (1.0 / 60);
+    high.at(f, kLToe).x += f * (1.0 / 60);
+  }
+  MotionMetrics a = reference_metrics(window_of(low)), b = reference_metrics(window_of(high));
+  EXPECT_LT(b.skate_cm_s, a.skate_cm_s - 20) << "the hovering toe is not measured";
+  EXPECT_NEAR(a.feet_down - b.feet_down, 0.25, 1e-9) << "one foot joint of four, every frame";
+  EXPECT_GT(a.feet_down, 0.25);
+}
+
 // Short clips are padded to a window by repeating the end frame, velocity
 // included: a sliding statue. The metrics must only see the real frames.
 TEST(Metrics, PaddingOfShortClipsIsLeftOut) {
