@@ -14,6 +14,7 @@ constexpr double kCm = 100;
 constexpr double kFacingSigma = 20;  // frames, as compute_features smooths the facing
 constexpr int kFeet[4] = {kLAnkle, kLToe, kRAnkle, kRToe};
 constexpr double kLowFootCm = 5;  // DESIGN.md's skating gate
+constexpr double kHoverCm = 10;   // lift: above planted height + this, a foot is in the air
 
 Vec3 local_cm(const MatrixF& s, int t, int j) {
   return Vec3(s(t, 3 + 3 * j), s(t, 4 + 3 * j), s(t, 5 + 3 * j)) * kCm;
@@ -100,17 +101,25 @@ ConstraintTerms constraint_cost(const MatrixF& s, const ConstraintTargets& tg, c
       }
   }
   // lift: planted feet on the floor
+  auto lifts = [&](int t, int i) {
+    return tg.contacts[size_t(t)][size_t(i)] && (tg.trusted.empty() || tg.trusted[size_t(t)]);
+  };
   long in_contact = 0;
   for (int t = 0; t < n; ++t)
-    for (int i = 0; i < 4; ++i) in_contact += tg.contacts[size_t(t)][size_t(i)] != 0;
+    for (int i = 0; i < 4; ++i) in_contact += lifts(t, i);
   if (in_contact)
     for (int t = 0; t < n; ++t)
       for (int i = 0; i < 4; ++i) {
-        if (!tg.contacts[size_t(t)][size_t(i)]) continue;
+        if (!lifts(t, i)) continue;
         double e = local_cm(s, t, kFeet[i]).y - kPlantedFootCm[size_t(i)];
         if (e <= 0) continue;
+        // A foot far above its planted height is in the air whatever the
+        // square waves say (FootstepNet's contacts are wrong there, and under
+        // absurd requests often): the cost stops growing, and stops pulling.
+        const bool airborne = e > kHoverCm;
+        e = std::min(e, kHoverCm);
         c.lift += e * e / double(in_contact);
-        if (grad) add_grad(*grad, t, kFeet[i], Vec3(0, 2 * w.lift * e / double(in_contact), 0));
+        if (grad && !airborne) add_grad(*grad, t, kFeet[i], Vec3(0, 2 * w.lift * e / double(in_contact), 0));
       }
   // ground, hips, root, bones: per frame
   const double per_foot = 1.0 / (4.0 * n), per_frame = 1.0 / n, per_bone = 1.0 / (double(kJoints - 1) * n);

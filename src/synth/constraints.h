@@ -9,10 +9,12 @@
 //           its edges carry no gradient). Planted feet stay put in the world,
 //           the root's translation and rotation included
 //   ground  mean min(0, P_ti.y)²          feet above the floor
-//   lift    mean max(0, P_ti.y − h_i)²  over foot joints in contact by the
+//   lift    mean min(10, max(0, P_ti.y − h_i))²  over foot joints in contact by the
 //           square waves: a planted foot is on the floor, not hovering.
 //           h_i is what the capture shows (ground truth's 90th percentile
-//           while in contact, rounded up: heel 8 cm, toe 3 cm; docs/synthesis.md)
+//           while in contact: heel 8 cm, toe 3 cm; docs/synthesis.md). More
+//           than 10 cm above h_i the foot is in the air: no pull. Frames
+//           whose request was saturated are left out (targets.trusted)
 //   hips    mean (P_t,hips.x² + P_t,hips.z²)  the hips over the root: features
 //           put the root at the hips' ground projection, so any offset is drift
 //   hips_velocity  mean |Δ_t P_hips.xz|²  (cm/frame)²: the offset's change,
@@ -38,7 +40,7 @@ namespace strider {
 using MatrixF = nn::Matrix<float>;
 
 struct ConstraintWeights {
-  double skate = 30, ground = 1, lift = 0, hips = 1, hips_velocity = 100, facing = 100, root = 1, bones = 1;
+  double skate = 100, ground = 1, lift = 0, hips = 1, hips_velocity = 200, facing = 100, root = 1, bones = 1;
 };
 
 // The terms by name, for options and reports: one table, in the order above.
@@ -72,6 +74,11 @@ struct ConstraintTargets {
   MatrixF control;                     // (n, 3) feature units
   std::array<float, 3> control_std{1, 1, 1};  // the autoencoder's std of channels 66..68
   std::array<double, kJoints> bone_cm{};      // L_j (cm) of joint j to its parent; [0] unused
+  // Per frame: 0 where the request was saturated at the training range (or
+  // not finite). FootstepNet's contacts mean nothing there, and pulling
+  // feet down to them tears the body, so lift skips those frames. Empty:
+  // every frame is trusted.
+  std::vector<uint8_t> trusted;
 };
 
 // Targets for `control` (n, 3) from the root at the origin (costs do not

@@ -219,13 +219,17 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
     // and chasing that would tear the body apart (the root itself stays the
     // request, step 6).
     MatrixF bounded = control;
+    std::vector<uint8_t> trusted(size_t(n), 1);
     for (Eigen::Index t = 0; t < bounded.rows(); ++t)
       for (int k = 0; k < 3; ++k) {
         const float m = norm.mean[size_t(kFeatVelX + k)], sd = norm.std[size_t(kFeatVelX + k)];
-        bounded(t, k) = std::clamp(bounded(t, k), m - kMapperControlLimit * sd, m + kMapperControlLimit * sd);
+        const float v = bounded(t, k);
+        bounded(t, k) = std::clamp(v, m - kMapperControlLimit * sd, m + kMapperControlLimit * sd);
+        if (!(bounded(t, k) == v)) trusted[size_t(t)] = 0;  // saturated (NaN compares false)
       }
     ConstraintTargets targets = constraint_targets(
         bounded, out.contacts, {norm.std[kFeatVelX], norm.std[kFeatVelZ], norm.std[kFeatYaw]});
+    targets.trusted = std::move(trusted);
     targets.bone_cm = median_bone_lengths(seq.middleRows(lead, n));
     const ControlMapperConfig& mc = p.mapper.mapper.config();
     refine_latent(dec, z, lead, n, targets, o.constrain, o.constrain.smooth ? mc.latent_sigma / stride : 0.0,

@@ -47,7 +47,7 @@ Pipeline load_pipeline(const std::filesystem::path& mapper, const std::filesyste
 struct ConstrainOptions {
   bool enabled = true;   // --no-constrain: the raw pipeline
   int iterations = 40;   // --constrain-iterations
-  double step = 0.03;    // Adam learning rate on the (normalized) latent
+  double step = 0.015;   // Adam learning rate on the (normalized) latent
   double prior = 1;      // weight of mean |z − z_mapper|² per latent step
   bool smooth = true;    // the update passes the mapper's low-pass (σ latent_sigma)
   ConstraintWeights weights;

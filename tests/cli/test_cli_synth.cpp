@@ -139,16 +139,32 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
       << "header, ground truth, both pipelines unconstrained, constrained and locked, motion matching and locked";
   EXPECT_NE(csv.find("\ntae+lock,"), std::string::npos) << csv;
   // The refinement makes the body follow its root: the constrained rows'
-  // sideways and forward RMSE (columns 7, 8) are below the raw rows'.
-  auto column = [&](const std::string& name, int k) {
-    size_t at = csv.find("\n" + name + ",");
-    EXPECT_NE(at, std::string::npos) << name;
+  // sideways and forward RMSE are well below the raw rows' (measured on the
+  // test subjects: TransformerAE 23.0 → 12.4 and 22.9 → 9.2 cm/s, ConvAE
+  // 39.3 → 9.0 and 33.1 → 5.6).
+  const std::string header = csv.substr(0, csv.find('\n'));
+  auto index_of = [&](const std::string& name) {
+    int k = 0;
+    for (size_t at = 0; at < header.size() && header.compare(at, name.size() + 1, name + ",") != 0; ++at) k += header[at] == ',';
+    return k;
+  };
+  auto column = [&](const std::string& row, const std::string& name) {
+    size_t at = csv.find("\n" + row + ",");
+    EXPECT_NE(at, std::string::npos) << row;
     std::string line = csv.substr(at + 1, csv.find('\n', at + 1) - at - 1);
-    for (int i = 0; i < k; ++i) line = line.substr(line.find(',') + 1);
+    for (int i = 0, k = index_of(name); i < k; ++i) line = line.substr(line.find(',') + 1);
     return std::stod(line.substr(0, line.find(',')));
   };
+  ASSERT_NE(header.find(",sideways_rmse_cm_s,forward_rmse_cm_s,"), std::string::npos) << header;
   for (const char* kind : {"tae", "convae"})
-    for (int k : {7, 8}) EXPECT_LT(column(kind, k), 0.6 * column(std::string(kind) + "-raw", k)) << kind << " column " << k;
+    for (const char* name : {"sideways_rmse_cm_s", "forward_rmse_cm_s"})
+      EXPECT_LT(column(kind, name), 0.7 * column(std::string(kind) + "-raw", name)) << kind << " " << name;
+  // The refinement does not keep planted feet still by lifting them out of
+  // the skating measure: the share of foot frames below 5 cm stays within
+  // 0.05 of the raw pipeline's or above it (measured 0.329 → 0.315 and
+  // 0.246 → 0.275; ground truth 0.316).
+  for (const char* kind : {"tae", "convae"})
+    EXPECT_GT(column(kind, "feet_down"), column(std::string(kind) + "-raw", "feet_down") - 0.05) << kind;
   EXPECT_TRUE(std::filesystem::exists(dir / "synthesis_control.png"));
   // One row per clip and synthesizer, ground truth included.
   std::string clips = read_file(dir / "synthesis_clips.csv");

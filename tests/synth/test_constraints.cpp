@@ -138,13 +138,39 @@ TEST(Constraints, RefinementMakesTheShippedBodyFollowItsRoot) {
   EXPECT_LT(b.after.total(refined.constrain.weights), 0.5 * b.before.total(refined.constrain.weights));
   ControlFollowing fa = control_following(a.features, control), fb = control_following(b.features, control);
   // The hips-derived root follows the request: sideways and forward RMSE at
-  // most half the raw pipeline's, and within 12 cm/s (measured 9.7 and 8.1;
-  // issue 12's target of 8 is not met on this script).
+  // most half the raw pipeline's, and within 12 cm/s (measured 27.1 → 10.7
+  // and 24.6 → 9.2; issue 12's target of 8 is not met on this script).
   EXPECT_LT(fb.sideways_cm_s, 0.5 * fa.sideways_cm_s + 1e-9) << fa.sideways_cm_s << " → " << fb.sideways_cm_s;
   EXPECT_LT(fb.forward_cm_s, 0.5 * fa.forward_cm_s + 1e-9) << fa.forward_cm_s << " → " << fb.forward_cm_s;
   EXPECT_LT(fb.sideways_cm_s, 12.0);
   EXPECT_LT(fb.forward_cm_s, 12.0);
-  EXPECT_LT(b.after.skate, 0.5 * b.before.skate);
+  // Planted feet stay put: the world speed of heels and toes while the
+  // square waves hold them in contact falls (the skate term itself is not
+  // comparable before and after, as lowered feet join its below-5-cm set),
+  // and the feet are not lifted far out of the measure to get there
+  // (measured 0.76 → 0.41 m/s with the lift cost on, 32 % → 49 % of foot
+  // frames below 5 cm; with the shipped weights 32 % → 30 %).
+  auto planted_speed = [&](const Synthesis& s, double* down) {
+    JointMotion w = integrate_features(s.features);
+    double sum = 0;
+    long pairs = 0, low = 0, all = 0;
+    for (int t = 0; t + 1 < n; ++t)
+      for (int i = 0; i < 4; ++i) {
+        const int j = kFootJoints[size_t(i)];
+        low += w.at(t, j).y < 0.05;
+        ++all;
+        if (!s.contacts[size_t(t)][size_t(i)] || !s.contacts[size_t(t) + 1][size_t(i)]) continue;
+        Vec3 d = w.at(t + 1, j) - w.at(t, j);
+        sum += std::hypot(d.x, d.z) * 60;
+        ++pairs;
+      }
+    *down = double(low) / double(all);
+    return sum / double(pairs);
+  };
+  double down_a = 0, down_b = 0;
+  const double va = planted_speed(a, &down_a), vb = planted_speed(b, &down_b);
+  EXPECT_LT(vb, 0.7 * va) << va << " → " << vb << " m/s";
+  EXPECT_GT(down_b, down_a - 0.05) << "feet below 5 cm: " << down_a << " → " << down_b;
   // Same input, same output.
   Synthesis again = synthesize(p, control, refined);
   EXPECT_EQ(again.features.values, b.features.values);

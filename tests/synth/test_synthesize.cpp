@@ -128,10 +128,14 @@ TEST(Synthesis, BlendingHidesTheSeamsThatHardCutsShow) {
         for (Eigen::Index k = 0; k < param->value.cols(); ++k) param->value(t, k) = float(t) / 240 * (k % 2 ? 2.f : -2.f);
   ASSERT_EQ(ramps, 1) << "the decoder's positional table";
   MatrixF c = walk_control(1200);
-  SynthesisOptions cut;
+  // Blending alone: the refinement after it (on by default) would smooth
+  // this made-up decoder's cuts in its own way.
+  SynthesisOptions blended;
+  blended.constrain.enabled = false;
+  SynthesisOptions cut = blended;
   cut.overlap = 0;
   cut.hop = 240;
-  Synthesis hard = synthesize(p, c, cut), soft = synthesize(p, c);
+  Synthesis hard = synthesize(p, c, cut), soft = synthesize(p, c, blended);
   ASSERT_GE(hard.window_starts.size(), 5u);
   // At a hard cut the pose jumps; blended, the same place is as smooth as inside.
   double hard_jump = 0, soft_jump = 0;
@@ -140,7 +144,7 @@ TEST(Synthesis, BlendingHidesTheSeamsThatHardCutsShow) {
     for (int t = a; t < b; ++t) soft_jump = std::max(soft_jump, jump_at(soft.features, t));
   EXPECT_GT(hard_jump, 3 * soft_jump) << "hard " << hard_jump << " blended " << soft_jump;
   // The seam measure: the same frames, with and without a seam on them.
-  SynthesisOptions cut_shifted = cut, soft_shifted;
+  SynthesisOptions cut_shifted = cut, soft_shifted = blended;
   cut_shifted.phase = 120;
   soft_shifted.phase = 90;
   Synthesis hard2 = synthesize(p, c, cut_shifted), soft2 = synthesize(p, c, soft_shifted);
