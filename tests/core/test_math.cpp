@@ -51,6 +51,7 @@ TEST(Text, StrictNumbers) {
   EXPECT_THROW(parse_double("1.0x", {}), InputError);
   try {
     parse_double("abc", {"f.bvh", 12, "OFFSET"});
+    FAIL() << "'abc' parsed as a number";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "f.bvh:12: OFFSET: expected a number, found 'abc'");
   }
