@@ -25,7 +25,6 @@ find_package(TBB REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # The OpenImageIO CMake config names a missing /usr/include/opencv4 on Debian 12: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -41,18 +40,21 @@ function(strider_stage name)
   target_link_libraries(strider_${name} PUBLIC ${ARGN})
 endfunction()
 
-strider_stage(core Eigen3::Eigen PkgConfig::LIBZIP Threads::Threads nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+# core/parallel.h is the process's one thread pool, on TBB (Embree's own);
+# Eigen's threading is off so no second pool ever starts (DESIGN.md
+# "Threads and state").
+strider_stage(core Eigen3::Eigen PkgConfig::LIBZIP Threads::Threads TBB::tbb nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_include_directories(strider_core PUBLIC ${GLM_INCLUDE_DIR})
-target_compile_definitions(strider_core PUBLIC GLM_FORCE_XYZW_ONLY
+target_compile_definitions(strider_core PUBLIC EIGEN_DONT_PARALLELIZE GLM_FORCE_XYZW_ONLY
   STRIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" STRIDER_VERSION="${PROJECT_VERSION}")
 strider_stage(control strider_core tomlplusplus::tomlplusplus)
 strider_stage(motion strider_control tomlplusplus::tomlplusplus)
-# nn/ is header-only (layers are templates over the scalar type); OpenMP
-# threads Eigen's GEMM and the per-(batch, head) attention loops.
+# nn/ is header-only (layers are templates over the scalar type); its
+# products and per-(batch, head) loops run on core's pool.
 add_library(strider_nn INTERFACE)
-target_link_libraries(strider_nn INTERFACE strider_core OpenMP::OpenMP_CXX)
+target_link_libraries(strider_nn INTERFACE strider_core)
 strider_stage(synth strider_motion strider_nn)
-strider_stage(body strider_motion OpenMP::OpenMP_CXX)
+strider_stage(body strider_motion)
 strider_stage(render strider_core embree TBB::tbb)
 strider_stage(compose strider_render strider_body PkgConfig::OIIO tinygltf)
 target_include_directories(strider_compose PUBLIC /usr/include/stb)
@@ -63,7 +65,7 @@ add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_con
 target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_shot)
 
-add_executable(strider-bench tools/strider_bench.cpp tools/bench_nn.cpp tools/bench_footsteps.cpp tools/bench_synth.cpp tools/bench_body.cpp tools/bench_shot.cpp)
+add_executable(strider-bench tools/strider_bench.cpp tools/bench_nn.cpp tools/bench_footsteps.cpp tools/bench_synth.cpp tools/bench_body.cpp tools/bench_shot.cpp tools/bench_threads.cpp)
 target_include_directories(strider-bench PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider-bench PRIVATE strider_shot)
 

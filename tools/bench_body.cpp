@@ -1,11 +1,11 @@
 #include "tools/bench_body.h"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 
+#include "core/parallel.h"
 #include "body/fit.h"
 #include "motion/contacts.h"
 #include "motion/features.h"
@@ -71,7 +71,7 @@ MotionMetrics skating(const std::vector<JointMotion>& motions) {
 int bench_body(const std::string& body_path, const std::string& data, int repeat) {
   BodyModel body = read_body_npz(body_path);
   std::printf("body %s: %d vertices, %d faces, %d threads\n", body_path.c_str(), body.vertices(), int(body.faces.rows()),
-              omp_get_max_threads());
+              thread_count());
   DatasetOptions o;
   o.skeleton_for_subject["35"] = "09.asf";
   std::vector<DatasetClip> clips = load_clips(data, o);

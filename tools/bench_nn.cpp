@@ -1,6 +1,5 @@
 #include "tools/bench_nn.h"
 
-#include <omp.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "core/parallel.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/safetensors.h"
@@ -111,7 +111,7 @@ double find_number(const std::string& text, const std::string& key) {
 }  // namespace
 
 int bench_nn(int batch, int repeat, bool torch) {
-  std::printf("network stack, %d threads (OpenMP), Eigen %d.%d.%d, float32\n", omp_get_max_threads(), EIGEN_WORLD_VERSION,
+  std::printf("network stack, %d threads (TBB), Eigen %d.%d.%d, float32\n", thread_count(), EIGEN_WORLD_VERSION,
               EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
   TransformerAEConfig tc;
   TransformerAE tae(tc);

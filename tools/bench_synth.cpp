@@ -1,6 +1,5 @@
 #include "tools/bench_synth.h"
 
-#include <omp.h>
 
 #include <unistd.h>
 
@@ -12,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/parallel.h"
 #include "control/script.h"
 #include "core/log.h"
 #include "motion/foot_lock.h"
@@ -56,7 +56,7 @@ double number_after(const std::string& text, const std::string& key) {
 // strider's, timed before and after it so both see the same machine.
 void compare_with_onnx_runtime(Autoencoder& tae, const std::filesystem::path& weights, int repeat) {
   const std::string src = STRIDER_SOURCE_DIR;
-  const int threads = omp_get_max_threads();
+  const int threads = thread_count();
   MatrixF x = MatrixF::Random(240, kFeatures), z, y;
   tae.encode(x, 1, z, nullptr);
   auto forward = [&] { tae.reconstruct(x, 1, y); };
@@ -106,7 +106,7 @@ int bench_synth(const std::string& script, const std::string& models, const std:
   MatrixF control = control_matrix(signal);
   const double seconds = signal.seconds(), scale = 10.0 / seconds;
   std::printf("synthesis of %s: %d frames (%.1f s), %d threads, median of %d runs\n", script.c_str(), signal.size(), seconds,
-              omp_get_max_threads(), repeat);
+              thread_count(), repeat);
   std::printf("%-16s %10s %12s %10s  stages (ms): footsteps / mapper / decoder / blend+root\n", "synthesizer", "ms",
               "ms per 10 s", "target");
   for (const char* kind : {"tae", "convae"}) {

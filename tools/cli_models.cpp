@@ -1,12 +1,12 @@
 #include "tools/cli_models.h"
 
-#include <omp.h>
 
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/parallel.h"
 #include "shot/any_motion.h"
 #include "core/log.h"
 #include "motion/features.h"
@@ -31,7 +31,7 @@ struct TrainArgs {
   std::vector<std::string> skeleton_for{"35=09.asf"};
   std::vector<std::string> validation{kDefaultSplit.validation.begin(), kDefaultSplit.validation.end()};
   std::vector<std::string> test{kDefaultSplit.test.begin(), kDefaultSplit.test.end()};
-  int epochs = 300, batch = 32, patience = 25, threads = 0, seed = 1;
+  int epochs = 300, batch = 32, patience = 25, seed = 1;
   double lr = 0, alpha = 0.0006, dropout = 0.2, weight_decay = 0, clip = 1.0;
   int hidden = 64, width1 = 5, width2 = 3;
   std::string autoencoder;
@@ -121,9 +121,8 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
   t.clip_norm = a.clip;
   t.seed = uint64_t(a.seed);
   t.mirror = !a.no_mirror;
-  if (a.threads > 0) omp_set_num_threads(a.threads);
   t.info = {{"data", a.data}, {"command", command}, {"seed", a.seed}, {"lr", t.lr}, {"l2", t.weight_decay},
-            {"constraint_loss", t.constraint_loss}, {"constraint_weights", a.constraint_weights}, {"threads", omp_get_max_threads()},
+            {"constraint_loss", t.constraint_loss}, {"constraint_weights", a.constraint_weights}, {"threads", thread_count()},
             {"subjects", {{"validation", a.validation}, {"test", a.test}}}};
   MapperTrainResult r = train_control_mapper(clips, split, t);
   MapperFile f = load_control_mapper(t.out);
@@ -168,7 +167,6 @@ void run_train(const TrainArgs& a, const std::string& command) {
   run.train.mirror = !a.no_mirror;
   run.train.resume = a.resume;
   run.command = command;
-  run.threads = a.threads;
   TrainResult r = run_training(run);
   char buf[320];
   std::snprintf(buf, sizeof buf, "wrote %s: best validation loss %.5f at epoch %d of %d, %.1f min, %.1f windows/s",
@@ -303,7 +301,6 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   t->add_option("--weight-decay", a->weight_decay, "AdamW decoupled weight decay")->default_val(0.0)->check(CLI::NonNegativeNumber);
   t->add_option("--clip", a->clip, "gradient norm clip (0: off)")->default_val(1.0)->check(CLI::NonNegativeNumber);
   t->add_option("--seed", a->seed, "seed for init, shuffling, dropout")->default_val(1);
-  t->add_option("--threads", a->threads, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
   t->add_flag("--no-mirror", a->no_mirror, "no left/right mirror augmentation");
   t->add_option("--skeleton-for", a->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")
       ->default_str("35=09.asf");

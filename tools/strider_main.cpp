@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/parallel.h"
 #include "body/amass.h"
 #include "body/fit.h"
 #include "compose/gltf_export.h"
@@ -81,6 +82,11 @@ int main(int argc, char** argv) {
   app.fallthrough();  // -q works before or after the subcommand
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "no progress or info output");
+  int threads = 0;
+  app.add_option("--threads", threads,
+                 "threads for all parallel work (default: $STRIDER_THREADS, else the CPUs this process may use: "
+                 "affinity mask and cgroup quota)")
+      ->check(CLI::NonNegativeNumber);
 
   MotionArgs view_args;
   ViewOptions view;
@@ -140,6 +146,7 @@ int main(int argc, char** argv) {
   }
   set_quiet(quiet);
   try {
+    set_thread_count(threads);  // also checks STRIDER_THREADS
     if (run_model_command() || run_control_command() || run_synth_command() || run_body_command() ||
         run_render_command()) {
     } else if (*view_cmd) {

@@ -1,8 +1,13 @@
 #include "body/skinning.h"
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace strider {
+namespace {
+// Vertices per task: fixed, so the split never depends on the thread count.
+constexpr long kVertexGrain = 1024;
+}  // namespace
 
 BodyShape shape_body(const BodyModel& b, const std::vector<double>& betas) {
   if (int(betas.size()) > b.shapes())
@@ -28,8 +33,8 @@ void pose_joints(const BodyModel& b, const BodyShape& s, const BodyPose& p, Pose
       out.joints[size_t(j)] = s.joints[size_t(j)] + p.translation;
     } else {
       out.global_rotations[size_t(j)] = out.global_rotations[size_t(parent)] * p.rotations[size_t(j)];
-      out.joints[size_t(j)] = out.joints[size_t(parent)] +
-                              out.global_rotations[size_t(parent)] * (s.joints[size_t(j)] - s.joints[size_t(parent)]);
+      out.joints[size_t(j)] =
+          out.joints[size_t(parent)] + out.global_rotations[size_t(parent)] * (s.joints[size_t(j)] - s.joints[size_t(parent)]);
     }
   }
 }
@@ -56,18 +61,19 @@ void pose_body(const BodyModel& b, const BodyShape& s, const BodyPose& p, PosedB
     rest += Eigen::Map<const MatrixXdR>(offs.data(), n, 3);
   }
   out.vertices.resize(n, 3);
-#pragma omp parallel for schedule(static) if (n > 2000)
-  for (int v = 0; v < n; ++v) {
-    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    for (int j = 0; j < kSmplJoints; ++j) {
-      const double w = b.weights(v, j);
-      if (w == 0) continue;
-      m += w * rot[size_t(j)];
-      t += w * trans[size_t(j)];
+  parallel_for(n, kVertexGrain, [&](long v0, long v1) {
+    for (int v = int(v0); v < int(v1); ++v) {
+      Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d t = Eigen::Vector3d::Zero();
+      for (int j = 0; j < kSmplJoints; ++j) {
+        const double w = b.weights(v, j);
+        if (w == 0) continue;
+        m += w * rot[size_t(j)];
+        t += w * trans[size_t(j)];
+      }
+      out.vertices.row(v) = (m * rest.row(v).transpose() + t).transpose();
     }
-    out.vertices.row(v) = (m * rest.row(v).transpose() + t).transpose();
-  }
+  });
   vertex_normals(out.vertices, b.faces, out.normals);
 }
 
@@ -80,11 +86,12 @@ void vertex_normals(const MatrixXdR& v, const Eigen::Matrix<int, Eigen::Dynamic,
     Eigen::Vector3d area2 = (b - a).cross(c - a);  // length = twice the area
     for (int k = 0; k < 3; ++k) n.row(f(i, k)) += area2.transpose();
   }
-#pragma omp parallel for schedule(static) if (v.rows() > 2000)
-  for (Eigen::Index i = 0; i < v.rows(); ++i) {
-    double len = n.row(i).norm();
-    if (len > 0) n.row(i) /= len;
-  }
+  parallel_for(long(v.rows()), kVertexGrain, [&](long i0, long i1) {
+    for (Eigen::Index i = i0; i < i1; ++i) {
+      double len = n.row(i).norm();
+      if (len > 0) n.row(i) /= len;
+    }
+  });
 }
 
 }  // namespace strider

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace strider {
 
@@ -16,13 +17,14 @@ TriangleMesh surface_nets(const std::function<double(const Eigen::Vector3d&)>& s
   auto at = [&](int i, int j, int k) { return (size_t(k) * size_t(ny) + size_t(j)) * size_t(nx) + size_t(i); };
   auto point = [&](int i, int j, int k) { return Eigen::Vector3d(g.lo.x() + i * g.cell, g.lo.y() + j * g.cell, g.lo.z() + k * g.cell); };
   std::vector<double> s(size_t(nx) * ny * nz);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < nz; ++k)
+  parallel_for(nz, 1, [&](long k0, long) {
+    const int k = int(k0);
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         double v = sdf(point(i, j, k));
         s[at(i, j, k)] = v == 0 ? 1e-12 : v;  // no sample exactly on the surface
       }
+  });
   for (int k = 0; k < nz; k += nz - 1)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)

@@ -6,15 +6,14 @@
 // M is an optional additive mask (T, T): 0 to attend, −∞ (or large negative) to block.
 // backward per (b, h): dP = dO·Vᵀ, dV = Pᵀ·dO, dS = P ⊙ (dP − rowsum(dP ⊙ P)),
 //   dQ = dS·K/√dh, dK = dSᵀ·Q/√dh.
-// The (b, h) pairs run in parallel and write disjoint blocks, so results do
-// not depend on the thread count.
+// The (b, h) pairs run in parallel (core/parallel.h) and write disjoint
+// blocks, so results do not depend on the thread count.
 #pragma once
 #include <cmath>
-#include <omp.h>
-
 #include <random>
 #include <vector>
 
+#include "core/parallel.h"
 #include "nn/linear.h"
 
 namespace strider::nn {
@@ -23,9 +22,8 @@ template <typename T>
 struct SelfAttention {
   Linear<T> qkv, proj;
   int heads = 1, dim = 0;
-  const Matrix<T>* mask = nullptr;  // (T, T) additive, or none
+  const Matrix<T>* mask = nullptr;            // (T, T) additive, or none
   Matrix<T> qkv_out, probs, att, dqkv, datt;  // caches and workspaces
-  std::vector<Matrix<T>> ds_work;             // one (T, T) scratch per thread
 
   SelfAttention() = default;
   SelfAttention(const std::string& name, int d, int h) : qkv(name + ".qkv", d, 3 * d), proj(name + ".proj", d, d), heads(h), dim(d) {}
@@ -44,9 +42,8 @@ struct SelfAttention {
     qkv.forward(x, qkv_out);
     probs.resize(Eigen::Index(batch) * heads * time, time);
     att.resize(x.rows(), dim);
-#pragma omp parallel for schedule(static)
-    for (int bh = 0; bh < batch * heads; ++bh) {
-      const int b = bh / heads, h = bh % heads;
+    parallel_for(batch * heads, 1, [&](long bh0, long) {
+      const int bh = int(bh0), b = bh / heads, h = bh % heads;
       auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
       auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
       auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
@@ -59,7 +56,7 @@ struct SelfAttention {
         row /= row.sum();
       }
       att.block(b * time, h * dh, time, dh).noalias() = p * v;
-    }
+    });
     proj.forward(att, y);
   }
 
@@ -68,31 +65,25 @@ struct SelfAttention {
     const T scale = T(1) / std::sqrt(T(dh));
     proj.backward(att, dy, &datt);
     dqkv.resize(x.rows(), 3 * dim);
-    ds_work.resize(size_t(omp_get_max_threads()));
-    for (auto& w : ds_work) w.resize(time, time);
-#pragma omp parallel for schedule(static)
-    for (int bh = 0; bh < batch * heads; ++bh) {
-      const int b = bh / heads, h = bh % heads;
+    parallel_for(batch * heads, 1, [&](long bh0, long) {
+      const int bh = int(bh0), b = bh / heads, h = bh % heads;
       auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
       auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
       auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
       auto dout = datt.block(b * time, h * dh, time, dh);
       dqkv.block(b * time, 2 * dim + h * dh, time, dh).noalias() = p.transpose() * dout;
-      Matrix<T>& ds = ds_work[size_t(omp_get_thread_num())];
-      ds.noalias() = dout * v.transpose();  // dP, then dS in place
+      Matrix<T> ds = dout * v.transpose();  // dP, then dS in place
       for (int r = 0; r < time; ++r) {
         T dot = ds.row(r).dot(p.row(r));
         ds.row(r) = (ds.row(r).array() - dot) * p.row(r).array();
       }
       dqkv.block(b * time, h * dh, time, dh).noalias() = (ds * k) * scale;
       dqkv.block(b * time, dim + h * dh, time, dh).noalias() = (ds.transpose() * q) * scale;
-    }
+    });
     qkv.backward(x, dqkv, dx);
   }
 
-  void params(std::vector<Param<T>*>& out) {
-    out.insert(out.end(), {&qkv.weight, &qkv.bias, &proj.weight, &proj.bias});
-  }
+  void params(std::vector<Param<T>*>& out) { out.insert(out.end(), {&qkv.weight, &qkv.bias, &proj.weight, &proj.bias}); }
 };
 
 }  // namespace strider::nn

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/parallel.h"
+#include "nn/gemm.h"
 #include "nn/tensor.h"
 
 namespace strider::nn {
@@ -19,20 +21,21 @@ template <typename T>
 void im2col(const Matrix<T>& x, int batch, int kernel, Matrix<T>& cols) {
   const int rows = int(x.rows()), in = int(x.cols()), time = rows / batch, pad = (kernel - 1) / 2;
   cols.resize(rows, in * kernel);
-#pragma omp parallel for schedule(static) if (rows > 256)
-  for (int r = 0; r < rows; ++r) {
-    const int b = r / time, t = r % time;
-    T* out = cols.row(r).data();
-    for (int k = 0; k < kernel; ++k) {
-      const int s = t + k - pad;
-      if (s < 0 || s >= time) {
-        for (int i = 0; i < in; ++i) out[i * kernel + k] = T(0);
-      } else {
-        const T* src = x.row(b * time + s).data();
-        for (int i = 0; i < in; ++i) out[i * kernel + k] = src[i];
+  parallel_for(rows, kRowGrain, [&](long r0, long r1) {
+    for (int r = int(r0); r < int(r1); ++r) {
+      const int b = r / time, t = r % time;
+      T* out = cols.row(r).data();
+      for (int k = 0; k < kernel; ++k) {
+        const int s = t + k - pad;
+        if (s < 0 || s >= time) {
+          for (int i = 0; i < in; ++i) out[i * kernel + k] = T(0);
+        } else {
+          const T* src = x.row(b * time + s).data();
+          for (int i = 0; i < in; ++i) out[i * kernel + k] = src[i];
+        }
       }
     }
-  }
+  });
 }
 
 // The adjoint of im2col: x[b, s, i] = Σ over (t, k) with t+k−P = s of cols[b·T+t, i·K+k].
@@ -40,17 +43,18 @@ template <typename T>
 void col2im(const Matrix<T>& cols, int batch, int kernel, int in, Matrix<T>& x) {
   const int rows = int(cols.rows()), time = rows / batch, pad = (kernel - 1) / 2;
   x.setZero(rows, in);
-#pragma omp parallel for schedule(static) if (rows > 256)
-  for (int r = 0; r < rows; ++r) {  // gather form: each output row is written by one thread
-    const int b = r / time, s = r % time;
-    T* dst = x.row(r).data();
-    for (int k = 0; k < kernel; ++k) {
-      const int t = s - k + pad;
-      if (t < 0 || t >= time) continue;
-      const T* src = cols.row(b * time + t).data();
-      for (int i = 0; i < in; ++i) dst[i] += src[i * kernel + k];
+  parallel_for(rows, kRowGrain, [&](long r0, long r1) {
+    for (int r = int(r0); r < int(r1); ++r) {  // gather form: each output row is written by one task
+      const int b = r / time, s = r % time;
+      T* dst = x.row(r).data();
+      for (int k = 0; k < kernel; ++k) {
+        const int t = s - k + pad;
+        if (t < 0 || t >= time) continue;
+        const T* src = cols.row(b * time + t).data();
+        for (int i = 0; i < in; ++i) dst[i] += src[i * kernel + k];
+      }
     }
-  }
+  });
 }
 
 template <typename T>
@@ -78,28 +82,28 @@ struct Conv1d {
   // y = A·x + b. Keeps im2col(x) for backward.
   void forward(const Matrix<T>& x, int batch, Matrix<T>& y) {
     im2col(x, batch, kernel, cols);
-    y.noalias() = cols * weight.value.transpose();
+    gemm_nt(cols, weight.value, y);
     y.rowwise() += bias.value.row(0);
   }
   void backward(const Matrix<T>& dy, int batch, Matrix<T>* dx) {
-    weight.grad.noalias() += dy.transpose() * cols;
+    gemm_tn_add(dy, cols, weight.grad);
     bias.grad.row(0) += dy.colwise().sum();
     if (dx) {
-      dcols.noalias() = dy * weight.value;
+      gemm_nn(dy, weight.value, dcols);
       col2im(dcols, batch, kernel, in, *dx);
     }
   }
 
   // y = Aᵀ·h, h (B·T, out) → y (B·T, in). No bias (the caller subtracts it first).
   void transpose_forward(const Matrix<T>& h, int batch, Matrix<T>& y) {
-    dcols.noalias() = h * weight.value;
+    gemm_nn(h, weight.value, dcols);
     col2im(dcols, batch, kernel, in, y);
   }
   // Given the h of transpose_forward and dy (B·T, in): dW += hᵀ·im2col(dy), dh = A·dy.
   void transpose_backward(const Matrix<T>& h, const Matrix<T>& dy, int batch, Matrix<T>* dh) {
     im2col(dy, batch, kernel, tcols);
-    weight.grad.noalias() += h.transpose() * tcols;
-    if (dh) dh->noalias() = tcols * weight.value.transpose();
+    gemm_tn_add(h, tcols, weight.grad);
+    if (dh) gemm_nt(tcols, weight.value, *dh);
   }
 };
 

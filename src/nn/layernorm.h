@@ -5,6 +5,7 @@
 #pragma once
 #include <cmath>
 
+#include "core/parallel.h"
 #include "nn/tensor.h"
 
 namespace strider::nn {
@@ -13,8 +14,8 @@ template <typename T>
 struct LayerNorm {
   Param<T> gamma, beta;
   T eps = T(1e-5);
-  Matrix<T> xhat;   // cache (N, C)
-  Vector<T> rstd;   // cache (N), stored as a row
+  Matrix<T> xhat;  // cache (N, C)
+  Vector<T> rstd;  // cache (N), stored as a row
 
   LayerNorm() = default;
   LayerNorm(const std::string& name, int channels) : gamma(name + ".weight", 1, channels), beta(name + ".bias", 1, channels) {
@@ -27,27 +28,29 @@ struct LayerNorm {
     xhat.resize(n, c);
     rstd.resize(n);
     y.resize(n, c);
-#pragma omp parallel for schedule(static) if (n > 256)
-    for (Eigen::Index r = 0; r < n; ++r) {
-      T mean = x.row(r).mean();
-      T var = (x.row(r).array() - mean).square().mean();
-      T rs = T(1) / std::sqrt(var + eps);
-      rstd[r] = rs;
-      xhat.row(r) = (x.row(r).array() - mean) * rs;
-      y.row(r) = xhat.row(r).cwiseProduct(gamma.value.row(0)) + beta.value.row(0);
-    }
+    parallel_for(long(n), kRowGrain, [&](long r0, long r1) {
+      for (Eigen::Index r = r0; r < r1; ++r) {
+        T mean = x.row(r).mean();
+        T var = (x.row(r).array() - mean).square().mean();
+        T rs = T(1) / std::sqrt(var + eps);
+        rstd[r] = rs;
+        xhat.row(r) = (x.row(r).array() - mean) * rs;
+        y.row(r) = xhat.row(r).cwiseProduct(gamma.value.row(0)) + beta.value.row(0);
+      }
+    });
   }
   void backward(const Matrix<T>& dy, Matrix<T>& dx) {
     gamma.grad.row(0) += dy.cwiseProduct(xhat).colwise().sum();
     beta.grad.row(0) += dy.colwise().sum();
     const Eigen::Index n = dy.rows(), c = dy.cols();
     dx.resize(n, c);
-#pragma omp parallel for schedule(static) if (n > 256)
-    for (Eigen::Index r = 0; r < n; ++r) {
-      auto g = (dy.row(r).cwiseProduct(gamma.value.row(0))).array();
-      T mg = g.mean(), mgx = (g * xhat.row(r).array()).mean();
-      dx.row(r) = (g - mg - xhat.row(r).array() * mgx) * rstd[r];
-    }
+    parallel_for(long(n), kRowGrain, [&](long r0, long r1) {
+      for (Eigen::Index r = r0; r < r1; ++r) {
+        auto g = (dy.row(r).cwiseProduct(gamma.value.row(0))).array();
+        T mg = g.mean(), mgx = (g * xhat.row(r).array()).mean();
+        dx.row(r) = (g - mg - xhat.row(r).array() * mgx) * rstd[r];
+      }
+    });
   }
 };
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <random>
 
+#include "nn/gemm.h"
 #include "nn/tensor.h"
 
 namespace strider::nn {
@@ -15,9 +16,7 @@ struct Linear {
   Param<T> weight, bias;
 
   Linear() = default;
-  Linear(const std::string& name, int in, int out) : weight(name + ".weight", out, in), bias(name + ".bias", 1, out) {
-    bias.dims = {out};
-  }
+  Linear(const std::string& name, int in, int out) : weight(name + ".weight", out, in), bias(name + ".bias", 1, out) { bias.dims = {out}; }
 
   // PyTorch's default: U(-1/sqrt(in), 1/sqrt(in)) for weight and bias, from a seeded stream.
   void init(std::mt19937_64& rng) {
@@ -28,15 +27,15 @@ struct Linear {
   }
 
   void forward(const Matrix<T>& x, Matrix<T>& y) const {
-    y.noalias() = x * weight.value.transpose();
+    gemm_nt(x, weight.value, y);
     y.rowwise() += bias.value.row(0);
   }
 
   // Accumulates parameter gradients; writes dx when given.
   void backward(const Matrix<T>& x, const Matrix<T>& dy, Matrix<T>* dx) {
-    weight.grad.noalias() += dy.transpose() * x;
+    gemm_tn_add(dy, x, weight.grad);
     bias.grad.row(0) += dy.colwise().sum();
-    if (dx) dx->noalias() = dy * weight.value;
+    if (dx) gemm_nn(dy, weight.value, *dx);
   }
 };
 

@@ -10,6 +10,10 @@
 
 namespace strider::nn {
 
+// Rows per task in row-wise loops on the pool (core/parallel.h): fixed, so
+// the split never depends on the thread count.
+constexpr long kRowGrain = 128;
+
 template <typename T>
 using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 template <typename T>

@@ -1,13 +1,12 @@
 #include "render/renderer.h"
 
 #include <pmmintrin.h>
-#include <tbb/blocked_range2d.h>
-#include <tbb/parallel_for.h>
 #include <xmmintrin.h>
 
 #include <limits>
 #include <mutex>
 
+#include "core/parallel.h"
 #include "render/sampling.h"
 
 namespace strider {
@@ -232,25 +231,28 @@ Image render_image(const EmbreeScene& scene, const Camera& camera, const RenderS
   }
   const float cos_sun = std::cos(glm::radians(s.sun_angle_deg));
   std::atomic<uint64_t> primary{0}, shadow{0};
-  std::mutex record_mutex;
   const CameraRays rays(camera, s.width, s.height);
-  tbb::parallel_for(
-      tbb::blocked_range2d<int>(0, s.height, kTile, 0, s.width, kTile),
-      [&](const tbb::blocked_range2d<int>& r) {
-        set_flush_denormals();
-        std::vector<RayRecord> local_record;
-        TileTracer tr{scene, s, rays, cos_sun, record ? &local_record : nullptr};
-        tr.trace(r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end(), frame_seed, image);
-        if (aovs)
-          for (int y = r.rows().begin(); y < r.rows().end(); ++y)
-            for (int x = r.cols().begin(); x < r.cols().end(); ++x) centre_aovs(scene, rays, x, y, *aovs, tr.primary);
-        primary += tr.primary;
-        shadow += tr.shadow;
-        if (record) {
-          std::lock_guard lock(record_mutex);
-          record->insert(record->end(), local_record.begin(), local_record.end());
-        }
-      });
+  // 16×16 tiles on the process's pool; each tile's ray records are kept
+  // apart and joined in tile order, so the record is the same whatever the
+  // thread count.
+  const int tiles_x = (s.width + kTile - 1) / kTile, tiles_y = (s.height + kTile - 1) / kTile;
+  std::vector<std::vector<RayRecord>> tile_records(record ? size_t(tiles_x) * size_t(tiles_y) : 0);
+  parallel_for(long(tiles_x) * tiles_y, 1, [&](long begin, long end) {
+    set_flush_denormals();
+    for (long k = begin; k < end; ++k) {
+      const int x0 = int(k % tiles_x) * kTile, y0 = int(k / tiles_x) * kTile;
+      const int x1 = std::min(x0 + kTile, s.width), y1 = std::min(y0 + kTile, s.height);
+      TileTracer tr{scene, s, rays, cos_sun, record ? &tile_records[size_t(k)] : nullptr};
+      tr.trace(x0, x1, y0, y1, frame_seed, image);
+      if (aovs)
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) centre_aovs(scene, rays, x, y, *aovs, tr.primary);
+      primary += tr.primary;
+      shadow += tr.shadow;
+    }
+  });
+  if (record)
+    for (const auto& r : tile_records) record->insert(record->end(), r.begin(), r.end());
   if (stats) {
     stats->primary_rays += primary;
     stats->shadow_rays += shadow;

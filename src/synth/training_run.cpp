@@ -1,11 +1,11 @@
 #include "synth/training_run.h"
 
-#include <omp.h>
 
 #include <set>
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/parallel.h"
 #include "synth/model_file.h"
 
 namespace strider {
@@ -46,7 +46,6 @@ TrainResult run_training(const TrainingRun& run) {
   };
   std::vector<int> test_ids = clips_with_role(clips, run.split, "test");
   TrainOptions o = run.train;
-  if (run.threads > 0) omp_set_num_threads(run.threads);
   o.info = {{"data", run.data.string()},
             {"command", run.command},
             {"clips", {{"train", train_ids.size()}, {"validation", val_ids.size()}, {"test", test_ids.size()}}},
@@ -54,7 +53,7 @@ TrainResult run_training(const TrainingRun& run) {
             {"subjects", {{"train", subjects(train_ids)}, {"validation", subjects(val_ids)}, {"test", subjects(test_ids)}}},
             {"mirror", o.mirror},
             {"seed", o.seed},
-            {"threads", omp_get_max_threads()}};
+            {"threads", thread_count()}};
   TrainResult r = train_autoencoder(o, train, val, norm);
   // Record the whole run in the best weights file.
   ModelFile best = load_model(o.out);

@@ -15,7 +15,6 @@ struct TrainingRun {
   Split split;
   TrainOptions train;
   std::string command;  // the command line, recorded in the weights file
-  int threads = 0;
 };
 
 TrainResult run_training(const TrainingRun& run);

@@ -1,12 +1,12 @@
 // Golden image of one skeleton frame, compared with idiff-style thresholds.
 // Regenerate on purpose only: STRIDER_UPDATE_GOLDENS=1 tools/strider test -R Golden
 #include <gtest/gtest.h>
-#include <tbb/task_arena.h>
 
 #include <cstdlib>
 
 #include "compose/compare.h"
 #include "compose/picture.h"
+#include "core/parallel.h"
 #include "motion/synthetic.h"
 #include "render/renderer.h"
 #include "shot/skeleton_scene.h"
@@ -64,8 +64,11 @@ TEST(Render, SameBytesOnRerenderAndAnyThreadCount) {
   Picture second = render_golden_frame();
   EXPECT_EQ(first.rgb, second.rgb);
   Picture one, two;
-  tbb::task_arena(1).execute([&] { one = render_golden_frame(); });
-  tbb::task_arena(2).execute([&] { two = render_golden_frame(); });
+  set_thread_count(1);
+  one = render_golden_frame();
+  set_thread_count(2);
+  two = render_golden_frame();
+  set_thread_count(0);
   EXPECT_EQ(one.rgb, first.rgb);
   EXPECT_EQ(two.rgb, first.rgb);
 }

@@ -3,6 +3,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/safetensors.h"
 #include "nn/loss.h"
 #include "synth/conv_ae.h"
@@ -68,6 +69,37 @@ TEST(Models, InferenceIsDeterministicAndTrainingModeIsNot) {
   m.encode(x, 1, z, &rng);
   m.decode(z, 1, b, &rng);
   EXPECT_NE(a, b) << "dropout and random inverse pooling act in training";
+}
+
+// DESIGN.md: results do not depend on the thread count. Both models are big
+// enough here that every product is cut into blocks on the pool.
+TEST(Models, OneAndTwoThreadsGiveTheSameBits) {
+  TransformerAEConfig tc = small_tae();
+  tc.dim = 64;
+  tc.ff = 128;
+  std::vector<std::unique_ptr<Autoencoder>> models;
+  models.push_back(std::make_unique<TransformerAE>(tc));
+  models.push_back(std::make_unique<ConvAE>(ConvAEConfig{64, 5, 0.2, 0.0006}));
+  for (auto& m : models) {
+    m->init(3);
+    const MatrixF x = noise(4 * 240, 4);
+    std::vector<MatrixF> out[2], grads[2];
+    for (int threads : {1, 2}) {
+      set_thread_count(threads);
+      MatrixF z, y, dz;
+      m->zero_grad();
+      std::mt19937_64 rng(9);
+      m->encode(x, 4, z, &rng);
+      m->decode(z, 4, y, &rng);
+      m->decode_backward(y - x, 4, dz);
+      m->encode_backward(dz, 4);
+      out[threads - 1] = {z, y, dz};
+      for (auto* p : m->params()) grads[threads - 1].push_back(p->grad);
+    }
+    set_thread_count(0);
+    for (size_t i = 0; i < out[0].size(); ++i) EXPECT_EQ(out[0][i], out[1][i]) << m->kind() << " output " << i;
+    for (size_t i = 0; i < grads[0].size(); ++i) EXPECT_EQ(grads[0][i], grads[1][i]) << m->kind() << " " << m->params()[i]->name;
+  }
 }
 
 TEST(Models, LoadRejectsOtherFilesAndBadConfigs) {

@@ -1,0 +1,165 @@
+#include "core/parallel.h"
+
+#include <sched.h>
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace strider {
+namespace {
+
+std::atomic<int> g_threads{0};  // 0: not decided yet
+std::mutex g_pool_mutex;
+std::unique_ptr<tbb::global_control> g_pool;  // caps TBB at g_threads
+std::atomic<int> g_pool_size{0};
+
+std::string read_first_line(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  if (in) std::getline(in, line);
+  return line;
+}
+
+// Whole CPUs of quota/period, rounded up; 0 for "no limit" or garbage.
+int quota_cpus(double quota, double period) {
+  if (!(quota > 0) || !(period > 0)) return 0;
+  return std::max(1, int(std::ceil(quota / period - 1e-9)));
+}
+
+int affinity_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return 1;
+  return std::max(1, CPU_COUNT(&set));
+}
+
+int threads_from_environment() {
+  const char* v = std::getenv("STRIDER_THREADS");
+  if (!v || !*v) return 0;
+  char* end = nullptr;
+  errno = 0;
+  const long n = std::strtol(v, &end, 10);
+  if (errno || *end != '\0' || n < 1 || n > 4096)
+    fail(Where{"", 0, "STRIDER_THREADS"}, "expected a whole number of threads ≥ 1, found '" + std::string(v) + "'");
+  return int(n);
+}
+
+void apply_pool_size(int n) {
+  std::lock_guard<std::mutex> lock(g_pool_mutex);
+  if (g_pool_size.load() == n) return;
+  g_pool.reset();
+  g_pool = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(n));
+  g_pool_size = n;
+}
+
+}  // namespace
+
+int cgroup_cpu_quota(const std::string& proc_self_cgroup, const std::string& root) {
+  namespace fs = std::filesystem;
+  int best = 0;
+  auto take = [&](int cpus) {
+    if (cpus > 0 && (best == 0 || cpus < best)) best = cpus;
+  };
+  std::istringstream lines(proc_self_cgroup);
+  std::string line;
+  while (std::getline(lines, line)) {
+    // "ID:CONTROLLERS:PATH"; v2 has ID 0 and no controllers.
+    const size_t a = line.find(':'), b = a == std::string::npos ? a : line.find(':', a + 1);
+    if (b == std::string::npos) continue;
+    const std::string controllers = line.substr(a + 1, b - a - 1);
+    fs::path path = fs::path(line.substr(b + 1)).relative_path();
+    std::vector<fs::path> mounts;
+    if (controllers.empty()) {
+      mounts = {fs::path(root), fs::path(root) / "unified"};
+    } else {
+      std::istringstream names(controllers);
+      std::string name;
+      bool cpu = false;
+      while (std::getline(names, name, ',')) cpu |= name == "cpu";
+      if (!cpu) continue;
+      mounts = {fs::path(root) / "cpu", fs::path(root) / controllers, fs::path(root) / "cpu,cpuacct"};
+    }
+    for (const fs::path& mount : mounts)
+      for (fs::path p = path;; p = p.parent_path()) {
+        const fs::path dir = mount / p;
+        if (controllers.empty()) {
+          std::istringstream max(read_first_line(dir / "cpu.max"));
+          std::string quota;
+          double period = 0;
+          if (max >> quota >> period && quota != "max") take(quota_cpus(std::atof(quota.c_str()), period));
+        } else {
+          const std::string q = read_first_line(dir / "cpu.cfs_quota_us"), t = read_first_line(dir / "cpu.cfs_period_us");
+          if (!q.empty() && !t.empty()) take(quota_cpus(std::atof(q.c_str()), std::atof(t.c_str())));
+        }
+        if (p.empty() || p == p.parent_path()) break;
+      }
+  }
+  return best;
+}
+
+int usable_cpus() {
+  std::ifstream in("/proc/self/cgroup");
+  std::stringstream text;
+  text << in.rdbuf();
+  const int quota = cgroup_cpu_quota(text.str(), "/sys/fs/cgroup"), affinity = affinity_cpus();
+  return quota > 0 ? std::min(quota, affinity) : affinity;
+}
+
+int thread_count() {
+  int n = g_threads.load();
+  if (n > 0) return n;
+  n = threads_from_environment();
+  if (n == 0) n = usable_cpus();
+  int expected = 0;
+  g_threads.compare_exchange_strong(expected, n);
+  return g_threads.load();
+}
+
+void set_thread_count(int n) {
+  g_threads = std::max(0, n);
+  apply_pool_size(thread_count());
+}
+
+void parallel_for(long n, long grain, const std::function<void(long, long)>& body) {
+  if (n <= 0) return;
+  grain = std::max(1L, grain);
+  const long chunks = (n + grain - 1) / grain;
+  const int threads = thread_count();
+  if (chunks == 1 || threads == 1) {
+    for (long k = 0; k < chunks; ++k) body(k * grain, std::min(n, (k + 1) * grain));
+    return;
+  }
+  if (g_pool_size.load() != threads) apply_pool_size(threads);
+  // One task per chunk (simple_partitioner, grain 1): which rows share a
+  // chunk never depends on how many threads take them.
+  tbb::parallel_for(
+      tbb::blocked_range<long>(0, chunks, 1),
+      [&](const tbb::blocked_range<long>& r) {
+        for (long k = r.begin(); k < r.end(); ++k) body(k * grain, std::min(n, (k + 1) * grain));
+      },
+      tbb::simple_partitioner());
+}
+
+std::string describe_threads() {
+  std::ifstream in("/proc/self/cgroup");
+  std::stringstream text;
+  text << in.rdbuf();
+  const int quota = cgroup_cpu_quota(text.str(), "/sys/fs/cgroup");
+  return std::to_string(thread_count()) + " threads (affinity " + std::to_string(affinity_cpus()) + " CPUs, cgroup quota " +
+         (quota > 0 ? std::to_string(quota) + " CPUs" : std::string("none")) + ")";
+}
+
+}  // namespace strider

@@ -1,0 +1,121 @@
+#include "core/parallel.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <set>
+
+#include "core/error.h"
+#include "test_support.h"
+
+using namespace strider;
+
+namespace {
+// The pool's size for one scope; back to the default after.
+struct Threads {
+  explicit Threads(int n) { set_thread_count(n); }
+  ~Threads() { set_thread_count(0); }
+};
+
+std::set<std::pair<long, long>> chunks_of(long n, long grain, std::vector<int>& visits) {
+  std::mutex m;
+  std::set<std::pair<long, long>> chunks;
+  visits.assign(size_t(n), 0);
+  parallel_for(n, grain, [&](long b, long e) {
+    std::lock_guard<std::mutex> lock(m);
+    chunks.insert({b, e});
+    for (long i = b; i < e; ++i) ++visits[size_t(i)];
+  });
+  return chunks;
+}
+
+void write(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+}  // namespace
+
+TEST(Parallel, ForVisitsEveryIndexOnceInChunksThatDoNotDependOnThreads) {
+  std::vector<int> one, two;
+  std::set<std::pair<long, long>> a, b;
+  {
+    Threads t(1);
+    a = chunks_of(1000, 64, one);
+  }
+  {
+    Threads t(2);
+    b = chunks_of(1000, 64, two);
+  }
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.size(), 16u);
+  EXPECT_EQ(*a.rbegin(), std::make_pair(960L, 1000L));
+  for (long i = 0; i < 1000; ++i) ASSERT_EQ(one[size_t(i)], 1) << i;
+  EXPECT_EQ(one, two);
+  std::vector<int> none;
+  EXPECT_TRUE(chunks_of(0, 8, none).empty());
+}
+
+TEST(Parallel, ErrorsInsideTheLoopReachTheCaller) {
+  Threads t(2);
+  EXPECT_THROW(parallel_for(100, 1, [](long b, long) {
+                 if (b == 37) fail("chunk 37");
+               }),
+               InputError);
+}
+
+TEST(Parallel, TwoThreadsRunConcurrently) {
+  Threads t(2);
+  // Two chunks that each wait for the other: finishes only when both run at once.
+  std::atomic<int> arrived{0};
+  parallel_for(2, 1, [&](long, long) {
+    ++arrived;
+    for (long spins = 0; arrived.load() < 2 && spins < 2'000'000'000L; ++spins) {
+    }
+  });
+  EXPECT_EQ(arrived.load(), 2);
+  EXPECT_EQ(thread_count(), 2);
+}
+
+TEST(Parallel, ThreadCountComesFromTheVariableOrTheUsableCpus) {
+  ASSERT_EQ(setenv("STRIDER_THREADS", "3", 1), 0);
+  set_thread_count(0);
+  EXPECT_EQ(thread_count(), 3);
+  ASSERT_EQ(setenv("STRIDER_THREADS", "two", 1), 0);
+  try {
+    set_thread_count(0);
+    FAIL() << "STRIDER_THREADS=two was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("STRIDER_THREADS"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'two'"), std::string::npos) << e.what();
+  }
+  unsetenv("STRIDER_THREADS");
+  set_thread_count(0);
+  EXPECT_EQ(thread_count(), usable_cpus());
+  EXPECT_GE(usable_cpus(), 1);
+  set_thread_count(5);
+  EXPECT_EQ(thread_count(), 5) << "--threads wins over the default";
+  set_thread_count(0);
+}
+
+TEST(Parallel, CgroupQuotasAreReadAsSlurmAndKubernetesSetThem) {
+  test::ScratchDir dir;
+  const std::filesystem::path root = dir.path();
+  // cgroup v2: a pod limited to 1.5 CPUs under a node slice limited to 4.
+  write(root / "kubepods/cpu.max", "400000 100000\n");
+  write(root / "kubepods/pod1/cpu.max", "150000 100000\n");
+  EXPECT_EQ(cgroup_cpu_quota("0::/kubepods/pod1\n", root.string()), 2);
+  write(root / "kubepods/pod2/cpu.max", "max 100000\n");
+  EXPECT_EQ(cgroup_cpu_quota("0::/kubepods/pod2\n", root.string()), 4) << "an unlimited leaf inherits its parent's limit";
+  // cgroup v1: Slurm's job cgroup under the cpu controller.
+  write(root / "cpu,cpuacct/slurm/job_7/cpu.cfs_quota_us", "100000\n");
+  write(root / "cpu,cpuacct/slurm/job_7/cpu.cfs_period_us", "100000\n");
+  EXPECT_EQ(cgroup_cpu_quota("12:memory:/slurm/job_7\n4:cpu,cpuacct:/slurm/job_7\n", root.string()), 1);
+  write(root / "cpu,cpuacct/free/cpu.cfs_quota_us", "-1\n");
+  write(root / "cpu,cpuacct/free/cpu.cfs_period_us", "100000\n");
+  EXPECT_EQ(cgroup_cpu_quota("4:cpu,cpuacct:/free\n", root.string()), 0);
+  EXPECT_EQ(cgroup_cpu_quota("", root.string()), 0);
+  EXPECT_EQ(cgroup_cpu_quota("garbage without colons\n0::/missing/dir\n", root.string()), 0);
+}

@@ -1,0 +1,177 @@
+#include "tools/bench_threads.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include "body/body_model.h"
+#include "body/fit.h"
+#include "body/skinning.h"
+#include "control/script.h"
+#include "core/error.h"
+#include "core/parallel.h"
+#include "motion/load.h"
+#include "motion/replay_control.h"
+#include "render/camera.h"
+#include "render/embree_scene.h"
+#include "render/renderer.h"
+#include "shot/skeleton_scene.h"
+#include "synth/model_file.h"
+#include "synth/synthesize.h"
+
+namespace strider::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double median_s(int repeat, const std::function<void()>& f) {
+  std::vector<double> s;
+  for (int i = 0; i < repeat; ++i) {
+    auto t0 = Clock::now();
+    f();
+    s.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  std::nth_element(s.begin(), s.begin() + long(s.size() / 2), s.end());
+  return s[s.size() / 2];
+}
+
+// `n` processes that spin until stopped: the neighbours of a shared node.
+struct BusyProcesses {
+  std::vector<pid_t> pids;
+  explicit BusyProcesses(int n) {
+    for (int i = 0; i < n; ++i) {
+      pid_t p = fork();
+      if (p == 0) {
+        volatile unsigned long x = 0;
+        for (;;) x = x + 1;
+      }
+      if (p > 0) pids.push_back(p);
+    }
+    usleep(200000);  // let the scheduler see them
+  }
+  ~BusyProcesses() {
+    for (pid_t p : pids) kill(p, SIGKILL);
+    for (pid_t p : pids) waitpid(p, nullptr, 0);
+  }
+};
+
+struct Stage {
+  std::string name;
+  std::function<void()> run;
+};
+
+std::string strider_binary() {
+  return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "strider").string();
+}
+
+}  // namespace
+
+int bench_threads(const std::string& data, const std::string& models, int repeat) {
+  namespace fs = std::filesystem;
+  const fs::path clip_path = fs::path(data) / "asfamc" / "16_15.amc", body_path = "smpl/strider_neutral.npz";
+  if (!fs::exists(clip_path)) fail(Where{clip_path.string(), 0, ""}, "needs the CMU clip 16_15 (../shared/mocap/cmu)");
+
+  // Inputs, loaded once.
+  Pipeline tae = load_pipeline(fs::path(models) / "tae_mapper.safetensors", fs::path(models) / "footsteps.safetensors");
+  ReplayLoader replay = [](const fs::path& clip, int) { return replay_control(clip); };
+  const MatrixF control = control_matrix(read_control_script("scenes/demo.toml", replay));
+  ModelFile trainee = load_model(fs::path(models) / "tae.safetensors");
+  MatrixF windows = MatrixF::Random(8 * 240, kFeatures);
+  const BodyModel body = read_body_npz(body_path);
+  const JointMotion clip = load_motion(clip_path);
+  JointMotion short_clip = clip;
+  short_clip.positions.resize(size_t(std::min(clip.frames(), 120)) * kJoints);
+  const BodyShape shape = shape_body(body, {});
+  const BodyFit fit = fit_body(body, short_clip);
+  const int frame = clip.frames() / 2;
+  std::vector<glm::vec3> targets;
+  for (int f = 0; f < clip.frames(); ++f) targets.emplace_back(float(clip.at(f, kHips).x), 0.9f, float(clip.at(f, kHips).z));
+  const Camera camera = follow_cameras(targets, clip.fps)[size_t(frame)];
+  EmbreeScene scene(skeleton_frame_scene(clip, frame, {1, 1, 0, 0}, ground_path(clip)));
+  RenderSettings rs;
+  rs.width = 640;
+  rs.height = 360;
+  rs.spp = 4;
+  const std::string strider = strider_binary(), scratch = (fs::temp_directory_path() / ("strider-bench-threads-" +
+                                                                                          std::to_string(getpid()))).string();
+  auto command = [&](const std::string& args) {
+    return [&, args] {
+      std::string cmd = strider + " -q --threads " + std::to_string(thread_count()) + " " + args + " > /dev/null 2>&1";
+      if (std::system(cmd.c_str()) != 0) fail(Where{"", 0, "strider-bench threads"}, "failed: " + cmd);
+    };
+  };
+
+  std::vector<Stage> stages = {
+      {"synthesis, 10 s TAE refined", [&] { synthesize(tae, control); }},
+      {"training step, 8 TAE windows",
+       [&] {
+         MatrixF z, y, dz;
+         std::mt19937_64 rng(1);
+         trainee.model->encode(windows, 8, z, &rng);
+         trainee.model->decode(z, 8, y, &rng);
+         trainee.model->decode_backward(y - windows, 8, dz);
+         trainee.model->encode_backward(dz, 8);
+         trainee.model->zero_grad();
+       }},
+      {"body fit, 120 frames", [&] { fit_body(body, short_clip); }},
+      {"skinning, 30 frames",
+       [&] {
+         PosedBody posed;
+         for (int i = 0; i < 30; ++i) pose_body(body, shape, fit.poses[size_t(i)], posed);
+       }},
+      {"render, 640x360 4 spp", [&] { render_image(scene, camera, rs, uint32_t(frame)); }},
+      {"cmd: export 16_15 .glb", command("export " + clip_path.string() + " -o " + scratch + ".glb")},
+      {"cmd: view --body, 1 frame",
+       command("view " + clip_path.string() + " --body --frames 200:200 --strip-only -o " + scratch + "-view")},
+  };
+
+  const int busy_counts[3] = {0, 2, 4};
+  // seconds[stage][condition][threads - 1]
+  std::vector<std::array<std::array<double, 2>, 3>> seconds(stages.size());
+  std::printf("threads benchmark: %s; median of %d runs per cell\n", describe_threads().c_str(), repeat);
+  for (int c = 0; c < 3; ++c) {
+    BusyProcesses busy(busy_counts[c]);
+    for (int threads : {1, 2}) {
+      set_thread_count(threads);
+      for (size_t s = 0; s < stages.size(); ++s) {
+        stages[s].run();  // warm up: caches, the pool's threads
+        seconds[s][size_t(c)][size_t(threads - 1)] = median_s(repeat, stages[s].run);
+      }
+      std::fprintf(stderr, "  %d busy processes, %d threads: done\n", busy_counts[c], threads);
+    }
+  }
+  set_thread_count(0);
+  std::error_code ec;
+  fs::remove(scratch + ".glb", ec);
+  fs::remove_all(scratch + "-view", ec);
+
+  std::printf("%-30s %9s %9s %9s %9s %9s %9s %10s %9s\n", "stage (ms)", "quiet 1T", "quiet 2T", "2 busy 1T", "2 busy 2T",
+              "4 busy 1T", "4 busy 2T", "4 busy / q", "2T / 1T");
+  double worst_slowdown = 0, worst_ratio = 0;
+  for (size_t s = 0; s < stages.size(); ++s) {
+    const auto& t = seconds[s];
+    // Slowdown: the default (2 threads) beside four busy processes against
+    // the best quiet time. 2T/1T: the worst over the three conditions.
+    const double slowdown = t[2][1] / std::min(t[0][0], t[0][1]);
+    double ratio = 0;
+    for (int c = 0; c < 3; ++c) ratio = std::max(ratio, t[size_t(c)][1] / t[size_t(c)][0]);
+    worst_slowdown = std::max(worst_slowdown, slowdown);
+    worst_ratio = std::max(worst_ratio, ratio);
+    std::printf("%-30s %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.2fx %8.2fx\n", stages[s].name.c_str(), t[0][0] * 1e3, t[0][1] * 1e3,
+                t[1][0] * 1e3, t[1][1] * 1e3, t[2][0] * 1e3, t[2][1] * 1e3, slowdown, ratio);
+  }
+  std::printf("worst slowdown beside 4 busy processes: %.2fx (fair share about 3x, bound 4x); worst 2T/1T: %.2fx (bound 1.00x)\n",
+              worst_slowdown, worst_ratio);
+  return 0;
+}
+
+}  // namespace strider::bench

@@ -1,0 +1,15 @@
+// strider-bench threads: each stage (synthesis with refinement, a training
+// step, body fitting, skinning, a rendered frame) and two whole commands
+// (export of a clip to glTF, a one-frame `view --body`), timed with 1 and 2
+// threads on a quiet machine and beside two and four busy processes that
+// this benchmark starts and stops itself. Prints the times, each stage's
+// slowdown beside four busy processes (fair share on 2 cores is about 3×;
+// issue 14's bound is 4×) and the 2-thread / 1-thread ratio (never above 1).
+#pragma once
+#include <string>
+
+namespace strider::bench {
+
+int bench_threads(const std::string& data, const std::string& models, int repeat);
+
+}  // namespace strider::bench
