@@ -10,9 +10,9 @@
 #include <random>
 #include <vector>
 
-#include "core/parallel.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/parallel.h"
 #include "core/safetensors.h"
 #include "nn/adam.h"
 #include "nn/loss.h"
@@ -57,12 +57,17 @@ struct Speed {
 
 Speed measure(Autoencoder& model, double flops, int batch, int repeat) {
   Speed s;
-  MatrixF x1 = random_windows(1, 1), y;
-  model.reconstruct(x1, 1, y);  // warm up the workspaces
+  MatrixF x1 = random_windows(1, 1), y, z1;
+  std::unique_ptr<Autoencoder::Workspace> work = model.make_workspace();
+  auto forward = [&] {
+    model.encode(x1, 1, z1, *work, nullptr);
+    model.decode(z1, 1, y, *work, nullptr);
+  };
+  forward();  // warm up the workspace
   std::vector<double> times;
   for (int r = 0; r < repeat * 5; ++r) {
     auto t0 = Clock::now();
-    model.reconstruct(x1, 1, y);
+    forward();
     times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
   s.forward_ms = median(times);
@@ -75,11 +80,11 @@ Speed measure(Autoencoder& model, double flops, int batch, int repeat) {
   for (int r = 0; r < repeat + 1; ++r) {
     auto t0 = Clock::now();
     model.zero_grad();
-    model.encode(xb, batch, z, &rng);
-    model.decode(z, batch, y, &rng);
+    model.encode(xb, batch, z, *work, &rng);
+    model.decode(z, batch, y, *work, &rng);
     nn::mse_loss(y, xb, dy);
-    model.decode_backward(dy, batch, dz);
-    model.encode_backward(dz, batch);
+    model.decode_backward(dy, batch, dz, *work);
+    model.encode_backward(dz, batch, *work);
     model.regularize();
     adam.step(params);
     if (r > 0) times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
@@ -91,8 +96,8 @@ Speed measure(Autoencoder& model, double flops, int batch, int repeat) {
 // Runs tools/torch_check.py bench; returns its stdout ("" when torch is missing).
 std::string run_torch_bench(int batch, int repeat) {
   std::string script = std::string(STRIDER_SOURCE_DIR) + "/tools/torch_check.py";
-  std::string cmd = "/usr/bin/python3 " + script + " bench --batch " + std::to_string(batch) + " --repeat " +
-                    std::to_string(repeat) + " 2>&1";
+  std::string cmd =
+      "/usr/bin/python3 " + script + " bench --batch " + std::to_string(batch) + " --repeat " + std::to_string(repeat) + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return "";
   std::string out;
@@ -111,8 +116,8 @@ double find_number(const std::string& text, const std::string& key) {
 }  // namespace
 
 int bench_nn(int batch, int repeat, bool torch) {
-  std::printf("network stack, %d threads (TBB), Eigen %d.%d.%d, float32\n", thread_count(), EIGEN_WORLD_VERSION,
-              EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
+  std::printf("network stack, %d threads (TBB), Eigen %d.%d.%d, float32\n", thread_count(), EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION,
+              EIGEN_MINOR_VERSION);
   TransformerAEConfig tc;
   TransformerAE tae(tc);
   tae.init(1);
@@ -122,10 +127,10 @@ int bench_nn(int batch, int repeat, bool torch) {
   Speed st = measure(tae, tae_flops(tc), batch, repeat);
   Speed sc = measure(cae, convae_flops(cc), batch, repeat);
   std::printf("%-28s %10s %10s %14s\n", "model", "fwd ms/win", "GFLOP/s", "train win/s");
-  std::printf("%-28s %10.2f %10.1f %14.1f   (%lld params, %.2f GFLOP/window)\n", "TransformerAE d128 2+2 h4", st.forward_ms,
-              st.gflops, st.train_wps, (long long)tae.parameter_count(), tae_flops(tc) / 1e9);
-  std::printf("%-28s %10.2f %10.1f %14.1f   (%lld params, %.2f GFLOP/window)\n", "ConvAE 256x25", sc.forward_ms,
-              sc.gflops, sc.train_wps, (long long)cae.parameter_count(), convae_flops(cc) / 1e9);
+  std::printf("%-28s %10.2f %10.1f %14.1f   (%lld params, %.2f GFLOP/window)\n", "TransformerAE d128 2+2 h4", st.forward_ms, st.gflops,
+              st.train_wps, (long long)tae.parameter_count(), tae_flops(tc) / 1e9);
+  std::printf("%-28s %10.2f %10.1f %14.1f   (%lld params, %.2f GFLOP/window)\n", "ConvAE 256x25", sc.forward_ms, sc.gflops, sc.train_wps,
+              (long long)cae.parameter_count(), convae_flops(cc) / 1e9);
   std::printf("targets (TransformerAE): forward <= 5 ms/window, training >= 50 windows/s at batch %d\n", batch);
   if (!torch) return 0;
   std::string out = run_torch_bench(batch, repeat);
@@ -140,8 +145,7 @@ int bench_nn(int batch, int repeat, bool torch) {
     std::printf("ratio strider/PyTorch: TransformerAE forward %.1fx faster, training %.1fx faster\n", tf / st.forward_ms,
                 st.train_wps / tt);
   if (cf > 0 && ct > 0)
-    std::printf("ratio strider/PyTorch: ConvAE forward %.1fx faster, training %.1fx faster\n", cf / sc.forward_ms,
-                sc.train_wps / ct);
+    std::printf("ratio strider/PyTorch: ConvAE forward %.1fx faster, training %.1fx faster\n", cf / sc.forward_ms, sc.train_wps / ct);
   return 0;
 }
 
@@ -161,8 +165,9 @@ int dump_nn(const std::string& dir) {
     std::vector<nn::Param<float>*> ps;
     layer.params(ps);
     for (auto* p : ps) p->zero_grad();
-    layer.forward(x, batch, y);
-    layer.backward(x, w, batch, dx);
+    nn::EncoderLayer<float>::Cache cache;
+    layer.forward(x, batch, y, cache);
+    layer.backward(x, w, batch, dx, cache);
     SafeTensors st;
     for (auto* p : ps) {
       st.tensors[p->name] = st_float32(p->value.data(), p->shape());
@@ -179,8 +184,10 @@ int dump_nn(const std::string& dir) {
   // Whole models, inference mode: weights file + input + output + MSE gradients.
   for (std::string kind : {"tae", "convae"}) {
     std::unique_ptr<Autoencoder> model;
-    if (kind == "tae") model = std::make_unique<TransformerAE>(TransformerAEConfig{});
-    else model = std::make_unique<ConvAE>(ConvAEConfig{});
+    if (kind == "tae")
+      model = std::make_unique<TransformerAE>(TransformerAEConfig{});
+    else
+      model = std::make_unique<ConvAE>(ConvAEConfig{});
     model->init(7);
     Normalization norm;
     norm.mean.assign(kFeatures, 0.f);
@@ -188,11 +195,12 @@ int dump_nn(const std::string& dir) {
     save_model(std::filesystem::path(dir) / (kind + ".safetensors"), *model, norm, {});
     MatrixF xm = random_windows(2, 8), z, y, dy, dz;
     model->zero_grad();
-    model->encode(xm, 2, z, nullptr);
-    model->decode(z, 2, y, nullptr);
+    std::unique_ptr<Autoencoder::Workspace> work = model->make_workspace();
+    model->encode(xm, 2, z, *work, nullptr);
+    model->decode(z, 2, y, *work, nullptr);
     float loss = nn::mse_loss(y, xm, dy);
-    model->decode_backward(dy, 2, dz);
-    model->encode_backward(dz, 2);
+    model->decode_backward(dy, 2, dz, *work);
+    model->encode_backward(dz, 2, *work);
     SafeTensors st;
     put(st, "x", xm);
     put(st, "y", y);

@@ -1,6 +1,5 @@
 #include "tools/bench_synth.h"
 
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,9 +10,9 @@
 #include <functional>
 #include <vector>
 
-#include "core/parallel.h"
 #include "control/script.h"
 #include "core/log.h"
+#include "core/parallel.h"
 #include "motion/foot_lock.h"
 #include "motion/replay_control.h"
 #include "synth/synthesizer.h"
@@ -58,16 +57,19 @@ void compare_with_onnx_runtime(Autoencoder& tae, const std::filesystem::path& we
   const std::string src = STRIDER_SOURCE_DIR;
   const int threads = thread_count();
   MatrixF x = MatrixF::Random(240, kFeatures), z, y;
-  tae.encode(x, 1, z, nullptr);
-  auto forward = [&] { tae.reconstruct(x, 1, y); };
-  auto decode = [&] { tae.decode(z, 1, y, nullptr); };
+  std::unique_ptr<Autoencoder::Workspace> work = tae.make_workspace();
+  tae.encode(x, 1, z, *work, nullptr);
+  auto forward = [&] {
+    tae.encode(x, 1, z, *work, nullptr);
+    tae.decode(z, 1, y, *work, nullptr);
+  };
+  auto decode = [&] { tae.decode(z, 1, y, *work, nullptr); };
   const double f1 = median_ms(repeat, forward), d1 = median_ms(repeat, decode);
 
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("strider-onnx-" + std::to_string(getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("strider-onnx-" + std::to_string(getpid()));
   bool skipped = false;
-  std::string exported = run_quietly("/usr/bin/python3 '" + src + "/tools/torch_check.py' onnx '" + weights.string() + "' '" +
-                                         dir.string() + "'", &skipped);
+  std::string exported =
+      run_quietly("/usr/bin/python3 '" + src + "/tools/torch_check.py' onnx '" + weights.string() + "' '" + dir.string() + "'", &skipped);
   std::string ort;
   if (!exported.empty()) {
     const char* node_path = std::getenv("NODE_PATH");
@@ -90,12 +92,13 @@ void compare_with_onnx_runtime(Autoencoder& tae, const std::filesystem::path& we
   // ONNX Runtime's run, so both see the same machine.
   const double fwd = 0.5 * (f1 + median_ms(repeat, forward)), dec = 0.5 * (d1 + median_ms(repeat, decode));
   const std::string version = ort.substr(0, ort.find(','));
-  std::printf("TransformerAE, one 240-frame window, %d threads: forward %.2f ms vs %s %.2f ms (%.2fx its speed), "
-              "decoder %.2f vs %.2f ms (%.2fx); target: forward >= 1.00x\n",
-              threads, fwd, version.c_str(), ort_forward, ort_forward / fwd, dec, ort_decoder, ort_decoder / dec);
+  std::printf(
+      "TransformerAE, one 240-frame window, %d threads: forward %.2f ms vs %s %.2f ms (%.2fx its speed), "
+      "decoder %.2f vs %.2f ms (%.2fx); target: forward >= 1.00x\n",
+      threads, fwd, version.c_str(), ort_forward, ort_forward / fwd, dec, ort_decoder, ort_decoder / dec);
 }
 
-constexpr double kTargetMs = 50;           // issue 4: a 10 s script on this machine, raw pipeline
+constexpr double kTargetMs = 50;               // issue 4: a 10 s script on this machine, raw pipeline
 constexpr double kConstrainedTargetMs = 1000;  // issue 12: the same with the constrained refinement
 
 }  // namespace
@@ -107,8 +110,8 @@ int bench_synth(const std::string& script, const std::string& models, const std:
   const double seconds = signal.seconds(), scale = 10.0 / seconds;
   std::printf("synthesis of %s: %d frames (%.1f s), %d threads, median of %d runs\n", script.c_str(), signal.size(), seconds,
               thread_count(), repeat);
-  std::printf("%-16s %10s %12s %10s  stages (ms): footsteps / mapper / decoder / blend+root\n", "synthesizer", "ms",
-              "ms per 10 s", "target");
+  std::printf("%-16s %10s %12s %10s  stages (ms): footsteps / mapper / decoder / blend+root\n", "synthesizer", "ms", "ms per 10 s",
+              "target");
   for (const char* kind : {"tae", "convae"}) {
     Pipeline p = load_pipeline(std::filesystem::path(models) / (std::string(kind) + "_mapper.safetensors"),
                                std::filesystem::path(models) / "footsteps.safetensors");
@@ -128,16 +131,18 @@ int bench_synth(const std::string& script, const std::string& models, const std:
     int padded = std::max(control.rows(), Eigen::Index(240));
     padded = (padded + stride - 1) / stride * stride;
     MatrixF in = MatrixF::Zero(padded, kMapperChannels), z, zw, y;
-    double mapper = median_ms(repeat, [&] { p.mapper.mapper.forward(in, 1, z); });
+    ControlMapper::Work mapper_work;
+    double mapper = median_ms(repeat, [&] { p.mapper.mapper.forward(in, 1, z, mapper_work); });
     zw = MatrixF::Zero(Eigen::Index(windows) * (240 / stride), z.cols());
-    double decoder = median_ms(repeat, [&] { p.autoencoder.model->decode(zw, windows, y, nullptr); });
+    const Autoencoder& ae = *p.autoencoder.model;
+    std::unique_ptr<Autoencoder::Workspace> work = ae.make_workspace();
+    double decoder = median_ms(repeat, [&] { ae.decode(zw, windows, y, *work, nullptr); });
     MatrixF dy, dz;
     double backward = median_ms(repeat, [&] {
-      p.autoencoder.model->decode(zw, windows, y, nullptr);
+      ae.decode(zw, windows, y, *work, nullptr);
       dy = MatrixF::Ones(y.rows(), y.cols());
-      p.autoencoder.model->decode_backward(dy, windows, dz);
+      ae.decode_input_gradient(dy, windows, dz, *work);
     });
-    p.autoencoder.model->zero_grad();
     double rest = std::max(0.0, total - steps - mapper - decoder);
     double lock = median_ms(repeat, [&] {
       JointMotion world = integrate_features(s.features);
@@ -146,16 +151,16 @@ int bench_synth(const std::string& script, const std::string& models, const std:
       set_local_joints(f, world);
     });
     std::printf("%-16s %10.2f %12.2f %9.2fx  %.2f / %.2f / %.2f (%d windows) / %.2f; + foot locking %.2f\n",
-                p.name == "tae" ? "TransformerAE" : "ConvAE", total, total * scale, total * scale / kTargetMs, steps, mapper,
-                decoder, windows, rest, lock);
+                p.name == "tae" ? "TransformerAE" : "ConvAE", total, total * scale, total * scale / kTargetMs, steps, mapper, decoder,
+                windows, rest, lock);
     const int iterations = SynthesisOptions{}.constrain.iterations;
     std::printf("%-16s %10.2f %12.2f %9.2fx  constrained (%d iterations); per window: decode %.2f ms, decode + backward %.2f ms\n",
-                "  + refinement", constrained, constrained * scale,
-                constrained * scale / kConstrainedTargetMs, iterations, decoder / windows, backward / windows);
+                "  + refinement", constrained, constrained * scale, constrained * scale / kConstrainedTargetMs, iterations,
+                decoder / windows, backward / windows);
   }
   {
-    Pipeline p = load_pipeline(std::filesystem::path(models) / "tae_mapper.safetensors",
-                               std::filesystem::path(models) / "footsteps.safetensors");
+    Pipeline p =
+        load_pipeline(std::filesystem::path(models) / "tae_mapper.safetensors", std::filesystem::path(models) / "footsteps.safetensors");
     compare_with_onnx_runtime(*p.autoencoder.model, p.mapper.autoencoder, repeat);
   }
   if (with_nn) {

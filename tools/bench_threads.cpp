@@ -69,9 +69,7 @@ struct Stage {
   std::function<void()> run;
 };
 
-std::string strider_binary() {
-  return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "strider").string();
-}
+std::string strider_binary() { return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "strider").string(); }
 
 }  // namespace
 
@@ -101,8 +99,8 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   rs.width = 640;
   rs.height = 360;
   rs.spp = 4;
-  const std::string strider = strider_binary(), scratch = (fs::temp_directory_path() / ("strider-bench-threads-" +
-                                                                                          std::to_string(getpid()))).string();
+  const std::string strider = strider_binary(),
+                    scratch = (fs::temp_directory_path() / ("strider-bench-threads-" + std::to_string(getpid()))).string();
   auto command = [&](const std::string& args) {
     return [&, args] {
       std::string cmd = strider + " -q --threads " + std::to_string(thread_count()) + " " + args + " > /dev/null 2>&1";
@@ -116,10 +114,11 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
        [&] {
          MatrixF z, y, dz;
          std::mt19937_64 rng(1);
-         trainee.model->encode(windows, 8, z, &rng);
-         trainee.model->decode(z, 8, y, &rng);
-         trainee.model->decode_backward(y - windows, 8, dz);
-         trainee.model->encode_backward(dz, 8);
+         std::unique_ptr<Autoencoder::Workspace> work = trainee.model->make_workspace();
+         trainee.model->encode(windows, 8, z, *work, &rng);
+         trainee.model->decode(z, 8, y, *work, &rng);
+         trainee.model->decode_backward(y - windows, 8, dz, *work);
+         trainee.model->encode_backward(dz, 8, *work);
          trainee.model->zero_grad();
        }},
       {"body fit, 120 frames", [&] { fit_body(body, short_clip); }},
@@ -154,8 +153,8 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   fs::remove(scratch + ".glb", ec);
   fs::remove_all(scratch + "-view", ec);
 
-  std::printf("%-30s %9s %9s %9s %9s %9s %9s %10s %9s\n", "stage (ms)", "quiet 1T", "quiet 2T", "2 busy 1T", "2 busy 2T",
-              "4 busy 1T", "4 busy 2T", "4 busy / q", "2T / 1T");
+  std::printf("%-30s %9s %9s %9s %9s %9s %9s %10s %9s\n", "stage (ms)", "quiet 1T", "quiet 2T", "2 busy 1T", "2 busy 2T", "4 busy 1T",
+              "4 busy 2T", "4 busy / q", "2T / 1T");
   double worst_slowdown = 0, worst_ratio = 0;
   for (size_t s = 0; s < stages.size(); ++s) {
     const auto& t = seconds[s];

@@ -22,8 +22,11 @@ template <typename T>
 struct SelfAttention {
   Linear<T> qkv, proj;
   int heads = 1, dim = 0;
-  const Matrix<T>* mask = nullptr;            // (T, T) additive, or none
-  Matrix<T> qkv_out, probs, att, dqkv, datt;  // caches and workspaces
+  const Matrix<T>* mask = nullptr;  // (T, T) additive, or none
+  struct Cache {
+    Matrix<T> qkv_out, probs, att;  // forward: (B·T, 3d), (B·H·T, T), (B·T, d)
+    Matrix<T> dqkv, datt;           // backward workspaces
+  };
 
   SelfAttention() = default;
   SelfAttention(const std::string& name, int d, int h) : qkv(name + ".qkv", d, 3 * d), proj(name + ".proj", d, d), heads(h), dim(d) {}
@@ -36,7 +39,8 @@ struct SelfAttention {
   // The (T, dh) block of sequence b starting at column `col`.
   static auto head(const Matrix<T>& m, int b, int col, int time, int dh) { return m.block(Eigen::Index(b) * time, col, time, dh); }
 
-  void forward(const Matrix<T>& x, int batch, Matrix<T>& y) {
+  void forward(const Matrix<T>& x, int batch, Matrix<T>& y, Cache& c) const {
+    Matrix<T>&qkv_out = c.qkv_out, &probs = c.probs, &att = c.att;
     const int time = int(x.rows()) / batch, dh = dim / heads;
     const T scale = T(1) / std::sqrt(T(dh));
     qkv.forward(x, qkv_out);
@@ -60,10 +64,18 @@ struct SelfAttention {
     proj.forward(att, y);
   }
 
-  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx) {
-    const int time = int(x.rows()) / batch, dh = dim / heads;
+  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) { backward_impl(*this, x, dy, batch, dx, c); }
+  void backward_input(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) const {
+    backward_impl(*this, x, dy, batch, dx, c);
+  }
+
+  template <class Self>
+  static void backward_impl(Self& self, const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) {
+    const Matrix<T>&qkv_out = c.qkv_out, &probs = c.probs;
+    Matrix<T>&dqkv = c.dqkv, &datt = c.datt;
+    const int heads = self.heads, dim = self.dim, time = int(x.rows()) / batch, dh = dim / heads;
     const T scale = T(1) / std::sqrt(T(dh));
-    proj.backward(att, dy, &datt);
+    backward_through(self.proj, c.att, dy, &datt);
     dqkv.resize(x.rows(), 3 * dim);
     parallel_for(batch * heads, 1, [&](long bh0, long) {
       const int bh = int(bh0), b = bh / heads, h = bh % heads;
@@ -80,7 +92,7 @@ struct SelfAttention {
       dqkv.block(b * time, h * dh, time, dh).noalias() = (ds * k) * scale;
       dqkv.block(b * time, dim + h * dh, time, dh).noalias() = (ds.transpose() * q) * scale;
     });
-    qkv.backward(x, dqkv, dx);
+    backward_through(self.qkv, x, dqkv, dx);
   }
 
   void params(std::vector<Param<T>*>& out) { out.insert(out.end(), {&qkv.weight, &qkv.bias, &proj.weight, &proj.bias}); }

@@ -61,8 +61,10 @@ template <typename T>
 struct Conv1d {
   Param<T> weight, bias;
   int in = 0, out = 0, kernel = 1;
-  Matrix<T> cols;          // forward cache: im2col(x)
-  Matrix<T> tcols, dcols;  // workspaces reused between calls
+  struct Cache {
+    Matrix<T> cols;          // forward: im2col(x)
+    Matrix<T> tcols, dcols;  // workspaces
+  };
 
   Conv1d() = default;
   Conv1d(const std::string& name, int in_ch, int out_ch, int k)
@@ -80,30 +82,37 @@ struct Conv1d {
   }
 
   // y = A·x + b. Keeps im2col(x) for backward.
-  void forward(const Matrix<T>& x, int batch, Matrix<T>& y) {
-    im2col(x, batch, kernel, cols);
-    gemm_nt(cols, weight.value, y);
+  void forward(const Matrix<T>& x, int batch, Matrix<T>& y, Cache& c) const {
+    im2col(x, batch, kernel, c.cols);
+    gemm_nt(c.cols, weight.value, y);
     y.rowwise() += bias.value.row(0);
   }
-  void backward(const Matrix<T>& dy, int batch, Matrix<T>* dx) {
-    gemm_tn_add(dy, cols, weight.grad);
+  void backward(const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) {
+    gemm_tn_add(dy, c.cols, weight.grad);
     bias.grad.row(0) += dy.colwise().sum();
-    if (dx) {
-      gemm_nn(dy, weight.value, dcols);
-      col2im(dcols, batch, kernel, in, *dx);
-    }
+    backward_input(dy, batch, dx, c);
+  }
+  void backward_input(const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) const {
+    if (!dx) return;
+    gemm_nn(dy, weight.value, c.dcols);
+    col2im(c.dcols, batch, kernel, in, *dx);
   }
 
   // y = Aᵀ·h, h (B·T, out) → y (B·T, in). No bias (the caller subtracts it first).
-  void transpose_forward(const Matrix<T>& h, int batch, Matrix<T>& y) {
-    gemm_nn(h, weight.value, dcols);
-    col2im(dcols, batch, kernel, in, y);
+  void transpose_forward(const Matrix<T>& h, int batch, Matrix<T>& y, Cache& c) const {
+    gemm_nn(h, weight.value, c.dcols);
+    col2im(c.dcols, batch, kernel, in, y);
   }
   // Given the h of transpose_forward and dy (B·T, in): dW += hᵀ·im2col(dy), dh = A·dy.
-  void transpose_backward(const Matrix<T>& h, const Matrix<T>& dy, int batch, Matrix<T>* dh) {
-    im2col(dy, batch, kernel, tcols);
-    gemm_tn_add(h, tcols, weight.grad);
-    if (dh) gemm_nt(tcols, weight.value, *dh);
+  void transpose_backward(const Matrix<T>& h, const Matrix<T>& dy, int batch, Matrix<T>* dh, Cache& c) {
+    im2col(dy, batch, kernel, c.tcols);
+    gemm_tn_add(h, c.tcols, weight.grad);
+    if (dh) gemm_nt(c.tcols, weight.value, *dh);
+  }
+  void transpose_backward_input(const Matrix<T>&, const Matrix<T>& dy, int batch, Matrix<T>* dh, Cache& c) const {
+    if (!dh) return;
+    im2col(dy, batch, kernel, c.tcols);
+    gemm_nt(c.tcols, weight.value, *dh);
   }
 };
 

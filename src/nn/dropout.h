@@ -11,9 +11,12 @@ namespace strider::nn {
 template <typename T>
 struct Dropout {
   double p = 0;
-  Matrix<T> mask;  // 0 or 1/(1−p), empty at inference
+  struct Cache {
+    Matrix<T> mask;  // 0 or 1/(1−p), empty at inference
+  };
 
-  void forward(const Matrix<T>& x, Matrix<T>& y, std::mt19937_64* rng) {
+  void forward(const Matrix<T>& x, Matrix<T>& y, std::mt19937_64* rng, Cache& c) const {
+    Matrix<T>& mask = c.mask;
     if (!rng || p <= 0) {
       mask.resize(0, 0);
       y = x;
@@ -26,9 +29,11 @@ struct Dropout {
     for (Eigen::Index i = 0; i < mask.size(); ++i) mask.data()[i] = (((*rng)() >> 40) >= threshold) ? keep : T(0);
     y = x.cwiseProduct(mask);
   }
-  void backward(const Matrix<T>& dy, Matrix<T>& dx) const {
-    if (mask.size() == 0) dx = dy;
-    else dx = dy.cwiseProduct(mask);
+  void backward(const Matrix<T>& dy, Matrix<T>& dx, const Cache& c) const {
+    if (c.mask.size() == 0)
+      dx = dy;
+    else
+      dx = dy.cwiseProduct(c.mask);
   }
 };
 

@@ -14,8 +14,10 @@ template <typename T>
 struct LayerNorm {
   Param<T> gamma, beta;
   T eps = T(1e-5);
-  Matrix<T> xhat;  // cache (N, C)
-  Vector<T> rstd;  // cache (N), stored as a row
+  struct Cache {
+    Matrix<T> xhat;  // (N, C)
+    Vector<T> rstd;  // (N), stored as a row
+  };
 
   LayerNorm() = default;
   LayerNorm(const std::string& name, int channels) : gamma(name + ".weight", 1, channels), beta(name + ".bias", 1, channels) {
@@ -23,8 +25,10 @@ struct LayerNorm {
     gamma.dims = beta.dims = {channels};
   }
 
-  void forward(const Matrix<T>& x, Matrix<T>& y) {
+  void forward(const Matrix<T>& x, Matrix<T>& y, Cache& cache) const {
     const Eigen::Index n = x.rows(), c = x.cols();
+    Matrix<T>& xhat = cache.xhat;
+    Vector<T>& rstd = cache.rstd;
     xhat.resize(n, c);
     rstd.resize(n);
     y.resize(n, c);
@@ -39,9 +43,14 @@ struct LayerNorm {
       }
     });
   }
-  void backward(const Matrix<T>& dy, Matrix<T>& dx) {
-    gamma.grad.row(0) += dy.cwiseProduct(xhat).colwise().sum();
+  void backward(const Matrix<T>& dy, Matrix<T>& dx, const Cache& cache) {
+    gamma.grad.row(0) += dy.cwiseProduct(cache.xhat).colwise().sum();
     beta.grad.row(0) += dy.colwise().sum();
+    backward_input(dy, dx, cache);
+  }
+  void backward_input(const Matrix<T>& dy, Matrix<T>& dx, const Cache& cache) const {
+    const Matrix<T>& xhat = cache.xhat;
+    const Vector<T>& rstd = cache.rstd;
     const Eigen::Index n = dy.rows(), c = dy.cols();
     dx.resize(n, c);
     parallel_for(long(n), kRowGrain, [&](long r0, long r1) {

@@ -1,6 +1,7 @@
 // Fully connected layer: y = x·Wᵀ + b.
 //   x (N, in), W (out, in), b (1, out), y (N, out)
-// backward: dW += dyᵀ·x, db += Σ_rows dy, dx = dy·W.
+// backward: dW += dyᵀ·x, db += Σ_rows dy, dx = dy·W. No cache: backward
+// takes the forward's x.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -35,6 +36,9 @@ struct Linear {
   void backward(const Matrix<T>& x, const Matrix<T>& dy, Matrix<T>* dx) {
     gemm_tn_add(dy, x, weight.grad);
     bias.grad.row(0) += dy.colwise().sum();
+    backward_input(x, dy, dx);
+  }
+  void backward_input(const Matrix<T>&, const Matrix<T>& dy, Matrix<T>* dx) const {
     if (dx) gemm_nn(dy, weight.value, *dx);
   }
 };

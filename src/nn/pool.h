@@ -14,9 +14,12 @@ namespace strider::nn {
 
 template <typename T>
 struct MaxPool2 {
-  std::vector<uint8_t> slot;  // which of the two inputs won, per output element
+  struct Cache {
+    std::vector<uint8_t> slot;  // which of the two inputs won, per output element
+  };
 
-  void forward(const Matrix<T>& x, Matrix<T>& y) {
+  void forward(const Matrix<T>& x, Matrix<T>& y, Cache& cache) const {
+    std::vector<uint8_t>& slot = cache.slot;
     const Eigen::Index half = x.rows() / 2, c = x.cols();
     y.resize(half, c);
     slot.resize(size_t(half * c));
@@ -28,7 +31,8 @@ struct MaxPool2 {
         y(j, i) = second ? b : a;
       }
   }
-  void backward(const Matrix<T>& dy, Matrix<T>& dx) const {
+  void backward(const Matrix<T>& dy, Matrix<T>& dx, const Cache& cache) const {
+    const std::vector<uint8_t>& slot = cache.slot;
     const Eigen::Index half = dy.rows(), c = dy.cols();
     dx.setZero(half * 2, c);
     for (Eigen::Index j = 0; j < half; ++j)
@@ -38,11 +42,15 @@ struct MaxPool2 {
 
 template <typename T>
 struct Unpool2 {
-  std::vector<uint8_t> slot;  // training only: where each value went
-  bool sampled = false;
+  struct Cache {
+    std::vector<uint8_t> slot;  // training only: where each value went
+    bool sampled = false;
+  };
 
   // rng == nullptr: inference (half in each slot).
-  void forward(const Matrix<T>& h, Matrix<T>& y, std::mt19937_64* rng) {
+  void forward(const Matrix<T>& h, Matrix<T>& y, std::mt19937_64* rng, Cache& cache) const {
+    std::vector<uint8_t>& slot = cache.slot;
+    bool& sampled = cache.sampled;
     const Eigen::Index half = h.rows(), c = h.cols();
     y.setZero(half * 2, c);
     sampled = rng != nullptr;
@@ -61,7 +69,9 @@ struct Unpool2 {
         y(2 * j + s, i) = h(j, i);
       }
   }
-  void backward(const Matrix<T>& dy, Matrix<T>& dh) const {
+  void backward(const Matrix<T>& dy, Matrix<T>& dh, const Cache& cache) const {
+    const std::vector<uint8_t>& slot = cache.slot;
+    const bool sampled = cache.sampled;
     const Eigen::Index half = dy.rows() / 2, c = dy.cols();
     dh.resize(half, c);
     if (!sampled) {

@@ -50,6 +50,7 @@ struct PositionalEncoding {
     const int time = int(dy.rows()) / batch;
     for (int b = 0; b < batch; ++b) table.grad.topRows(time) += dy.middleRows(Eigen::Index(b) * time, time);
   }
+  void backward_input(const Matrix<T>&, int) const {}
 };
 
 }  // namespace strider::nn

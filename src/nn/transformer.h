@@ -20,13 +20,21 @@ struct EncoderLayer {
   LayerNorm<T> ln1, ln2;
   SelfAttention<T> attn;
   Linear<T> fc1, fc2;
-  // caches (x itself is the caller's) and gradient workspaces
-  Matrix<T> n1, a_out, a, n2, h, g, f_out, dn, dtmp, dh;
+  struct Cache {  // x itself is the caller's
+    typename LayerNorm<T>::Cache ln1, ln2;
+    typename SelfAttention<T>::Cache attn;
+    Matrix<T> n1, a_out, a, n2, h, g, f_out;  // forward
+    Matrix<T> dn, dtmp, dh;                   // backward workspaces
+  };
 
   EncoderLayer() = default;
   EncoderLayer(const std::string& name, int d, int heads, int ff, bool attention)
-      : use_attention(attention), ln1(name + ".ln1", d), ln2(name + ".ln2", d), attn(name + ".attn", d, heads),
-        fc1(name + ".fc1", d, ff), fc2(name + ".fc2", ff, d) {}
+      : use_attention(attention),
+        ln1(name + ".ln1", d),
+        ln2(name + ".ln2", d),
+        attn(name + ".attn", d, heads),
+        fc1(name + ".fc1", d, ff),
+        fc2(name + ".fc2", ff, d) {}
 
   void init(std::mt19937_64& rng) {
     attn.init(rng);
@@ -34,35 +42,41 @@ struct EncoderLayer {
     fc2.init(rng);
   }
 
-  void forward(const Matrix<T>& x, int batch, Matrix<T>& y) {
+  void forward(const Matrix<T>& x, int batch, Matrix<T>& y, Cache& c) const {
     if (use_attention) {
-      ln1.forward(x, n1);
-      attn.forward(n1, batch, a_out);
-      a = x + a_out;
+      ln1.forward(x, c.n1, c.ln1);
+      attn.forward(c.n1, batch, c.a_out, c.attn);
+      c.a = x + c.a_out;
     } else {
-      a = x;
+      c.a = x;
     }
-    ln2.forward(a, n2);
-    fc1.forward(n2, h);
-    gelu_forward(h, g);
-    fc2.forward(g, f_out);
-    y = a + f_out;
+    ln2.forward(c.a, c.n2, c.ln2);
+    fc1.forward(c.n2, c.h);
+    gelu_forward(c.h, c.g);
+    fc2.forward(c.g, c.f_out);
+    y = c.a + c.f_out;
   }
 
   // dy → dx (may alias nothing the layer keeps).
-  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx) {
-    fc2.backward(g, dy, &dtmp);     // dtmp = d g
-    gelu_backward(h, dtmp, dh);     // dh = d h
-    fc1.backward(n2, dh, &dtmp);    // dtmp = d n2
-    ln2.backward(dtmp, dn);         // dn = d a from the FFN branch
-    dn += dy;                       // plus the residual
-    if (!use_attention) {
-      dx = dn;
+  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) { backward_impl(*this, x, dy, batch, dx, c); }
+  void backward_input(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) const {
+    backward_impl(*this, x, dy, batch, dx, c);
+  }
+
+  template <class Self>
+  static void backward_impl(Self& self, const Matrix<T>&, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) {
+    backward_through(self.fc2, c.g, dy, &c.dtmp);     // dtmp = d g
+    gelu_backward(c.h, c.dtmp, c.dh);                 // dh = d h
+    backward_through(self.fc1, c.n2, c.dh, &c.dtmp);  // dtmp = d n2
+    backward_through(self.ln2, c.dtmp, c.dn, c.ln2);  // dn = d a from the FFN branch
+    c.dn += dy;                                       // plus the residual
+    if (!self.use_attention) {
+      dx = c.dn;
       return;
     }
-    attn.backward(n1, dn, batch, &dtmp);  // dtmp = d n1
-    ln1.backward(dtmp, dx);
-    dx += dn;
+    backward_through(self.attn, c.n1, c.dn, batch, &c.dtmp, c.attn);  // dtmp = d n1
+    backward_through(self.ln1, c.dtmp, dx, c.ln1);
+    dx += c.dn;
   }
 
   void params(std::vector<Param<T>*>& out) {

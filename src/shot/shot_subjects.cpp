@@ -8,8 +8,8 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "motion/contacts.h"
-#include "motion/foot_lock.h"
 #include "motion/features.h"
+#include "motion/foot_lock.h"
 #include "shot/any_motion.h"
 #include "synth/synthesizer.h"
 
@@ -27,19 +27,37 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // Synthesizers are costly to load (motion matching reads every training clip),
-// so a process keeps one per kind and paths: a batch loads each once. Each
-// has its own lock, as synthesis reuses buffers.
+// so a process keeps one per kind and paths: a batch loads each once.
+// Synthesis only reads a synthesizer, so the shots of `batch --jobs N` share
+// it without a lock. Locks guard only the lookup and each entry's one load
+// (a shot waiting for one kind does not wait for another kind's load).
 struct CachedSynthesizer {
-  std::mutex mutex;
-  std::unique_ptr<Synthesizer> synth;
+  std::mutex loading;
+  std::shared_ptr<const Synthesizer> synth;
 };
-CachedSynthesizer& cached_synthesizer(const std::string& kind, const ShotPaths& paths) {
+
+std::shared_ptr<const Synthesizer> cached_synthesizer(const std::string& kind, const ShotPaths& paths, SubjectKind subject) {
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<CachedSynthesizer>> cache;
-  std::lock_guard lock(mutex);
-  auto& entry = cache[kind + "|" + paths.models.string() + "|" + paths.data.string()];
-  if (!entry) entry = std::make_unique<CachedSynthesizer>();
-  return *entry;
+  CachedSynthesizer* entry;
+  {
+    std::lock_guard lock(mutex);
+    auto& e = cache[kind + "|" + paths.models.string() + "|" + paths.data.string()];
+    if (!e) e = std::make_unique<CachedSynthesizer>();
+    entry = e.get();
+  }
+  std::lock_guard lock(entry->loading);
+  if (!entry->synth) {
+    SynthesizerPaths sp;
+    sp.models = paths.models;
+    sp.data = paths.data;
+    sp.data_options.skeleton_for_subject["35"] = "09.asf";
+    sp.data_options.read_clip = [](const std::filesystem::path& p, const LoadOptions& lo) { return load_any_motion(p, lo); };
+    log_info("loading the " + kind + " synthesizer from " + paths.models.string() +
+             (subject == SubjectKind::Nn ? " and its clips from " + paths.data.string() : ""));
+    entry->synth = std::make_shared<const Synthesizer>(kind, sp);
+  }
+  return entry->synth;
 }
 
 }  // namespace
@@ -61,19 +79,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
       s.motion = load_any_motion(spec.file);
       if (std::abs(s.motion.fps - 60) > 1e-6) fail({spec.file.string()}, "expected a 60 fps motion");
     } else {
-      CachedSynthesizer& cached = cached_synthesizer(kind, paths);
-      std::lock_guard lock(cached.mutex);
-      auto& synth = cached.synth;
-      if (!synth) {
-        SynthesizerPaths sp;
-        sp.models = paths.models;
-        sp.data = paths.data;
-        sp.data_options.skeleton_for_subject["35"] = "09.asf";
-        sp.data_options.read_clip = [](const std::filesystem::path& p, const LoadOptions& lo) { return load_any_motion(p, lo); };
-        log_info("loading the " + kind + " synthesizer from " + paths.models.string() +
-                 (spec.kind == SubjectKind::Nn ? " and its clips from " + paths.data.string() : ""));
-        synth = std::make_unique<Synthesizer>(kind, sp);
-      }
+      std::shared_ptr<const Synthesizer> synth = cached_synthesizer(kind, paths, spec.kind);
       SynthesisOptions o;
       o.lock_feet = spec.lock_feet;
       o.constrain.enabled = spec.constrain;

@@ -18,22 +18,33 @@ using MatrixF = nn::Matrix<float>;
 
 class Autoencoder {
  public:
+  // The working state of the passes through one model: its layers' caches
+  // and buffers (nn/tensor.h). The model holds only weights, so one loaded
+  // model serves many threads, each with its own workspace.
+  struct Workspace {
+    virtual ~Workspace() = default;
+  };
+
   virtual ~Autoencoder() = default;
-  virtual std::string kind() const = 0;           // "convae" | "tae"
-  virtual nlohmann::json config() const = 0;      // enough to rebuild the architecture
+  virtual std::string kind() const = 0;       // "convae" | "tae"
+  virtual nlohmann::json config() const = 0;  // enough to rebuild the architecture
   virtual void init(uint64_t seed) = 0;
   virtual std::vector<nn::Param<float>*> params() = 0;
   virtual int latent_channels() const = 0;
-  virtual int latent_stride() const = 0;          // frames per latent step (ConvAE 2, TAE 1)
+  virtual int latent_stride() const = 0;  // frames per latent step (ConvAE 2, TAE 1)
+  virtual std::unique_ptr<Workspace> make_workspace() const = 0;
 
   // x (B·T, 73) → z (B·T/stride, latent). rng: training randomness or null.
-  virtual void encode(const MatrixF& x, int batch, MatrixF& z, std::mt19937_64* rng) = 0;
+  virtual void encode(const MatrixF& x, int batch, MatrixF& z, Workspace& ws, std::mt19937_64* rng) const = 0;
   // z → y (B·T, 73).
-  virtual void decode(const MatrixF& z, int batch, MatrixF& y, std::mt19937_64* rng) = 0;
-  // After decode: dy → dz, accumulating the decoder's parameter gradients.
-  virtual void decode_backward(const MatrixF& dy, int batch, MatrixF& dz) = 0;
-  // After encode: dz → parameter gradients of the encoder.
-  virtual void encode_backward(const MatrixF& dz, int batch) = 0;
+  virtual void decode(const MatrixF& z, int batch, MatrixF& y, Workspace& ws, std::mt19937_64* rng) const = 0;
+  // After decode on `ws`: dy → dz, accumulating the decoder's parameter gradients (training).
+  virtual void decode_backward(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) = 0;
+  // The same dz without touching any gradient: the frozen decoder of
+  // mapper training and latent refinement.
+  virtual void decode_input_gradient(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) const = 0;
+  // After encode on `ws`: dz → parameter gradients of the encoder.
+  virtual void encode_backward(const MatrixF& dz, int batch, Workspace& ws) = 0;
   // Adds the model's own regularizer to the gradients; returns its value.
   virtual float regularize() { return 0.f; }
 
@@ -45,13 +56,13 @@ class Autoencoder {
   void zero_grad() {
     for (auto* p : params()) p->zero_grad();
   }
-  void reconstruct(const MatrixF& x, int batch, MatrixF& y) {
-    encode(x, batch, z_, nullptr);
-    decode(z_, batch, y, nullptr);
+  // Inference: encode then decode (no rng), on a workspace of its own.
+  void reconstruct(const MatrixF& x, int batch, MatrixF& y) const {
+    std::unique_ptr<Workspace> ws = make_workspace();
+    MatrixF z;
+    encode(x, batch, z, *ws, nullptr);
+    decode(z, batch, y, *ws, nullptr);
   }
-
- private:
-  MatrixF z_;
 };
 
 // Builds an untrained model from its config ({"kind": "convae"|"tae", ...});

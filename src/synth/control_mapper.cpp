@@ -10,7 +10,7 @@
 
 namespace strider {
 
-ControlMapperConfig mapper_config_for(Autoencoder& model, int context) {
+ControlMapperConfig mapper_config_for(const Autoencoder& model, int context) {
   ControlMapperConfig c;
   c.latent = model.latent_channels();
   c.stride = model.latent_stride();
@@ -59,8 +59,6 @@ ControlMapper::ControlMapper(ControlMapperConfig config) : c_(std::move(config))
     layers_.emplace_back("mlp." + std::to_string(i), in, out);
     in = out;
   }
-  acts_.resize(layers_.size());
-  pre_.resize(layers_.size());
 }
 
 void ControlMapper::init(uint64_t seed) {
@@ -69,8 +67,8 @@ void ControlMapper::init(uint64_t seed) {
 }
 
 nlohmann::json ControlMapper::config_json() const {
-  return {{"kind", "controlmapper"}, {"latent", c_.latent},           {"stride", c_.stride},
-          {"context", c_.context},   {"hidden", c_.hidden},           {"relu_output", c_.relu_output},
+  return {{"kind", "controlmapper"},        {"latent", c_.latent}, {"stride", c_.stride},
+          {"context", c_.context},          {"hidden", c_.hidden}, {"relu_output", c_.relu_output},
           {"latent_sigma", c_.latent_sigma}};
 }
 
@@ -83,12 +81,14 @@ std::vector<nn::Param<float>*> ControlMapper::params() {
   return out;
 }
 
-void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z) {
+void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z, Work& w) const {
   const int time = int(x.rows()) / batch, steps = time / c_.stride, frames = c_.frames();
   if (x.cols() != kMapperChannels || time * batch != x.rows() || steps * c_.stride != time)
     fail(Where{"", 0, "ControlMapper"}, "input must be (batch·T, 7) with T a multiple of " + std::to_string(c_.stride));
   // Gather each step's frames and context: row b·S + s.
-  MatrixF& in = acts_[0];
+  w.acts.resize(layers_.size());
+  w.pre.resize(layers_.size());
+  MatrixF& in = w.acts[0];
   in.resize(Eigen::Index(batch) * steps, c_.inputs());
   for (int b = 0; b < batch; ++b)
     for (int s = 0; s < steps; ++s) {
@@ -99,33 +99,33 @@ void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z) {
         std::copy(src, src + kMapperChannels, row + f * kMapperChannels);
       }
     }
-  batch_ = batch;
+  w.batch = batch;
   const bool smooth = c_.latent_sigma > 0;
   for (size_t i = 0; i < layers_.size(); ++i) {
-    layers_[i].forward(acts_[i], pre_[i]);
+    layers_[i].forward(w.acts[i], w.pre[i]);
     bool last = i + 1 == layers_.size();
-    MatrixF& out = last ? (smooth ? raw_ : z) : acts_[i + 1];
+    MatrixF& out = last ? (smooth ? w.raw : z) : w.acts[i + 1];
     if (!last || c_.relu_output)
-      nn::relu_forward(pre_[i], out);
+      nn::relu_forward(w.pre[i], out);
     else
-      out = pre_[i];
+      out = w.pre[i];
   }
-  if (smooth) smooth_time(raw_, batch, c_.latent_sigma / c_.stride, z);
+  if (smooth) smooth_time(w.raw, batch, c_.latent_sigma / c_.stride, z);
 }
 
-void ControlMapper::backward(const MatrixF& dz) {
+void ControlMapper::backward(const MatrixF& dz, Work& w) {
   if (c_.latent_sigma > 0)
-    smooth_time_backward(dz, batch_, c_.latent_sigma / c_.stride, grad_);
+    smooth_time_backward(dz, w.batch, c_.latent_sigma / c_.stride, w.grad);
   else
-    grad_ = dz;
+    w.grad = dz;
   for (size_t i = layers_.size(); i-- > 0;) {
     bool last = i + 1 == layers_.size();
     if (!last || c_.relu_output) {
-      nn::relu_backward(pre_[i], grad_, grad_in_);
-      grad_.swap(grad_in_);
+      nn::relu_backward(w.pre[i], w.grad, w.grad_in);
+      w.grad.swap(w.grad_in);
     }
-    layers_[i].backward(acts_[i], grad_, i > 0 ? &grad_in_ : nullptr);
-    if (i > 0) grad_.swap(grad_in_);
+    layers_[i].backward(w.acts[i], w.grad, i > 0 ? &w.grad_in : nullptr);
+    if (i > 0) w.grad.swap(w.grad_in);
   }
 }
 
@@ -135,7 +135,8 @@ MatrixF mapper_inputs(const MatrixF& normalized_features) {
   for (Eigen::Index t = 0; t < x.rows(); ++t)
     for (int k = 0; k < 3; ++k) {
       float& v = x(t, k);
-      v = std::isfinite(v) ? std::clamp(v, -kMapperControlLimit, kMapperControlLimit) : (std::isnan(v) ? 0.f : std::copysign(kMapperControlLimit, v));
+      v = std::isfinite(v) ? std::clamp(v, -kMapperControlLimit, kMapperControlLimit)
+                           : (std::isnan(v) ? 0.f : std::copysign(kMapperControlLimit, v));
     }
   return x;
 }

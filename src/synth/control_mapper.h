@@ -24,7 +24,7 @@
 
 namespace strider {
 
-constexpr int kMapperChannels = 7;     // features [66:73]
+constexpr int kMapperChannels = 7;  // features [66:73]
 constexpr int kMapperFirstChannel = 66;
 
 struct ControlMapperConfig {
@@ -37,7 +37,7 @@ struct ControlMapperConfig {
 };
 
 // The mapper shape that fits an autoencoder (its latent size and stride).
-ControlMapperConfig mapper_config_for(Autoencoder& model, int context = 12);
+ControlMapperConfig mapper_config_for(const Autoencoder& model, int context = 12);
 
 class ControlMapper {
  public:
@@ -47,19 +47,23 @@ class ControlMapper {
   nlohmann::json config_json() const;
   std::vector<nn::Param<float>*> params();
 
+  // The working state of one pass (the mapper itself holds only weights).
+  struct Work {
+    std::vector<MatrixF> acts;  // acts[0] = gathered input, acts[i] = input of layer i
+    std::vector<MatrixF> pre;   // pre-activations of each layer
+    MatrixF grad, grad_in, raw;
+    int batch = 1;
+  };
+
   // x (B·T, 7) normalized control + contacts, T a multiple of the stride →
   // z (B·T/stride, latent).
-  void forward(const MatrixF& x, int batch, MatrixF& z);
-  // After forward: dz → parameter gradients.
-  void backward(const MatrixF& dz);
+  void forward(const MatrixF& x, int batch, MatrixF& z, Work& w) const;
+  // After forward on `w`: dz → parameter gradients.
+  void backward(const MatrixF& dz, Work& w);
 
  private:
   ControlMapperConfig c_;
   std::vector<nn::Linear<float>> layers_;
-  std::vector<MatrixF> acts_;  // acts_[0] = gathered input, acts_[i] = input of layer i
-  std::vector<MatrixF> pre_;   // pre-activations of each layer
-  MatrixF grad_, grad_in_, raw_;
-  int batch_ = 1;
 };
 
 // Gaussian low-pass down the rows of each of `batch` sequences (edges

@@ -6,9 +6,7 @@
 
 namespace strider {
 
-ConvAE::ConvAE(ConvAEConfig config) : c_(config), conv_("conv", kFeatures, config.channels, config.kernel) {
-  dropout_.p = c_.dropout;
-}
+ConvAE::ConvAE(ConvAEConfig config) : c_(config), conv_("conv", kFeatures, config.channels, config.kernel) { dropout_.p = c_.dropout; }
 
 nlohmann::json ConvAE::config() const {
   return {{"kind", "convae"}, {"channels", c_.channels}, {"kernel", c_.kernel}, {"dropout", c_.dropout}, {"alpha", c_.alpha}};
@@ -19,29 +17,39 @@ void ConvAE::init(uint64_t seed) {
   conv_.init(rng);
 }
 
-void ConvAE::encode(const MatrixF& x, int batch, MatrixF& z, std::mt19937_64* rng) {
-  dropout_.forward(x, xd_, rng);
-  conv_.forward(xd_, batch, conv_out_);
-  pool_.forward(conv_out_, pooled_);
-  nn::relu_forward(pooled_, z);
+void ConvAE::encode(const MatrixF& x, int batch, MatrixF& z, Workspace& ws, std::mt19937_64* rng) const {
+  Work& w = static_cast<Work&>(ws);
+  dropout_.forward(x, w.xd, rng, w.dropout);
+  conv_.forward(w.xd, batch, w.conv_out, w.conv);
+  pool_.forward(w.conv_out, w.pooled, w.pool);
+  nn::relu_forward(w.pooled, z);
 }
 
-void ConvAE::decode(const MatrixF& z, int batch, MatrixF& y, std::mt19937_64* rng) {
-  unpool_.forward(z, unpooled_, rng);
-  unpooled_.rowwise() -= conv_.bias.value.row(0);
-  conv_.transpose_forward(unpooled_, batch, y);
+void ConvAE::decode(const MatrixF& z, int batch, MatrixF& y, Workspace& ws, std::mt19937_64* rng) const {
+  Work& w = static_cast<Work&>(ws);
+  unpool_.forward(z, w.unpooled, rng, w.unpool);
+  w.unpooled.rowwise() -= conv_.bias.value.row(0);
+  conv_.transpose_forward(w.unpooled, batch, y, w.deconv);
 }
 
-void ConvAE::decode_backward(const MatrixF& dy, int batch, MatrixF& dz) {
-  conv_.transpose_backward(unpooled_, dy, batch, &du_);
-  conv_.bias.grad.row(0) -= du_.colwise().sum();
-  unpool_.backward(du_, dz);
+void ConvAE::decode_backward(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) {
+  Work& w = static_cast<Work&>(ws);
+  conv_.transpose_backward(w.unpooled, dy, batch, &w.du, w.deconv);
+  conv_.bias.grad.row(0) -= w.du.colwise().sum();
+  unpool_.backward(w.du, dz, w.unpool);
 }
 
-void ConvAE::encode_backward(const MatrixF& dz, int batch) {
-  nn::relu_backward(pooled_, dz, dpool_);
-  pool_.backward(dpool_, dconv_);
-  conv_.backward(dconv_, batch, nullptr);
+void ConvAE::decode_input_gradient(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) const {
+  Work& w = static_cast<Work&>(ws);
+  conv_.transpose_backward_input(w.unpooled, dy, batch, &w.du, w.deconv);
+  unpool_.backward(w.du, dz, w.unpool);
+}
+
+void ConvAE::encode_backward(const MatrixF& dz, int batch, Workspace& ws) {
+  Work& w = static_cast<Work&>(ws);
+  nn::relu_backward(w.pooled, dz, w.dpool);
+  pool_.backward(w.dpool, w.dconv, w.pool);
+  conv_.backward(w.dconv, batch, nullptr, w.conv);
 }
 
 float ConvAE::regularize() {

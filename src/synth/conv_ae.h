@@ -26,19 +26,27 @@ class ConvAE : public Autoencoder {
   std::vector<nn::Param<float>*> params() override { return {&conv_.weight, &conv_.bias}; }
   int latent_channels() const override { return c_.channels; }
   int latent_stride() const override { return 2; }
-  void encode(const MatrixF& x, int batch, MatrixF& z, std::mt19937_64* rng) override;
-  void decode(const MatrixF& z, int batch, MatrixF& y, std::mt19937_64* rng) override;
-  void decode_backward(const MatrixF& dy, int batch, MatrixF& dz) override;
-  void encode_backward(const MatrixF& dz, int batch) override;
+  std::unique_ptr<Workspace> make_workspace() const override { return std::make_unique<Work>(); }
+  void encode(const MatrixF& x, int batch, MatrixF& z, Workspace& ws, std::mt19937_64* rng) const override;
+  void decode(const MatrixF& z, int batch, MatrixF& y, Workspace& ws, std::mt19937_64* rng) const override;
+  void decode_backward(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) override;
+  void decode_input_gradient(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) const override;
+  void encode_backward(const MatrixF& dz, int batch, Workspace& ws) override;
   float regularize() override;
 
  private:
+  struct Work : Workspace {
+    nn::Dropout<float>::Cache dropout;
+    nn::Conv1d<float>::Cache conv, deconv;  // the encoder's and the tied decoder's
+    nn::MaxPool2<float>::Cache pool;
+    nn::Unpool2<float>::Cache unpool;
+    MatrixF xd, conv_out, pooled, unpooled, dpool, dconv, du;
+  };
   ConvAEConfig c_;
   nn::Conv1d<float> conv_;
   nn::Dropout<float> dropout_;
   nn::MaxPool2<float> pool_;
   nn::Unpool2<float> unpool_;
-  MatrixF xd_, conv_out_, pooled_, unpooled_, dpool_, dconv_, du_;
 };
 
 }  // namespace strider

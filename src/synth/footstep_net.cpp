@@ -39,8 +39,7 @@ MatrixF windows_of(const std::vector<MatrixF>& clips, int* count) {
 }
 }  // namespace
 
-FootstepNet::FootstepNet(FootstepNetConfig c)
-    : c_(c), c1_("conv1", 3, c.hidden, c.width1), c2_("conv2", c.hidden, 5, c.width2) {}
+FootstepNet::FootstepNet(FootstepNetConfig c) : c_(c), c1_("conv1", 3, c.hidden, c.width1), c2_("conv2", c.hidden, 5, c.width2) {}
 
 void FootstepNet::init(uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -52,23 +51,23 @@ nlohmann::json FootstepNet::config() const {
   return {{"kind", "footstepnet"}, {"hidden", c_.hidden}, {"width1", c_.width1}, {"width2", c_.width2}};
 }
 
-void FootstepNet::forward(const MatrixF& x, int batch, MatrixF& y) {
-  c1_.forward(x, batch, h_);
-  nn::relu_forward(h_, a_);
-  c2_.forward(a_, batch, y);
+void FootstepNet::forward(const MatrixF& x, int batch, MatrixF& y, Work& w) const {
+  c1_.forward(x, batch, w.h, w.c1);
+  nn::relu_forward(w.h, w.a);
+  c2_.forward(w.a, batch, y, w.c2);
 }
 
-void FootstepNet::backward(const MatrixF& dy, int batch) {
-  MatrixF da;
-  c2_.backward(dy, batch, &da);
-  nn::relu_backward(h_, da, dh_);
-  c1_.backward(dh_, batch, nullptr);
+void FootstepNet::backward(const MatrixF& dy, int batch, Work& w) {
+  c2_.backward(dy, batch, &w.da, w.c2);
+  nn::relu_backward(w.h, w.da, w.dh);
+  c1_.backward(w.dh, batch, nullptr, w.c1);
 }
 
-FootstepParams FootstepNet::predict(const MatrixF& control) {
+FootstepParams FootstepNet::predict(const MatrixF& control) const {
   MatrixF x = control, y;
   in_norm.apply(x);
-  forward(x, 1, y);
+  Work w;
+  forward(x, 1, y, w);
   out_norm.invert(y);
   FootstepParams p;
   p.frames.resize(size_t(y.rows()));
@@ -93,8 +92,8 @@ MatrixF footstep_rows(const Features& f, const FootstepOptions& o) {
   return m;
 }
 
-double footstep_net_agreement(FootstepNet& net, const std::vector<DatasetClip>& clips, const Split& split,
-                              const std::string& role, long* frames) {
+double footstep_net_agreement(const FootstepNet& net, const std::vector<DatasetClip>& clips, const Split& split, const std::string& role,
+                              long* frames) {
   double same = 0;
   long total = 0;
   for (auto& clip : clips) {
@@ -176,6 +175,7 @@ FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, co
   std::string csv = "epoch,train_loss,validation_loss\n";
   Progress progress("footstep epoch", t.epochs, "epochs");
   MatrixF xb, yb, pred, dy;
+  FootstepNet::Work work;
   for (int epoch = 0; epoch < t.epochs; ++epoch) {
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), rng);
@@ -186,14 +186,14 @@ FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, co
       gather_windows(x[0], kWindow, order, first, count, xb);
       gather_windows(y[0], kWindow, order, first, count, yb);
       for (auto* p : net.params()) p->zero_grad();
-      net.forward(xb, count, pred);
+      net.forward(xb, count, pred, work);
       sum += nn::mse_loss(pred, yb, dy);
-      net.backward(dy, count);
+      net.backward(dy, count, work);
       adam.step(net.params());
     }
     double val = sum / steps;
     if (n[1] > 0) {
-      net.forward(x[1], n[1], pred);
+      net.forward(x[1], n[1], pred, work);
       val = double((pred - y[1]).squaredNorm()) / double(pred.size());
     }
     csv += std::to_string(epoch + 1) + "," + std::to_string(sum / steps) + "," + std::to_string(val) + "\n";

@@ -22,20 +22,23 @@ class FootstepNet {
  public:
   explicit FootstepNet(FootstepNetConfig config);
   void init(uint64_t seed);
+  struct Work {  // the working state of one pass
+    nn::Conv1d<float>::Cache c1, c2;
+    MatrixF h, a, da, dh;
+  };
   // x (B·T, 3) normalized control → y (B·T, 5) normalized Γ.
-  void forward(const MatrixF& x, int batch, MatrixF& y);
-  void backward(const MatrixF& dy, int batch);  // after forward
+  void forward(const MatrixF& x, int batch, MatrixF& y, Work& w) const;
+  void backward(const MatrixF& dy, int batch, Work& w);  // after forward on `w`
   std::vector<nn::Param<float>*> params() { return {&c1_.weight, &c1_.bias, &c2_.weight, &c2_.bias}; }
   nlohmann::json config() const;
   // Raw control (m/frame, m/frame, rad/frame) of one clip → Γ per frame.
-  FootstepParams predict(const MatrixF& control);
+  FootstepParams predict(const MatrixF& control) const;
 
   Normalization in_norm, out_norm;  // control (3) and Γ (5)
 
  private:
   FootstepNetConfig c_;
   nn::Conv1d<float> c1_, c2_;
-  MatrixF h_, a_, dh_;
 };
 
 // Control (N, 3) and Γ (N, 5) of a clip, from its features.
@@ -60,8 +63,8 @@ FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, co
 // Share of foot-joint frames where the square waves of the predicted Γ
 // (phase aligned once per clip) agree with the detected contacts, over the
 // clips with `role`; `frames` receives the frame count.
-double footstep_net_agreement(FootstepNet& net, const std::vector<DatasetClip>& clips, const Split& split,
-                              const std::string& role, long* frames = nullptr);
+double footstep_net_agreement(const FootstepNet& net, const std::vector<DatasetClip>& clips, const Split& split, const std::string& role,
+                              long* frames = nullptr);
 
 void save_footstep_net(const std::filesystem::path& path, FootstepNet& net, const nlohmann::json& info);
 FootstepNet load_footstep_net(const std::filesystem::path& path);

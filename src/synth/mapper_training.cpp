@@ -36,14 +36,14 @@ ConstraintTargets window_constraints(const MatrixF& truth, const MatrixF& fed, c
   Contacts contacts(size_t(truth.rows()));
   for (Eigen::Index t = 0; t < truth.rows(); ++t)
     for (int j = 0; j < 4; ++j) contacts[size_t(t)][size_t(j)] = fed(t, kFeatContacts + j) > 0.5f;
-  ConstraintTargets c = constraint_targets(truth.middleCols(kFeatVelX, 3), contacts,
-                                           {norm.std[kFeatVelX], norm.std[kFeatVelZ], norm.std[kFeatYaw]});
+  ConstraintTargets c =
+      constraint_targets(truth.middleCols(kFeatVelX, 3), contacts, {norm.std[kFeatVelX], norm.std[kFeatVelZ], norm.std[kFeatYaw]});
   c.bone_cm = median_bone_lengths(truth);
   return c;
 }
 
-MapperData mapper_data(const std::vector<DatasetClip>& clips, const std::vector<DatasetClip>& regenerated,
-                       const std::vector<int>& ids, const Normalization& norm, bool mirror, bool constraints) {
+MapperData mapper_data(const std::vector<DatasetClip>& clips, const std::vector<DatasetClip>& regenerated, const std::vector<int>& ids,
+                       const Normalization& norm, bool mirror, bool constraints) {
   WindowSet truth = make_windows(clips, ids), fed = make_windows(regenerated, ids);
   MapperData d;
   d.windows = truth.count() * (mirror ? 2 : 1);
@@ -70,8 +70,8 @@ MapperData mapper_data(const std::vector<DatasetClip>& clips, const std::vector<
 
 // Σ_b cost_b over the n decoded windows y (normalized) of order[first..];
 // with dy, adds `scale` · d cost_b / d y_b to it.
-double constraint_loss(const MatrixF& y, const std::vector<int>& order, size_t first, int n, const MapperData& d,
-                       const Normalization& norm, const ConstraintWeights& w, double scale, MatrixF* dy) {
+double constraint_loss(const MatrixF& y, const std::vector<int>& order, size_t first, int n, const MapperData& d, const Normalization& norm,
+                       const ConstraintWeights& w, double scale, MatrixF* dy) {
   double sum = 0;
   MatrixF raw, g;
   for (int b = 0; b < n; ++b) {
@@ -91,19 +91,21 @@ struct LossParts {
   double total(double lambda) const { return mse + lambda * constraint; }
 };
 
-LossParts validation_loss(ControlMapper& mapper, Autoencoder& ae, const MapperData& d, const Normalization& norm,
+LossParts validation_loss(const ControlMapper& mapper, const Autoencoder& ae, const MapperData& d, const Normalization& norm,
                           const MapperTraining& t) {
   LossParts l;
   if (d.windows == 0) return l;
   std::vector<int> order(size_t(d.windows));
   std::iota(order.begin(), order.end(), 0);
   MatrixF x, target, z, y;
+  ControlMapper::Work mapper_work;
+  std::unique_ptr<Autoencoder::Workspace> decoder_work = ae.make_workspace();
   for (size_t first = 0; first < order.size(); first += size_t(t.batch)) {
     int n = int(std::min<size_t>(size_t(t.batch), order.size() - first));
     gather_windows(d.inputs, d.length, order, first, n, x);
     gather_windows(d.targets, d.length, order, first, n, target);
-    mapper.forward(x, n, z);
-    ae.decode(z, n, y, nullptr);
+    mapper.forward(x, n, z, mapper_work);
+    ae.decode(z, n, y, *decoder_work, nullptr);
     l.mse += double((y - target).squaredNorm());
     if (!d.constraints.empty()) l.constraint += constraint_loss(y, order, first, n, d, norm, t.constraint_weights, 0, nullptr);
   }
@@ -146,6 +148,8 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
   Progress progress("mapper epoch", t.epochs, "epochs");
   std::vector<int> order(size_t(train.windows));
   MatrixF x, target, z, y, dy, dz;
+  ControlMapper::Work mapper_work;
+  std::unique_ptr<Autoencoder::Workspace> decoder_work = ae.model->make_workspace();
   for (int epoch = 0; epoch < t.epochs; ++epoch) {
     auto epoch_start = Clock::now();
     std::iota(order.begin(), order.end(), 0);
@@ -156,8 +160,8 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
       int n = int(std::min<size_t>(size_t(t.batch), order.size() - first));
       gather_windows(train.inputs, train.length, order, first, n, x);
       gather_windows(train.targets, train.length, order, first, n, target);
-      mapper.forward(x, n, z);
-      ae.model->decode(z, n, y, nullptr);  // frozen: inference mode
+      mapper.forward(x, n, z, mapper_work);
+      ae.model->decode(z, n, y, *decoder_work, nullptr);  // frozen: inference mode
       double loss = nn::mse_loss(y, target, dy);
       if (constrained) {
         double c = constraint_loss(y, order, first, n, train, ae.norm, t.constraint_weights, t.constraint_loss / n, &dy) / n;
@@ -165,9 +169,9 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
         loss += t.constraint_loss * c;
       }
       if (!std::isfinite(loss)) fail(Where{t.out.string(), 0, "--lr"}, "training diverged (loss is not finite); lower the learning rate");
-      ae.model->decode_backward(dy, n, dz);  // its own gradients are never applied
+      ae.model->decode_input_gradient(dy, n, dz, *decoder_work);  // frozen: no gradients of its own
       for (auto* p : params) p->zero_grad();
-      mapper.backward(dz);
+      mapper.backward(dz, mapper_work);
       adam.step(params);
       sum += loss;
       trained += n;
@@ -194,8 +198,7 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
     }
     char row[200];
     std::snprintf(row, sizeof row, "%d,%.6g,%.6g,%.1f,%.1f,%.6g,%.6g\n", epoch + 1, sum / steps, v,
-                  std::chrono::duration<double>(Clock::now() - start).count(), train.windows / secs,
-                  sum_constraint / steps, vp.constraint);
+                  std::chrono::duration<double>(Clock::now() - start).count(), train.windows / secs, sum_constraint / steps, vp.constraint);
     csv += row;
     write_file_atomic(csv_path, csv);
     if (constrained)

@@ -46,19 +46,19 @@ std::vector<float> blend_coefficients(const std::vector<int>& starts, int window
 // The frozen decoder over the window grid: latent sequence (padded/stride,
 // latent) → blended raw features (padded, 73), and the adjoint of the same.
 struct WindowDecoder {
-  Autoencoder& ae;
+  const Autoencoder& ae;
   const Normalization& norm;
   const std::vector<int>& starts;
   int window, stride;
   std::vector<float> coef;
+  std::unique_ptr<Autoencoder::Workspace> ws = ae.make_workspace();
   MatrixF zw, y, dy, dzw;
 
   void decode(const MatrixF& z, MatrixF& seq) {
     const int windows = int(starts.size()), steps = window / stride;
     zw.resize(Eigen::Index(windows) * steps, z.cols());
-    for (int w = 0; w < windows; ++w)
-      zw.middleRows(Eigen::Index(w) * steps, steps) = z.middleRows(starts[size_t(w)] / stride, steps);
-    ae.decode(zw, windows, y, nullptr);
+    for (int w = 0; w < windows; ++w) zw.middleRows(Eigen::Index(w) * steps, steps) = z.middleRows(starts[size_t(w)] / stride, steps);
+    ae.decode(zw, windows, y, *ws, nullptr);
     MatrixF raw = y;
     norm.invert(raw);
     seq = MatrixF::Zero(z.rows() * stride, raw.cols());
@@ -78,7 +78,7 @@ struct WindowDecoder {
         for (Eigen::Index k = 0; k < y.cols(); ++k)
           dy(Eigen::Index(w) * window + i, k) = c * dseq(starts[size_t(w)] + i, k) * norm.std[size_t(k)];
       }
-    ae.decode_backward(dy, windows, dzw);
+    ae.decode_input_gradient(dy, windows, dzw, *ws);
     dz = MatrixF::Zero(Eigen::Index(dseq.rows() / stride), dzw.cols());
     for (int w = 0; w < windows; ++w) dz.middleRows(starts[size_t(w)] / stride, steps) += dzw.middleRows(Eigen::Index(w) * steps, steps);
   }
@@ -91,9 +91,8 @@ struct WindowDecoder {
 // is on the smoothed offset. Costs count frames [lead, lead + n) of the
 // padded timeline. `seq` comes in as the decode of z (the decoder's caches
 // still hold it) and goes out as the decode of the refined z.
-void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const ConstraintTargets& targets,
-                   const ConstrainOptions& o, double sigma, bool non_negative, ConstraintTerms& before,
-                   ConstraintTerms& after, MatrixF& seq) {
+void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const ConstraintTargets& targets, const ConstrainOptions& o,
+                   double sigma, bool non_negative, ConstraintTerms& before, ConstraintTerms& after, MatrixF& seq) {
   nn::Param<float> offset("latent offset", z.rows(), z.cols());
   const MatrixF z0 = z;
   nn::Adam<float> adam(nn::AdamConfig{o.step});
@@ -109,15 +108,18 @@ void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const Constr
     dseq.middleRows(lead, n) = grad;
     dec.backward(dseq, dz);
     dz += float(2 * prior) * (current - z0);
-    if (sigma > 0) smooth_time_backward(dz, 1, sigma, offset.grad);
-    else offset.grad = dz;
+    if (sigma > 0)
+      smooth_time_backward(dz, 1, sigma, offset.grad);
+    else
+      offset.grad = dz;
     adam.step({&offset});
-    if (sigma > 0) smooth_time(offset.value, 1, sigma, smoothed);
-    else smoothed = offset.value;
+    if (sigma > 0)
+      smooth_time(offset.value, 1, sigma, smoothed);
+    else
+      smoothed = offset.value;
     current = z0 + smoothed;
     if (non_negative) current = current.cwiseMax(0.f);
   }
-  dec.ae.zero_grad();  // decode_backward accumulated the frozen decoder's gradients
   z = current;
 }
 
@@ -130,9 +132,9 @@ Pipeline load_pipeline(const std::filesystem::path& mapper, const std::filesyste
   p.name = p.autoencoder.model->kind();
   const ControlMapperConfig& c = p.mapper.mapper.config();
   if (c.latent != p.autoencoder.model->latent_channels() || c.stride != p.autoencoder.model->latent_stride())
-    fail(Where{mapper.string(), 0, "__metadata__.autoencoder"},
-         "the mapper's latent (" + std::to_string(c.latent) + " every " + std::to_string(c.stride) +
-             " frames) does not fit " + p.mapper.autoencoder.string());
+    fail(Where{mapper.string(), 0, "__metadata__.autoencoder"}, "the mapper's latent (" + std::to_string(c.latent) + " every " +
+                                                                    std::to_string(c.stride) + " frames) does not fit " +
+                                                                    p.mapper.autoencoder.string());
   p.footsteps = load_footstep_net(footsteps);
   return p;
 }
@@ -162,12 +164,12 @@ std::vector<int> window_starts(int frames, int window, int hop, int stride) {
   return starts;
 }
 
-Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions& o, const Contacts* given) {
+Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisOptions& o, const Contacts* given) {
   const int n = int(control.rows());
   if (n < 1 || control.cols() != 3) fail(Where{"", 0, "control"}, "expected at least one frame of (sideways, forward, turn)");
   if (o.window < 2 || o.hop < 1 || o.hop > o.window || o.overlap < 0 || 2 * o.overlap > o.window || o.phase < 0)
     fail(Where{"", 0, "synthesis options"}, "need 1 ≤ hop ≤ window and 0 ≤ overlap ≤ window / 2");
-  Autoencoder& ae = *p.autoencoder.model;
+  const Autoencoder& ae = *p.autoencoder.model;
   const int stride = ae.latent_stride();
   if (o.window % stride || o.hop % stride)
     fail(Where{"", 0, "synthesis options"}, "window and hop must be multiples of the latent stride " + std::to_string(stride));
@@ -191,7 +193,8 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
   }
   p.autoencoder.norm.apply(rows);
   MatrixF z;
-  p.mapper.mapper.forward(mapper_inputs(rows), 1, z);
+  ControlMapper::Work mapper_work;
+  p.mapper.mapper.forward(mapper_inputs(rows), 1, z, mapper_work);
   if (o.extra_latent_sigma > 0) {
     MatrixF raw = z;
     smooth_time(raw, 1, o.extra_latent_sigma / stride, z);
@@ -205,8 +208,8 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
     int a = (o.overlap > 0 ? next : next - 2) - lead, b = (o.overlap > 0 ? e : next + 2) - lead;
     if (a < n && b > 0) out.blends.push_back({std::max(a, 0), std::min(b, n)});
   }
-  WindowDecoder dec{ae, p.autoencoder.norm, out.window_starts, o.window, stride,
-                    blend_coefficients(out.window_starts, o.window, o.overlap, padded)};
+  WindowDecoder dec{
+      ae, p.autoencoder.norm, out.window_starts, o.window, stride, blend_coefficients(out.window_starts, o.window, o.overlap, padded)};
   MatrixF seq;
   auto t0 = std::chrono::steady_clock::now();
   dec.decode(z, seq);
@@ -227,13 +230,12 @@ Synthesis synthesize(Pipeline& p, const MatrixF& control, const SynthesisOptions
         bounded(t, k) = std::clamp(v, m - kMapperControlLimit * sd, m + kMapperControlLimit * sd);
         if (!(bounded(t, k) == v)) trusted[size_t(t)] = 0;  // saturated (NaN compares false)
       }
-    ConstraintTargets targets = constraint_targets(
-        bounded, out.contacts, {norm.std[kFeatVelX], norm.std[kFeatVelZ], norm.std[kFeatYaw]});
+    ConstraintTargets targets = constraint_targets(bounded, out.contacts, {norm.std[kFeatVelX], norm.std[kFeatVelZ], norm.std[kFeatYaw]});
     targets.trusted = std::move(trusted);
     targets.bone_cm = median_bone_lengths(seq.middleRows(lead, n));
     const ControlMapperConfig& mc = p.mapper.mapper.config();
-    refine_latent(dec, z, lead, n, targets, o.constrain, o.constrain.smooth ? mc.latent_sigma / stride : 0.0,
-                  mc.relu_output, out.before, out.after, seq);
+    refine_latent(dec, z, lead, n, targets, o.constrain, o.constrain.smooth ? mc.latent_sigma / stride : 0.0, mc.relu_output, out.before,
+                  out.after, seq);
     out.refine_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   }
 

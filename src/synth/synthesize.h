@@ -17,7 +17,8 @@
 //      that share frames agree)
 //   6. the root channels [66:69] are the requested control exactly and the
 //      contacts [69:73] the square waves; integration places the root.
-// Deterministic: inference mode throughout.
+// Deterministic: inference mode throughout. The pipeline is only read (each
+// call keeps its own workspaces), so one pipeline serves many threads.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -45,35 +46,35 @@ struct Pipeline {
 Pipeline load_pipeline(const std::filesystem::path& mapper, const std::filesystem::path& footsteps);
 
 struct ConstrainOptions {
-  bool enabled = true;   // --no-constrain: the raw pipeline
-  int iterations = 40;   // --constrain-iterations
-  double step = 0.015;   // Adam learning rate on the (normalized) latent
-  double prior = 1;      // weight of mean |z − z_mapper|² per latent step
-  bool smooth = true;    // the update passes the mapper's low-pass (σ latent_sigma)
+  bool enabled = true;  // --no-constrain: the raw pipeline
+  int iterations = 40;  // --constrain-iterations
+  double step = 0.015;  // Adam learning rate on the (normalized) latent
+  double prior = 1;     // weight of mean |z − z_mapper|² per latent step
+  bool smooth = true;   // the update passes the mapper's low-pass (σ latent_sigma)
   ConstraintWeights weights;
 };
 
 struct SynthesisOptions {
   int window = 240, hop = 180, overlap = 60;  // frames; overlap 0: hard cuts (ablation)
-  double extra_latent_sigma = 0;  // frames of Gaussian smoothing on top of the mapper's own (ablation)
-  int phase = 0;  // the window grid starts this many frames before the first frame (seam measurement)
-  bool lock_feet = false;  // motion/foot_lock.h on the result, with its contact channels
-  ConstrainOptions constrain;  // the autoencoder pipelines only (motion matching has no latent)
+  double extra_latent_sigma = 0;              // frames of Gaussian smoothing on top of the mapper's own (ablation)
+  int phase = 0;                              // the window grid starts this many frames before the first frame (seam measurement)
+  bool lock_feet = false;                     // motion/foot_lock.h on the result, with its contact channels
+  ConstrainOptions constrain;                 // the autoencoder pipelines only (motion matching has no latent)
 };
 
 struct Synthesis {
-  Features features;         // 73 per frame; root = the control, pose = the decoder
-  FootstepParams footsteps;  // Γ from FootstepNet
-  Contacts contacts;         // the square waves fed to the mapper
+  Features features;                        // 73 per frame; root = the control, pose = the decoder
+  FootstepParams footsteps;                 // Γ from FootstepNet
+  Contacts contacts;                        // the square waves fed to the mapper
   std::vector<std::pair<int, int>> blends;  // [first, last) frames where two windows mix
-  std::vector<int> window_starts;  // in the padded timeline (frame 0 = `phase` frames before the first)
-  ConstraintTerms before, after;   // constraint costs of the raw and the refined pose (refinement on)
-  double decode_ms = 0, refine_ms = 0;  // one decode of all windows; the whole refinement
+  std::vector<int> window_starts;           // in the padded timeline (frame 0 = `phase` frames before the first)
+  ConstraintTerms before, after;            // constraint costs of the raw and the refined pose (refinement on)
+  double decode_ms = 0, refine_ms = 0;      // one decode of all windows; the whole refinement
 };
 
 // control: (N, 3) sideways m/frame, forward m/frame, yaw rad/frame at 60 fps.
 // `contacts` (optional, N frames) replaces FootstepNet's square waves.
-Synthesis synthesize(Pipeline& pipeline, const MatrixF& control, const SynthesisOptions& options = {},
+Synthesis synthesize(const Pipeline& pipeline, const MatrixF& control, const SynthesisOptions& options = {},
                      const Contacts* contacts = nullptr);
 
 // A script's signal in feature units (N, 3), and its start pose onto `f`.

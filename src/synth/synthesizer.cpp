@@ -29,11 +29,9 @@ Synthesizer::Synthesizer(const std::string& kind, const SynthesizerPaths& paths)
   }
 }
 
-std::string Synthesizer::label() const {
-  return kind_ == "tae" ? "TransformerAE" : kind_ == "convae" ? "ConvAE" : "motion matching";
-}
+std::string Synthesizer::label() const { return kind_ == "tae" ? "TransformerAE" : kind_ == "convae" ? "ConvAE" : "motion matching"; }
 
-Synthesis Synthesizer::synthesize(const MatrixF& requested, const SynthesisOptions& options, const Contacts* contacts) {
+Synthesis Synthesizer::synthesize(const MatrixF& requested, const SynthesisOptions& options, const Contacts* contacts) const {
   // A non-finite request cannot place a root: it becomes standing still, said once.
   MatrixF control = requested;
   long bad = 0;

@@ -29,7 +29,9 @@ class Synthesizer {
   const std::string& kind() const { return kind_; }
   std::string label() const;  // "TransformerAE", "ConvAE", "motion matching"
   // control (N, 3) in feature units; contacts: FootstepNet's unless given.
-  Synthesis synthesize(const MatrixF& control, const SynthesisOptions& options = {}, const Contacts* contacts = nullptr);
+  // Only reads the loaded networks and database (each call keeps its own
+  // workspaces), so one synthesizer serves many threads at once.
+  Synthesis synthesize(const MatrixF& control, const SynthesisOptions& options = {}, const Contacts* contacts = nullptr) const;
 
  private:
   std::string kind_;

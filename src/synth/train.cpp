@@ -41,7 +41,7 @@ void write_log(const std::filesystem::path& path, const nlohmann::json& rows) {
 
 }  // namespace
 
-double reconstruction_loss(Autoencoder& model, const WindowSet& windows, int batch) {
+double reconstruction_loss(const Autoencoder& model, const WindowSet& windows, int batch) {
   if (windows.count() == 0) return 0;
   std::vector<int> order(size_t(windows.count()));
   std::iota(order.begin(), order.end(), 0);
@@ -56,11 +56,11 @@ double reconstruction_loss(Autoencoder& model, const WindowSet& windows, int bat
   return sum / double(windows.data.size());
 }
 
-TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, const WindowSet& validation,
-                              const Normalization& norm) {
+TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, const WindowSet& validation, const Normalization& norm) {
   if (train.count() == 0) fail(Where{"", 0, "--data"}, "no training windows (check the split and the folder)");
   const std::string ctx = o.out.string();
   std::unique_ptr<Autoencoder> model = make_autoencoder(o.model, "model config");
+  std::unique_ptr<Autoencoder::Workspace> work = model->make_workspace();
   model->init(o.seed);
   std::vector<nn::Param<float>*> params = model->params();
   nn::Adam<float> adam({o.lr, 0.9, 0.999, 1e-8, o.weight_decay, o.clip_norm});
@@ -100,10 +100,9 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
   const int steps_per_epoch = (n + o.batch - 1) / o.batch;
   TrainResult result;
   result.parameters = model->parameter_count();
-  log_info("training " + model->kind() + " (" + std::to_string(result.parameters) + " parameters) on " +
-           std::to_string(n) + " windows" + (o.mirror ? " + mirrors" : "") + ", validating on " +
-           std::to_string(validation.count()) + "; epochs " + std::to_string(first_epoch + 1) + ".." +
-           std::to_string(o.epochs));
+  log_info("training " + model->kind() + " (" + std::to_string(result.parameters) + " parameters) on " + std::to_string(n) + " windows" +
+           (o.mirror ? " + mirrors" : "") + ", validating on " + std::to_string(validation.count()) + "; epochs " +
+           std::to_string(first_epoch + 1) + ".." + std::to_string(o.epochs));
   auto start = Clock::now();
   double train_seconds = 0;
   int64_t trained_windows = 0;
@@ -127,11 +126,11 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
         x.middleRows(Eigen::Index(i) * train.length, train.length) = src.middleRows(Eigen::Index(w) * train.length, train.length);
       }
       model->zero_grad();
-      model->encode(x, count, z, &rng);
-      model->decode(z, count, y, &rng);
+      model->encode(x, count, z, *work, &rng);
+      model->decode(z, count, y, *work, &rng);
       float loss = nn::mse_loss(y, x, dy);
-      model->decode_backward(dy, count, dz);
-      model->encode_backward(dz, count);
+      model->decode_backward(dy, count, dz, *work);
+      model->encode_backward(dz, count, *work);
       loss += model->regularize();
       if (!std::isfinite(loss)) fail(Where{ctx, 0, "--lr"}, "training diverged (loss is not finite); lower the learning rate");
       adam.step(params);
@@ -154,15 +153,19 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
     } else {
       ++stale;
     }
-    log_rows.push_back({{"epoch", epoch + 1}, {"train", train_loss}, {"validation", val}, {"lr", o.lr},
-                        {"seconds", seconds_since(start)}, {"wps", double(n) / epoch_train_seconds}});
+    log_rows.push_back({{"epoch", epoch + 1},
+                        {"train", train_loss},
+                        {"validation", val},
+                        {"lr", o.lr},
+                        {"seconds", seconds_since(start)},
+                        {"wps", double(n) / epoch_train_seconds}});
     write_log(csv, log_rows);
-    nlohmann::json state = {{"epoch", epoch + 1}, {"best", best}, {"best_epoch", best_epoch}, {"stale", stale},
+    nlohmann::json state = {{"epoch", epoch + 1},    {"best", best},          {"best_epoch", best_epoch}, {"stale", stale},
                             {"steps", adam.steps()}, {"rng", rng_state(rng)}, {"log", log_rows}};
     save_checkpoint(ckpt, *model, norm, state);
     char status[160];
-    std::snprintf(status, sizeof status, "train %.4f  val %.4f  best %.4f @%d  %.0f win/s", train_loss, val, best,
-                  best_epoch, n / epoch_train_seconds);
+    std::snprintf(status, sizeof status, "train %.4f  val %.4f  best %.4f @%d  %.0f win/s", train_loss, val, best, best_epoch,
+                  n / epoch_train_seconds);
     progress.set_status(status);
     progress.advance();
     result.epochs_run = epoch + 1;

@@ -12,14 +12,14 @@
 namespace strider {
 
 struct TrainOptions {
-  nlohmann::json model;                // architecture config ({"kind": ...})
-  std::filesystem::path out;           // weights; the CSV log goes beside it (.csv)
-  std::filesystem::path checkpoint;    // default: <out>.ckpt.safetensors
+  nlohmann::json model;              // architecture config ({"kind": ...})
+  std::filesystem::path out;         // weights; the CSV log goes beside it (.csv)
+  std::filesystem::path checkpoint;  // default: <out>.ckpt.safetensors
   int epochs = 300, batch = 32, patience = 25;
   double lr = 1e-3, weight_decay = 0, clip_norm = 1.0;
   uint64_t seed = 1;
   bool mirror = true, resume = false;
-  nlohmann::json info;                 // copied into the weights file (data, split, command)
+  nlohmann::json info;  // copied into the weights file (data, split, command)
 };
 
 struct TrainResult {
@@ -30,11 +30,10 @@ struct TrainResult {
 
 // `train` and `validation` are windows of the normalized features (their
 // normalization is `norm`, stored with the weights).
-TrainResult train_autoencoder(const TrainOptions& options, const WindowSet& train, const WindowSet& validation,
-                              const Normalization& norm);
+TrainResult train_autoencoder(const TrainOptions& options, const WindowSet& train, const WindowSet& validation, const Normalization& norm);
 
 // Mean squared reconstruction error (normalized units) of a model over windows, in batches.
 class Autoencoder;
-double reconstruction_loss(Autoencoder& model, const WindowSet& windows, int batch = 32);
+double reconstruction_loss(const Autoencoder& model, const WindowSet& windows, int batch = 32);
 
 }  // namespace strider

@@ -13,18 +13,16 @@ void build_stack(const std::string& name, int in, int out, const TransformerAECo
   lin_out = nn::Linear<float>(name + ".out", c.dim, out);
   pos = nn::PositionalEncoding<float>(name + ".pos", c.max_time, c.dim, c.learned_positions);
   stack.clear();
-  for (int i = 0; i < layers; ++i)
-    stack.emplace_back(name + ".layers." + std::to_string(i), c.dim, c.heads, c.ff, attention);
+  for (int i = 0; i < layers; ++i) stack.emplace_back(name + ".layers." + std::to_string(i), c.dim, c.heads, c.ff, attention);
   norm = nn::LayerNorm<float>(name + ".norm", c.dim);
 }
 
 }  // namespace
 
 TransformerAE::TransformerAE(TransformerAEConfig config) : c_(config) {
-  build_stack("encoder", kFeatures, c_.latent, c_, c_.encoder_layers, c_.encoder_attention, enc_.in, enc_.out, enc_.pos,
-              enc_.layers, enc_.norm);
-  build_stack("decoder", c_.latent, kFeatures, c_, c_.decoder_layers, true, dec_.in, dec_.out, dec_.pos, dec_.layers,
-              dec_.norm);
+  build_stack("encoder", kFeatures, c_.latent, c_, c_.encoder_layers, c_.encoder_attention, enc_.in, enc_.out, enc_.pos, enc_.layers,
+              enc_.norm);
+  build_stack("decoder", c_.latent, kFeatures, c_, c_.decoder_layers, true, dec_.in, dec_.out, dec_.pos, dec_.layers, dec_.norm);
 }
 
 nlohmann::json TransformerAE::config() const {
@@ -64,30 +62,47 @@ void TransformerAE::Stack::params(std::vector<nn::Param<float>*>& p) {
   p.insert(p.end(), {&norm.gamma, &norm.beta, &out.weight, &out.bias});
 }
 
-void TransformerAE::Stack::forward(const MatrixF& x, int batch, MatrixF& y) {
-  x_in = x;
-  in.forward(x, projected);
-  acts.resize(layers.size() + 1);
-  pos.forward(projected, batch, acts[0]);
-  for (size_t i = 0; i < layers.size(); ++i) layers[i].forward(acts[i], batch, acts[i + 1]);
-  norm.forward(acts.back(), normed);
-  out.forward(normed, y);
+void TransformerAE::Stack::forward(const MatrixF& x, int batch, MatrixF& y, Cache& c) const {
+  c.x_in = x;
+  in.forward(x, c.projected);
+  c.acts.resize(layers.size() + 1);
+  c.layers.resize(layers.size());
+  pos.forward(c.projected, batch, c.acts[0]);
+  for (size_t i = 0; i < layers.size(); ++i) layers[i].forward(c.acts[i], batch, c.acts[i + 1], c.layers[i]);
+  norm.forward(c.acts.back(), c.normed, c.norm);
+  out.forward(c.normed, y);
 }
 
-void TransformerAE::Stack::backward(const MatrixF& dy, int batch, MatrixF* dx) {
-  out.backward(normed, dy, &grad_a);
-  norm.backward(grad_a, grad_b);
-  for (size_t i = layers.size(); i-- > 0;) {
-    layers[i].backward(acts[i], grad_b, batch, grad_a);
-    std::swap(grad_a, grad_b);
+// Through a mutable stack (training) with parameter gradients, through a
+// const one (the frozen decoder) with the input gradient only.
+template <class Self>
+void TransformerAE::Stack::backward(Self& self, const MatrixF& dy, int batch, MatrixF* dx, Cache& c) {
+  nn::backward_through(self.out, c.normed, dy, &c.grad_a);
+  nn::backward_through(self.norm, c.grad_a, c.grad_b, c.norm);
+  for (size_t i = self.layers.size(); i-- > 0;) {
+    nn::backward_through(self.layers[i], c.acts[i], c.grad_b, batch, c.grad_a, c.layers[i]);
+    std::swap(c.grad_a, c.grad_b);
   }
-  pos.backward(grad_b, batch);
-  in.backward(x_in, grad_b, dx);
+  nn::backward_through(self.pos, c.grad_b, batch);
+  nn::backward_through(self.in, c.x_in, c.grad_b, dx);
 }
 
-void TransformerAE::encode(const MatrixF& x, int batch, MatrixF& z, std::mt19937_64*) { enc_.forward(x, batch, z); }
-void TransformerAE::decode(const MatrixF& z, int batch, MatrixF& y, std::mt19937_64*) { dec_.forward(z, batch, y); }
-void TransformerAE::decode_backward(const MatrixF& dy, int batch, MatrixF& dz) { dec_.backward(dy, batch, &dz); }
-void TransformerAE::encode_backward(const MatrixF& dz, int batch) { enc_.backward(dz, batch, nullptr); }
+std::unique_ptr<Autoencoder::Workspace> TransformerAE::make_workspace() const { return std::make_unique<Work>(); }
+
+void TransformerAE::encode(const MatrixF& x, int batch, MatrixF& z, Workspace& ws, std::mt19937_64*) const {
+  enc_.forward(x, batch, z, static_cast<Work&>(ws).enc);
+}
+void TransformerAE::decode(const MatrixF& z, int batch, MatrixF& y, Workspace& ws, std::mt19937_64*) const {
+  dec_.forward(z, batch, y, static_cast<Work&>(ws).dec);
+}
+void TransformerAE::decode_backward(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) {
+  Stack::backward(dec_, dy, batch, &dz, static_cast<Work&>(ws).dec);
+}
+void TransformerAE::decode_input_gradient(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) const {
+  Stack::backward(dec_, dy, batch, &dz, static_cast<Work&>(ws).dec);
+}
+void TransformerAE::encode_backward(const MatrixF& dz, int batch, Workspace& ws) {
+  Stack::backward(enc_, dz, batch, nullptr, static_cast<Work&>(ws).enc);
+}
 
 }  // namespace strider

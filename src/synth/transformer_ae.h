@@ -28,10 +28,12 @@ class TransformerAE : public Autoencoder {
   std::vector<nn::Param<float>*> params() override;
   int latent_channels() const override { return c_.latent; }
   int latent_stride() const override { return 1; }
-  void encode(const MatrixF& x, int batch, MatrixF& z, std::mt19937_64* rng) override;
-  void decode(const MatrixF& z, int batch, MatrixF& y, std::mt19937_64* rng) override;
-  void decode_backward(const MatrixF& dy, int batch, MatrixF& dz) override;
-  void encode_backward(const MatrixF& dz, int batch) override;
+  std::unique_ptr<Workspace> make_workspace() const override;
+  void encode(const MatrixF& x, int batch, MatrixF& z, Workspace& ws, std::mt19937_64* rng) const override;
+  void decode(const MatrixF& z, int batch, MatrixF& y, Workspace& ws, std::mt19937_64* rng) const override;
+  void decode_backward(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) override;
+  void decode_input_gradient(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) const override;
+  void encode_backward(const MatrixF& dz, int batch, Workspace& ws) override;
 
  private:
   struct Stack {  // projection in, positions, layers, final LN, projection out
@@ -39,11 +41,19 @@ class TransformerAE : public Autoencoder {
     nn::PositionalEncoding<float> pos;
     std::vector<nn::EncoderLayer<float>> layers;
     nn::LayerNorm<float> norm;
-    std::vector<MatrixF> acts;  // acts[i] = input of layer i; acts[n] = output of the last
-    MatrixF x_in, projected, normed, grad_a, grad_b;
-    void forward(const MatrixF& x, int batch, MatrixF& y);
-    void backward(const MatrixF& dy, int batch, MatrixF* dx);
+    struct Cache {
+      std::vector<nn::EncoderLayer<float>::Cache> layers;
+      nn::LayerNorm<float>::Cache norm;
+      std::vector<MatrixF> acts;  // acts[i] = input of layer i; acts[n] = output of the last
+      MatrixF x_in, projected, normed, grad_a, grad_b;
+    };
+    void forward(const MatrixF& x, int batch, MatrixF& y, Cache& c) const;
+    template <class Self>
+    static void backward(Self& self, const MatrixF& dy, int batch, MatrixF* dx, Cache& c);
     void params(std::vector<nn::Param<float>*>& out_params);
+  };
+  struct Work : Workspace {
+    Stack::Cache enc, dec;
   };
   TransformerAEConfig c_;
   Stack enc_, dec_;

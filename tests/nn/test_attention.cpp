@@ -51,35 +51,42 @@ TEST(NnAttention, MatchesNaiveReferenceWithAndWithoutMask) {
   const int batch = 2, time = 5, d = 8;
   auto a = make_attention(d, 2, 1);
   MatrixD x = test::random_matrix(batch * time, d, 2), y;
-  a.forward(x, batch, y);
+  nn::SelfAttention<double>::Cache cache;
+  a.forward(x, batch, y, cache);
   EXPECT_LT((y - naive_attention(a, x, batch, nullptr)).cwiseAbs().maxCoeff(), 1e-12);
   MatrixD causal = MatrixD::Zero(time, time);
   for (int i = 0; i < time; ++i)
     for (int j = i + 1; j < time; ++j) causal(i, j) = -1e9;
   a.mask = &causal;
-  a.forward(x, batch, y);
+  a.forward(x, batch, y, cache);
   EXPECT_LT((y - naive_attention(a, x, batch, &causal)).cwiseAbs().maxCoeff(), 1e-12);
   // With a causal mask the first frame only sees itself: changing later frames leaves it alone.
   MatrixD x2 = x, y2;
   x2.row(3) *= 2;
-  a.forward(x2, batch, y2);
+  a.forward(x2, batch, y2, cache);
   EXPECT_LT((y.row(0) - y2.row(0)).norm(), 1e-12);
 }
 
 TEST(NnAttention, GradientsMatchFiniteDifferences) {
   const int batch = 2, time = 4, d = 6;
   auto a = make_attention(d, 3, 3);
-  MatrixD x = test::random_matrix(batch * time, d, 4), w = test::random_matrix(batch * time, d, 5), y, dx;
+  MatrixD x = test::random_matrix(batch * time, d, 4), w = test::random_matrix(batch * time, d, 5), y, dx, dx_input;
+  nn::SelfAttention<double>::Cache cache;
   auto loss = [&] {
-    a.forward(x, batch, y);
+    nn::SelfAttention<double>::Cache scratch;
+    a.forward(x, batch, y, scratch);
     return project(y, w);
   };
   std::vector<nn::Param<double>*> params;
   a.params(params);
   for (auto* p : params) p->zero_grad();
-  a.forward(x, batch, y);
-  a.backward(x, w, batch, &dx);
+  a.forward(x, batch, y, cache);
+  const nn::SelfAttention<double>& frozen = a;
+  frozen.backward_input(x, w, batch, &dx_input, cache);
+  for (auto* p : params) EXPECT_EQ(p->grad.cwiseAbs().maxCoeff(), 0.0) << "backward_input touched " << p->name;
+  a.backward(x, w, batch, &dx, cache);
   EXPECT_LT(test::relative_error(dx, test::numeric_gradient(x, loss)), 1e-7);
+  EXPECT_EQ(dx, dx_input);
   for (auto* p : params) EXPECT_LT(test::relative_error(p->grad, test::numeric_gradient(p->value, loss)), 1e-7) << p->name;
 }
 
@@ -92,17 +99,23 @@ TEST(NnTransformer, EncoderLayerGradientsMatchFiniteDifferences) {
     std::vector<nn::Param<double>*> params;
     layer.params(params);
     for (auto* p : params)
-      if (p->name.find("ln") != std::string::npos) p->value = test::random_matrix(1, d, 7).array() * 0.3 + (p->name.find("weight") != std::string::npos ? 1.0 : 0.0);
-    MatrixD x = test::random_matrix(batch * time, d, 8), w = test::random_matrix(batch * time, d, 9), y, dx;
+      if (p->name.find("ln") != std::string::npos)
+        p->value = test::random_matrix(1, d, 7).array() * 0.3 + (p->name.find("weight") != std::string::npos ? 1.0 : 0.0);
+    MatrixD x = test::random_matrix(batch * time, d, 8), w = test::random_matrix(batch * time, d, 9), y, dx, dx_input;
+    nn::EncoderLayer<double>::Cache cache;
     auto loss = [&] {
-      layer.forward(x, batch, y);
+      nn::EncoderLayer<double>::Cache scratch;
+      layer.forward(x, batch, y, scratch);
       return project(y, w);
     };
     for (auto* p : params) p->zero_grad();
-    layer.forward(x, batch, y);
-    layer.backward(x, w, batch, dx);
+    layer.forward(x, batch, y, cache);
+    const nn::EncoderLayer<double>& frozen = layer;
+    frozen.backward_input(x, w, batch, dx_input, cache);
+    for (auto* p : params) EXPECT_EQ(p->grad.cwiseAbs().maxCoeff(), 0.0) << "backward_input touched " << p->name;
+    layer.backward(x, w, batch, dx, cache);
     EXPECT_LT(test::relative_error(dx, test::numeric_gradient(x, loss)), 1e-7) << "attention " << attention;
-    for (auto* p : params)
-      EXPECT_LT(test::relative_error(p->grad, test::numeric_gradient(p->value, loss)), 1e-7) << p->name;
+    EXPECT_EQ(dx, dx_input);
+    for (auto* p : params) EXPECT_LT(test::relative_error(p->grad, test::numeric_gradient(p->value, loss)), 1e-7) << p->name;
   }
 }

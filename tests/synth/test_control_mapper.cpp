@@ -9,13 +9,13 @@
 #include "core/files.h"
 #include "motion/features.h"
 #include "motion/synthetic.h"
-#include "synthetic_clips.h"
 #include "nn/loss.h"
 #include "synth/control_mapper_file.h"
 #include "synth/mapper_training.h"
 #include "synth/model_file.h"
 #include "synth/train.h"
 #include "synth/transformer_ae.h"
+#include "synthetic_clips.h"
 #include "test_support.h"
 
 using namespace strider;
@@ -33,8 +33,9 @@ MatrixF random_rows(int rows, int cols, uint64_t seed) {
 // Loss 0.5‖f(x) − target‖² of the mapper alone (decoder == nullptr) or through it.
 double loss_of(ControlMapper& m, Autoencoder* dec, const MatrixF& x, int batch, const MatrixF& target) {
   MatrixF z, y;
-  m.forward(x, batch, z);
-  if (dec) dec->decode(z, batch, y, nullptr);
+  ControlMapper::Work w;
+  m.forward(x, batch, z, w);
+  if (dec) dec->decode(z, batch, y, *dec->make_workspace(), nullptr);
   const MatrixF& out = dec ? y : z;
   return 0.5 * (out - target).cast<double>().squaredNorm();
 }
@@ -42,15 +43,17 @@ double loss_of(ControlMapper& m, Autoencoder* dec, const MatrixF& x, int batch, 
 void check_gradients(ControlMapper& m, Autoencoder* dec, const MatrixF& x, int batch, const MatrixF& target) {
   MatrixF z, y, dz;
   for (auto* p : m.params()) p->zero_grad();
-  m.forward(x, batch, z);
+  ControlMapper::Work w;
+  m.forward(x, batch, z, w);
   if (dec) {
-    dec->decode(z, batch, y, nullptr);
+    std::unique_ptr<Autoencoder::Workspace> ws = dec->make_workspace();
+    dec->decode(z, batch, y, *ws, nullptr);
     MatrixF dy = y - target;
-    dec->decode_backward(dy, batch, dz);
+    dec->decode_input_gradient(dy, batch, dz, *ws);
   } else {
     dz = z - target;
   }
-  m.backward(dz);
+  m.backward(dz, w);
   // Float forward passes and ReLU kinks within ±h of a sample make a few
   // differences unreliable: allow one in ten to miss, never a systematic error.
   int checked = 0, missed = 0;
@@ -127,14 +130,15 @@ TEST(ControlMapper, EachStepSeesItsFramesAndContextClampedAtTheEnds) {
   m.init(1);
   // Frames 0..5 of one sequence: changing frame 5 may only move the last step.
   MatrixF x = random_rows(6, kMapperChannels, 9), z1, z2;
-  m.forward(x, 1, z1);
+  ControlMapper::Work work;
+  m.forward(x, 1, z1, work);
   x.row(5).array() += 1.f;
-  m.forward(x, 1, z2);
+  m.forward(x, 1, z2, work);
   ASSERT_EQ(z1.rows(), 3);
   EXPECT_EQ(z1.row(0), z2.row(0)) << "step 0 covers frames 0-1 and context -1 (clamped to 0) and 2";
   EXPECT_EQ(z1.row(1), z2.row(1)) << "step 1 covers frames 1-4";
   EXPECT_NE(z1.row(2), z2.row(2));
-  EXPECT_THROW(m.forward(random_rows(5, kMapperChannels, 1), 1, z1), InputError) << "5 frames are not a multiple of the stride";
+  EXPECT_THROW(m.forward(random_rows(5, kMapperChannels, 1), 1, z1, work), InputError) << "5 frames are not a multiple of the stride";
 }
 
 TEST(ControlMapper, WeightsFileRoundTripsAndNamesItsAutoencoder) {
@@ -151,8 +155,9 @@ TEST(ControlMapper, WeightsFileRoundTripsAndNamesItsAutoencoder) {
   EXPECT_EQ(std::filesystem::weakly_canonical(f.autoencoder), std::filesystem::weakly_canonical(dir / "tae.safetensors"));
   EXPECT_EQ(f.info["note"], "test");
   MatrixF x = random_rows(240, kMapperChannels, 2), a, b;
-  m.forward(x, 1, a);
-  f.mapper.forward(x, 1, b);
+  ControlMapper::Work work;
+  m.forward(x, 1, a, work);
+  f.mapper.forward(x, 1, b, work);
   EXPECT_EQ(a, b);
   // Another kind of weights file is refused by name.
   TransformerAEConfig tc;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <thread>
 
 #include "core/error.h"
 #include "core/parallel.h"
@@ -66,8 +67,9 @@ TEST(Models, InferenceIsDeterministicAndTrainingModeIsNot) {
   m.reconstruct(x, 1, b);
   EXPECT_EQ(a, b);
   std::mt19937_64 rng(5);
-  m.encode(x, 1, z, &rng);
-  m.decode(z, 1, b, &rng);
+  std::unique_ptr<Autoencoder::Workspace> work = m.make_workspace();
+  m.encode(x, 1, z, *work, &rng);
+  m.decode(z, 1, b, *work, &rng);
   EXPECT_NE(a, b) << "dropout and random inverse pooling act in training";
 }
 
@@ -89,16 +91,54 @@ TEST(Models, OneAndTwoThreadsGiveTheSameBits) {
       MatrixF z, y, dz;
       m->zero_grad();
       std::mt19937_64 rng(9);
-      m->encode(x, 4, z, &rng);
-      m->decode(z, 4, y, &rng);
-      m->decode_backward(y - x, 4, dz);
-      m->encode_backward(dz, 4);
+      std::unique_ptr<Autoencoder::Workspace> work = m->make_workspace();
+      m->encode(x, 4, z, *work, &rng);
+      m->decode(z, 4, y, *work, &rng);
+      m->decode_backward(y - x, 4, dz, *work);
+      m->encode_backward(dz, 4, *work);
       out[threads - 1] = {z, y, dz};
       for (auto* p : m->params()) grads[threads - 1].push_back(p->grad);
     }
     set_thread_count(0);
     for (size_t i = 0; i < out[0].size(); ++i) EXPECT_EQ(out[0][i], out[1][i]) << m->kind() << " output " << i;
     for (size_t i = 0; i < grads[0].size(); ++i) EXPECT_EQ(grads[0][i], grads[1][i]) << m->kind() << " " << m->params()[i]->name;
+  }
+}
+
+// DESIGN.md: weights are immutable after loading and each pass brings its
+// own workspace, so one model serves many threads. Two threads run
+// inference and the frozen decoder's input gradient at once on one model;
+// each gets what it gets alone, and no parameter gradient is written.
+TEST(Models, OneModelServesTwoThreadsAtOnce) {
+  std::vector<std::unique_ptr<Autoencoder>> models;
+  models.push_back(std::make_unique<TransformerAE>(small_tae()));
+  models.push_back(std::make_unique<ConvAE>(ConvAEConfig{32, 5, 0.2, 0.0006}));
+  for (auto& m : models) {
+    m->init(5);
+    m->zero_grad();
+    const Autoencoder& shared = *m;
+    auto pass = [&](const MatrixF& x, std::vector<MatrixF>& out) {
+      std::unique_ptr<Autoencoder::Workspace> work = shared.make_workspace();
+      MatrixF z, y, dz;
+      for (int repeat = 0; repeat < 20; ++repeat) {
+        shared.encode(x, 2, z, *work, nullptr);
+        shared.decode(z, 2, y, *work, nullptr);
+        shared.decode_input_gradient(y - x, 2, dz, *work);
+      }
+      out = {z, y, dz};
+    };
+    const MatrixF x1 = noise(2 * 240, 11), x2 = noise(2 * 240, 12);
+    std::vector<MatrixF> alone1, alone2, together1, together2;
+    pass(x1, alone1);
+    pass(x2, alone2);
+    std::thread a([&] { pass(x1, together1); }), b([&] { pass(x2, together2); });
+    a.join();
+    b.join();
+    for (size_t i = 0; i < alone1.size(); ++i) {
+      EXPECT_EQ(together1[i], alone1[i]) << m->kind() << " thread 1 output " << i;
+      EXPECT_EQ(together2[i], alone2[i]) << m->kind() << " thread 2 output " << i;
+    }
+    for (auto* p : m->params()) EXPECT_EQ(p->grad.cwiseAbs().maxCoeff(), 0.f) << m->kind() << " " << p->name << " was written";
   }
 }
 
