@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "core/parallel.h"
@@ -22,6 +23,7 @@
 #include "shot/view.h"
 #include "tools/cli_body.h"
 #include "tools/cli_control.h"
+#include "tools/cli_flags.h"
 #include "tools/cli_models.h"
 #include "tools/cli_render.h"
 #include "tools/cli_synth.h"
@@ -76,6 +78,7 @@ void parse_size(const std::string& spec, ViewOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  label_options_with_cli_flags();
   CLI::App app{"strider: control inputs to human locomotion, ray-traced with Embree.\n"
                "Motion is 60 fps, metres, Y up; see README.md and docs/."};
   app.require_subcommand(1);
@@ -197,6 +200,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "strider: error: %s\n", e.what());
     return 2;
+  } catch (const InternalError& e) {
+    std::fprintf(stderr, "strider: internal error (a bug in strider, please report it): %s\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "strider: internal error: %s\n", e.what());
     return 1;

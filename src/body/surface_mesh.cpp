@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
@@ -28,7 +29,7 @@ TriangleMesh surface_nets(const std::function<double(const Eigen::Vector3d&)>& s
   for (int k = 0; k < nz; k += nz - 1)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
-        if (s[at(i, j, k)] < 0) fail(Where{"", 0, "body grid"}, "the body reaches the grid's boundary");
+        STRIDER_CHECK(s[at(i, j, k)] >= 0, "the body stays inside its grid");
 
   // One vertex per crossed cell.
   std::vector<int> vid(size_t(nx) * ny * nz, -1);

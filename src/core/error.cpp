@@ -1,5 +1,7 @@
 #include "core/error.h"
 
+#include "core/option_label.h"
+
 namespace strider {
 
 std::string format_where(const Where& where, const std::string& message) {
@@ -14,7 +16,9 @@ std::string format_where(const Where& where, const std::string& message) {
 }
 
 void fail(const Where& where, const std::string& message) {
-  throw InputError(format_where(where, message));
+  Where named = where;
+  named.field = option_label(where.field);
+  throw InputError(named, message);
 }
 
 void fail(const std::string& message) { throw InputError(message); }

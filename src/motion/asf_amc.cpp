@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/option_label.h"
 #include "core/files.h"
 #include "core/text.h"
 
@@ -305,10 +306,10 @@ std::filesystem::path asf_for_amc(const std::filesystem::path& amc) {
   std::filesystem::path asf = amc.parent_path() / (subject + ".asf");
   std::error_code ec;
   if (std::filesystem::exists(asf, ec)) return asf;
-  std::string msg = "no skeleton file " + asf.string() + " for this motion; pass one with --skeleton FILE.asf";
+  std::string msg = "no skeleton file " + asf.string() + " for this motion; pass one with " + option_label("motion.skeleton") + " FILE.asf";
   if (subject == "35")
-    msg += " (subject 35 has no ASF in the shared CMU set; its bone set matches 09.asf, so "
-           "--skeleton " + (amc.parent_path() / "09.asf").string() + " works with other bone lengths)";
+    msg += " (subject 35 has no ASF in the shared CMU set; its bone set matches 09.asf, so " + option_label("motion.skeleton") + " " +
+           (amc.parent_path() / "09.asf").string() + " works with other bone lengths)";
   fail({amc.string()}, msg);
 }
 

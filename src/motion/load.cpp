@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/option_label.h"
 #include "core/log.h"
 #include "core/npz.h"
 #include "core/text.h"
@@ -95,11 +96,11 @@ bool check_frames(JointMotion& raw, const std::filesystem::path& path, const Loa
   bool dropped = false;
   if (BindPoseCheck c = check_first_frame(raw); c.bind_pose) {
     if (o.keep_first_frame) {
-      log_info(path.string() + ": frame 0 looks like a bind pose (" + c.reason + "); kept (--keep-first-frame)");
+      log_info(path.string() + ": frame 0 looks like a bind pose (" + c.reason + "); kept (" + option_label("load.keep_first_frame") + ")");
     } else {
       drop_first_frame(raw);
       dropped = true;
-      log_info(path.string() + ": dropped frame 0, " + c.reason + " (--keep-first-frame keeps it)");
+      log_info(path.string() + ": dropped frame 0, " + c.reason + " (" + option_label("load.keep_first_frame") + " keeps it)");
     }
   }
   std::vector<Teleport> jumps = find_teleports(raw);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/option_label.h"
 #include "core/text.h"
 
 namespace strider {
@@ -117,7 +118,7 @@ const RigMap& detect_rig(const Skeleton& skeleton, const std::string& file) {
   for (auto& m : best_missing) list += (list.empty() ? "" : ", ") + m;
   fail({file}, "unknown rig: could not place " + std::to_string(best_missing.size()) +
                    " of the 21 joints (closest built-in rig '" + best->name + "' lacks " + list +
-                   "); write a joint map (docs/joint-maps.md) and pass --joint-map FILE");
+                   "); write a joint map (docs/joint-maps.md) and pass it as " + option_label("load.joint_map"));
 }
 
 double guess_metres_per_unit(const Skeleton& s, const RigMap& rig) {

@@ -1,40 +1,19 @@
 #include "render/embree_scene.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <mutex>
 
-#include "core/error.h"
+#include "core/check.h"
 
 namespace strider {
-namespace {
-
-void on_embree_error(void*, RTCError code, const char* message) {
-  std::fprintf(stderr, "embree error %d: %s\n", int(code), message ? message : "");
-}
-
-bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
-
-}  // namespace
-
-std::string embree_isa() { return cpu_has_avx2() ? "avx2" : "sse4.2"; }
-
-RTCDevice embree_device() {
-  static RTCDevice device = [] {
-    std::string config = "isa=" + embree_isa();
-    RTCDevice d = rtcNewDevice(config.c_str());
-    if (!d) fail("cannot create the Embree device (" + config + ")");
-    rtcSetDeviceErrorFunction(d, on_embree_error, nullptr);
-    return d;
-  }();
-  return device;
-}
 
 unsigned EmbreeScene::attach(RTCGeometry g, Surface s) {
   if (s != Surface::Mesh) rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_MEDIUM);
   rtcCommitGeometry(g);
+  check_embree("rtcCommitGeometry");
   unsigned id = rtcAttachGeometry(scene_, g);
   rtcReleaseGeometry(g);
+  check_embree("rtcAttachGeometry");
   if (surfaces_.size() <= id) surfaces_.resize(id + 1);
   if (mesh_of_.size() <= id) mesh_of_.resize(id + 1, -1);
   surfaces_[id] = s;
@@ -49,12 +28,12 @@ void EmbreeScene::detach(unsigned& id) {
 }
 
 void EmbreeScene::build_ground() {
-  RTCGeometry g = rtcNewGeometry(embree_device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  RTCGeometry g = new_geometry(RTC_GEOMETRY_TYPE_TRIANGLE);
   float h = desc_.ground.half_size;
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
+  auto* v = static_cast<float*>(new_geometry_buffer(g, RTC_BUFFER_TYPE_VERTEX, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
   float verts[12] = {-h, 0, -h, h, 0, -h, h, 0, h, -h, 0, h};
   std::copy(verts, verts + 12, v);
-  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 2));
+  auto* idx = static_cast<unsigned*>(new_geometry_buffer(g, RTC_BUFFER_TYPE_INDEX, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 2));
   unsigned tris[6] = {0, 2, 1, 0, 3, 2};
   std::copy(tris, tris + 6, idx);
   attach(g, Surface::Ground);
@@ -63,8 +42,8 @@ void EmbreeScene::build_ground() {
 void EmbreeScene::build_spheres() {
   detach(sphere_geom_);
   if (desc_.spheres.empty()) return;
-  RTCGeometry g = rtcNewGeometry(embree_device(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), desc_.spheres.size()));
+  RTCGeometry g = new_geometry(RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* v = static_cast<float*>(new_geometry_buffer(g, RTC_BUFFER_TYPE_VERTEX, RTC_FORMAT_FLOAT4, 4 * sizeof(float), desc_.spheres.size()));
   for (size_t i = 0; i < desc_.spheres.size(); ++i) {
     const Sphere& s = desc_.spheres[i];
     v[4 * i + 0] = s.centre.x;
@@ -105,10 +84,10 @@ void EmbreeScene::build_curves(const std::vector<Capsule>& capsules, const std::
     }
   }
   if (segments.empty()) return;
-  RTCGeometry g = rtcNewGeometry(embree_device(), RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), verts.size() / 4));
+  RTCGeometry g = new_geometry(RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+  auto* v = static_cast<float*>(new_geometry_buffer(g, RTC_BUFFER_TYPE_VERTEX, RTC_FORMAT_FLOAT4, 4 * sizeof(float), verts.size() / 4));
   std::copy(verts.begin(), verts.end(), v);
-  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), segments.size()));
+  auto* idx = static_cast<unsigned*>(new_geometry_buffer(g, RTC_BUFFER_TYPE_INDEX, RTC_FORMAT_UINT, sizeof(unsigned), segments.size()));
   std::copy(segments.begin(), segments.end(), idx);
   geom = attach(g, surface);
 }
@@ -122,14 +101,14 @@ void EmbreeScene::build_meshes() {
       mesh_geoms_.push_back(RTC_INVALID_GEOMETRY_ID);
       continue;
     }
-    RTCGeometry g = rtcNewGeometry(embree_device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    RTCGeometry g = new_geometry(RTC_GEOMETRY_TYPE_TRIANGLE);
     // Refit, not rebuild, when update() moves the vertices of the same mesh.
     rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_REFIT);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+    auto* v = static_cast<float*>(new_geometry_buffer(g, RTC_BUFFER_TYPE_VERTEX, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
                                                           mesh.positions.size()));
     for (size_t i = 0; i < mesh.positions.size(); ++i)
       for (int c = 0; c < 3; ++c) v[3 * i + size_t(c)] = mesh.positions[i][c];
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+    auto* idx = static_cast<unsigned*>(new_geometry_buffer(g, RTC_BUFFER_TYPE_INDEX, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
                                                                mesh.triangles.size()));
     for (size_t i = 0; i < mesh.triangles.size(); ++i)
       for (int c = 0; c < 3; ++c) idx[3 * i + size_t(c)] = mesh.triangles[i][c];
@@ -141,6 +120,8 @@ void EmbreeScene::build_meshes() {
 
 EmbreeScene::EmbreeScene(const SceneDesc& desc) : desc_(desc) {
   scene_ = rtcNewScene(embree_device());
+  check_embree("rtcNewScene");
+  STRIDER_CHECK(scene_ != nullptr, "rtcNewScene gave no scene");
   // LOW builds a two-level structure (one BVH per geometry), the only mode
   // where Embree honours per-geometry quality; with the DYNAMIC flag a body
   // that moves is refitted (0.16 ms for 20k triangles, against 2.3 ms for a
@@ -153,6 +134,7 @@ EmbreeScene::EmbreeScene(const SceneDesc& desc) : desc_(desc) {
   build_curves({}, desc_.fixed_curves, Surface::FixedCurve, fixed_curve_geom_, fixed_curves_);
   build_meshes();
   rtcCommitScene(scene_);
+  check_embree("rtcCommitScene");
 }
 
 bool EmbreeScene::same_topology(const SceneDesc& next) const {
@@ -179,17 +161,20 @@ void EmbreeScene::update(SceneDesc next) {
       if (mesh_geoms_[m] == RTC_INVALID_GEOMETRY_ID) continue;
       RTCGeometry g = rtcGetGeometry(scene_, mesh_geoms_[m]);
       auto* v = static_cast<float*>(rtcGetGeometryBufferData(g, RTC_BUFFER_TYPE_VERTEX, 0));
+      check_embree("rtcGetGeometryBufferData");
       const Mesh& mesh = desc_.meshes[m];
       for (size_t i = 0; i < mesh.positions.size(); ++i)
         for (int c = 0; c < 3; ++c) v[3 * i + size_t(c)] = mesh.positions[i][c];
       rtcUpdateGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0);
       rtcCommitGeometry(g);
+      check_embree("rtcCommitGeometry (refit)");
     }
   } else {
     desc_.meshes = std::move(next.meshes);
     build_meshes();
   }
   rtcCommitScene(scene_);
+  check_embree("rtcCommitScene (update)");
 }
 
 EmbreeScene::~EmbreeScene() {

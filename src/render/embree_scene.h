@@ -8,13 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "render/embree_device.h"
 #include "render/scene.h"
 
 namespace strider {
-
-// The shared device ("isa=avx2" where the CPU has it, else "sse4.2").
-RTCDevice embree_device();
-std::string embree_isa();
 
 enum class Surface : unsigned { Ground, Sphere, Curve, FixedCurve, Mesh };  // capsules and polylines are curves
 

@@ -40,7 +40,7 @@ Shard parse_shard(const std::string& text) {
   char slash = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &s.index, &slash, &s.count, &extra) != 3 || slash != '/' || s.count < 1 ||
       s.index < 1 || s.index > s.count)
-    fail(Where{"", 0, "--shard"}, "expected I/N with 1 <= I <= N (e.g. 2/4), found '" + text + "'");
+    fail(Where{"", 0, "batch.shard"}, "expected I/N with 1 <= I <= N (e.g. 2/4), found '" + text + "'");
   return s;
 }
 

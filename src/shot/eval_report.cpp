@@ -99,7 +99,7 @@ EvalReport write_eval_report(const EvalData& data, const std::vector<ModelEval>&
   for (int i = 0; i < count; ++i)
     if (data.windows.valid[size_t(i)] == length) full.push_back(i);
   int w = figure_window >= 0 ? figure_window : full.empty() ? count / 2 : full[full.size() / 2];
-  if (w >= count) fail(Where{"", 0, "--figure-window"}, "expected a window below " + std::to_string(count));
+  if (w >= count) fail(Where{"", 0, "eval.figure_window"}, "expected a window below " + std::to_string(count));
   const DatasetClip& clip = data.clips[size_t(data.windows.clip[size_t(w)])];
   std::string where = clip.name + ", frames " + std::to_string(data.windows.start[size_t(w)]) + "-" +
                       std::to_string(data.windows.start[size_t(w)] + length - 1);

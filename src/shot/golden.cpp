@@ -78,7 +78,7 @@ std::vector<std::string> golden_files(const std::filesystem::path& dir) {
 }
 
 GoldenReport run_golden(const std::vector<std::filesystem::path>& shots, const GoldenOptions& o) {
-  if (o.goldens.empty()) fail(Where{"", 0, "--goldens"}, "expected the folder of golden images");
+  if (o.goldens.empty()) fail(Where{"", 0, "golden.goldens"}, "expected the folder of golden images");
   GoldenReport report;
   const std::filesystem::path renders = o.report / "renders";
   std::string rows;

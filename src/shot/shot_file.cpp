@@ -175,7 +175,7 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
   std::string preset = ov.quality.empty() ? c.text(st, "shot", "quality", "preview") : ov.quality;
   if (preset != "preview" && preset != "final") {
     if (ov.quality.empty() && st.get("quality")) c.error(*st.get("quality"), "shot.quality", "expected preview or final, found '" + preset + "'");
-    fail(Where{"", 0, "--quality"}, "expected preview or final, found '" + preset + "'");
+    fail(Where{"", 0, "render.quality"}, "expected preview or final, found '" + preset + "'");
   }
   shot.quality = quality_preset(preset);
   if (const toml::node* n = st.get("size")) {

@@ -121,7 +121,7 @@ SynthesisReport write_synthesis_report(const std::vector<DatasetClip>& clips, co
     for (size_t i = 0; i < clips.size(); ++i)
       if (clips[i].features.frames() > clips[size_t(c)].features.frames()) c = int(i);
   }
-  if (c >= int(clips.size())) fail(Where{"", 0, "--figure-clip"}, "expected a clip index below " + std::to_string(clips.size()));
+  if (c >= int(clips.size())) fail(Where{"", 0, "report.figure_clip"}, "expected a clip index below " + std::to_string(clips.size()));
 
   // Requested (the clip's control) vs achieved, one plot per channel.
   const char* names[3] = {"sideways speed", "forward speed", "turn rate"};

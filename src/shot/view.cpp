@@ -22,9 +22,9 @@ namespace strider {
 std::vector<int> view_frames(const JointMotion& m, const ViewOptions& o) {
   int last = o.last < 0 ? m.frames() - 1 : o.last;
   if (o.first < 0 || o.first >= m.frames() || last >= m.frames() || last < o.first)
-    fail({m.source, 0, "--frames"}, "range " + std::to_string(o.first) + ":" + std::to_string(last) +
+    fail({m.source, 0, "view.frames"}, "range " + std::to_string(o.first) + ":" + std::to_string(last) +
                                         " is outside the clip's frames 0:" + std::to_string(m.frames() - 1));
-  if (!(o.fps > 0 && o.fps <= m.fps)) fail({"", 0, "--fps"}, "expected a rate in (0, " + std::to_string(int(m.fps)) + "]");
+  if (!(o.fps > 0 && o.fps <= m.fps)) fail({"", 0, "view.fps"}, "expected a rate in (0, " + std::to_string(int(m.fps)) + "]");
   int step = std::max(1, int(std::lround(m.fps / o.fps)));
   std::vector<int> out;
   for (int f = o.first; f <= last; f += step) out.push_back(f);
@@ -35,8 +35,8 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
   auto start = std::chrono::steady_clock::now();
   std::vector<int> frames = view_frames(m, o);
   if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
-    fail({"", 0, "--size"}, "expected a size between 16x16 and 8192x8192");
-  if (o.spp < 1 || o.spp > 4096) fail({"", 0, "--spp"}, "expected 1 to 4096 samples per pixel");
+    fail({"", 0, "view.size"}, "expected a size between 16x16 and 8192x8192");
+  if (o.spp < 1 || o.spp > 4096) fail({"", 0, "view.spp"}, "expected 1 to 4096 samples per pixel");
   std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path("renders") / m.name : o.out_dir;
 
   RenderSettings settings;

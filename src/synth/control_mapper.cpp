@@ -5,6 +5,7 @@
 #include <random>
 #include <string>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "nn/activations.h"
 
@@ -83,8 +84,8 @@ std::vector<nn::Param<float>*> ControlMapper::params() {
 
 void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z, Work& w) const {
   const int time = int(x.rows()) / batch, steps = time / c_.stride, frames = c_.frames();
-  if (x.cols() != kMapperChannels || time * batch != x.rows() || steps * c_.stride != time)
-    fail(Where{"", 0, "ControlMapper"}, "input must be (batch·T, 7) with T a multiple of " + std::to_string(c_.stride));
+  STRIDER_CHECK(x.cols() == kMapperChannels && time * batch == x.rows() && steps * c_.stride == time,
+                "mapper input must be (batch·T, 7) with T a multiple of the stride " + std::to_string(c_.stride));
   // Gather each step's frames and context: row b·S + s.
   w.acts.resize(layers_.size());
   w.pre.resize(layers_.size());

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "core/option_label.h"
 #include "core/log.h"
 #include "synth/training_run.h"
 
@@ -21,7 +22,7 @@ EvalData load_eval_data(const std::filesystem::path& dir, const DatasetOptions& 
     std::string subjects;
     for (auto& s : split.test) subjects += (subjects.empty() ? "" : ", ") + s;
     d.description = "test subjects " + subjects + " of " + dir.string();
-    if (ids.empty()) fail(Where{dir.string()}, "no clips of the test subjects (" + subjects + ") here; use --data to evaluate every clip of a folder");
+    if (ids.empty()) fail(Where{dir.string()}, "no clips of the test subjects (" + subjects + ") here; use " + option_label("eval.data") + " to evaluate every clip of a folder");
   }
   d.evaluated = ids;
   d.windows = make_windows(d.clips, ids);

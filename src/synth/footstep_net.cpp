@@ -155,7 +155,7 @@ FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, co
     x[k] = windows_of(xs[k], &n[k]);
     y[k] = windows_of(ys[k], &n_check);
   }
-  if (n[0] == 0) fail(Where{"", 0, "--data"}, "no training clips for the footstep network");
+  if (n[0] == 0) fail(Where{"", 0, "train.data"}, "no training clips for the footstep network");
   FootstepNet net(t.config);
   net.init(t.seed);
   net.in_norm.fit(x[0]);

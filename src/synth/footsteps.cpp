@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/check.h"
 #include "core/error.h"
 
 namespace strider {
@@ -15,7 +16,7 @@ Contacts feature_contacts(const Features& f) {
 }
 
 void set_feature_contacts(Features& f, const Contacts& c) {
-  if (int(c.size()) != f.frames()) fail(Where{"", 0, "contacts"}, "contact frames do not match the features");
+  STRIDER_CHECK(int(c.size()) == f.frames(), "one contact frame per feature frame");
   for (int t = 0; t < f.frames(); ++t)
     for (int j = 0; j < 4; ++j) f.row(t)[kFeatContacts + j] = c[size_t(t)][size_t(j)];
 }

@@ -123,7 +123,7 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
   const bool constrained = t.constraint_loss > 0;
   MapperData train = mapper_data(clips, regenerated, clips_with_role(clips, split, "train"), ae.norm, t.mirror, constrained);
   MapperData val = mapper_data(clips, regenerated, clips_with_role(clips, split, "validation"), ae.norm, false, true);
-  if (train.windows == 0) fail(Where{"", 0, "--data"}, "no training windows for the control mapper");
+  if (train.windows == 0) fail(Where{"", 0, "train.data"}, "no training windows for the control mapper");
 
   ControlMapperConfig mc = mapper_config_for(*ae.model, t.context);
   mc.latent_sigma = t.latent_sigma;
@@ -168,7 +168,7 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
         sum_constraint += c;
         loss += t.constraint_loss * c;
       }
-      if (!std::isfinite(loss)) fail(Where{t.out.string(), 0, "--lr"}, "training diverged (loss is not finite); lower the learning rate");
+      if (!std::isfinite(loss)) fail(Where{t.out.string(), 0, "train.lr"}, "training diverged (loss is not finite); lower the learning rate");
       ae.model->decode_input_gradient(dy, n, dz, *decoder_work);  // frozen: no gradients of its own
       for (auto* p : params) p->zero_grad();
       mapper.backward(dz, mapper_work);

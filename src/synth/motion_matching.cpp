@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/math.h"
 
@@ -97,7 +98,7 @@ int MotionMatcher::nearest(const std::vector<float>& query, bool with_pose) cons
 
 Features MotionMatcher::synthesize(const MatrixF& control, const Contacts& contacts, int* searches) const {
   const int n = int(control.rows());
-  if (int(contacts.size()) != n) fail(Where{"", 0, "contacts"}, "contact frames do not match the control");
+  STRIDER_CHECK(int(contacts.size()) == n, "one contact frame per control frame");
   Features out;
   out.fps = 60;
   out.values.assign(size_t(n) * kFeatures, 0.0);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/math.h"
 #include "nn/adam.h"
@@ -166,7 +167,8 @@ std::vector<int> window_starts(int frames, int window, int hop, int stride) {
 
 Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisOptions& o, const Contacts* given) {
   const int n = int(control.rows());
-  if (n < 1 || control.cols() != 3) fail(Where{"", 0, "control"}, "expected at least one frame of (sideways, forward, turn)");
+  STRIDER_CHECK(control.cols() == 3, "control rows are (sideways, forward, turn)");
+  if (n < 1) fail(Where{"", 0, "control"}, "expected at least one frame of (sideways, forward, turn)");
   if (o.window < 2 || o.hop < 1 || o.hop > o.window || o.overlap < 0 || 2 * o.overlap > o.window || o.phase < 0)
     fail(Where{"", 0, "synthesis options"}, "need 1 ≤ hop ≤ window and 0 ≤ overlap ≤ window / 2");
   const Autoencoder& ae = *p.autoencoder.model;
@@ -177,7 +179,7 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
   Synthesis out;
   out.footsteps = p.footsteps.predict(control);
   out.contacts = given ? *given : square_wave_contacts(out.footsteps, 0.0);
-  if (int(out.contacts.size()) != n) fail(Where{"", 0, "contacts"}, "contact frames do not match the control");
+  STRIDER_CHECK(int(out.contacts.size()) == n, "one contact frame per control frame");
 
   // Padded length: at least one window, a multiple of the stride; the tail
   // repeats the last frame, as the training windows do.

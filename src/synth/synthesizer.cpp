@@ -20,12 +20,12 @@ Synthesizer::Synthesizer(const std::string& kind, const SynthesizerPaths& paths)
     footsteps_ = load_footstep_net(steps);
     std::vector<DatasetClip> clips = load_clips(paths.data, paths.data_options);
     std::vector<int> train = clips_with_role(clips, paths.split, "train");
-    if (train.empty()) fail(Where{paths.data.string(), 0, "--data"}, "no training clips for the motion-matching database");
+    if (train.empty()) fail(Where{paths.data.string(), 0, "synthesizer.data"}, "no training clips for the motion-matching database");
     matcher_ = std::make_unique<MotionMatcher>(clips, train);
     log_info("motion matching over " + std::to_string(matcher_->frames()) + " frames (" + std::to_string(train.size()) +
              " training clips and their mirrors)");
   } else {
-    fail(Where{"", 0, "--model"}, "expected tae, convae or nn, found '" + kind + "'");
+    fail(Where{"", 0, "synthesizer.kind"}, "expected tae, convae or nn, found '" + kind + "'");
   }
 }
 

@@ -57,7 +57,7 @@ double reconstruction_loss(const Autoencoder& model, const WindowSet& windows, i
 }
 
 TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, const WindowSet& validation, const Normalization& norm) {
-  if (train.count() == 0) fail(Where{"", 0, "--data"}, "no training windows (check the split and the folder)");
+  if (train.count() == 0) fail(Where{"", 0, "train.data"}, "no training windows (check the split and the folder)");
   const std::string ctx = o.out.string();
   std::unique_ptr<Autoencoder> model = make_autoencoder(o.model, "model config");
   std::unique_ptr<Autoencoder::Workspace> work = model->make_workspace();
@@ -74,7 +74,7 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
   nlohmann::json log_rows = nlohmann::json::array();
   if (o.resume) {
     std::error_code ec;
-    if (!std::filesystem::exists(ckpt, ec)) fail(Where{ckpt.string(), 0, "--resume"}, "no checkpoint to resume from");
+    if (!std::filesystem::exists(ckpt, ec)) fail(Where{ckpt.string(), 0, "train.resume"}, "no checkpoint to resume from");
     Normalization saved;
     nlohmann::json st = load_checkpoint(ckpt, *model, saved);
     first_epoch = st.at("epoch").get<int>();
@@ -132,7 +132,7 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
       model->decode_backward(dy, count, dz, *work);
       model->encode_backward(dz, count, *work);
       loss += model->regularize();
-      if (!std::isfinite(loss)) fail(Where{ctx, 0, "--lr"}, "training diverged (loss is not finite); lower the learning rate");
+      if (!std::isfinite(loss)) fail(Where{ctx, 0, "train.lr"}, "training diverged (loss is not finite); lower the learning rate");
       adam.step(params);
       loss_sum += loss;
       trained_windows += count;

@@ -100,7 +100,7 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
       {"features " + (dir / "missing.bvh").string(), "missing.bvh: no such file"},
       {"features " + (dir / "absurd.bvh").string(), "absurd frame count"},
       {"features " + (dir / "nan.bvh").string(), "nan.bvh:"},
-      {"features " + (dir / "rig.bvh").string(), "unknown rig"},
+      {"features " + (dir / "rig.bvh").string(), "and pass it as --joint-map"},
       {"features " + (dir / "empty.amc").string(), "empty.asf"},
       {"features " + (dir / "notes.txt").string(), "no such file"},
   };

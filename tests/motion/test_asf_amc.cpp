@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/option_label.h"
 #include "motion/asf_amc.h"
 #include "test_support.h"
 
@@ -170,6 +171,15 @@ TEST(AsfAmc, FindsTheSubjectSkeleton) {
     std::string msg = e.what();
     EXPECT_NE(msg.find("35.asf"), std::string::npos) << msg;
     EXPECT_NE(msg.find("09.asf"), std::string::npos) << "must point subject 35 at 09.asf: " << msg;
-    EXPECT_NE(msg.find("--skeleton"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("motion.skeleton"), std::string::npos) << "names the option to set: " << msg;
   }
+  // The CLI labels the option with its flag (tools/cli_flags.cpp); the hint then names it.
+  set_option_label("motion.skeleton", "--skeleton");
+  try {
+    asf_for_amc(dir / "35_01.amc");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--skeleton " + (dir / "09.asf").string()), std::string::npos) << e.what();
+  }
+  set_option_label("motion.skeleton", "motion.skeleton");
 }

@@ -33,7 +33,7 @@ TEST(RigMap, UnknownRigListsTheJointsItCouldNotPlace) {
     EXPECT_NE(msg.find("custom.bvh"), std::string::npos) << msg;
     EXPECT_NE(msg.find("unknown rig"), std::string::npos) << msg;
     EXPECT_NE(msg.find("l_knee"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("--joint-map"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("load.joint_map"), std::string::npos) << "names the option to set (the CLI labels it --joint-map): " << msg;
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <sstream>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "motion/features.h"
@@ -138,7 +139,7 @@ TEST(ControlMapper, EachStepSeesItsFramesAndContextClampedAtTheEnds) {
   EXPECT_EQ(z1.row(0), z2.row(0)) << "step 0 covers frames 0-1 and context -1 (clamped to 0) and 2";
   EXPECT_EQ(z1.row(1), z2.row(1)) << "step 1 covers frames 1-4";
   EXPECT_NE(z1.row(2), z2.row(2));
-  EXPECT_THROW(m.forward(random_rows(5, kMapperChannels, 1), 1, z1, work), InputError) << "5 frames are not a multiple of the stride";
+  EXPECT_THROW(m.forward(random_rows(5, kMapperChannels, 1), 1, z1, work), InternalError) << "5 frames are not a multiple of the stride";
 }
 
 TEST(ControlMapper, WeightsFileRoundTripsAndNamesItsAutoencoder) {
