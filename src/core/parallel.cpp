@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -133,12 +135,57 @@ void set_thread_count(int n) {
   apply_pool_size(thread_count());
 }
 
-void parallel_for(long n, long grain, const std::function<void(long, long)>& body) {
+namespace {
+
+bool read_schedstat(uint64_t& run, uint64_t& wait) {
+  std::ifstream in("/proc/thread-self/schedstat");
+  return bool(in >> run >> wait);
+}
+
+constexpr double kContendedWaitShare = 0.25;
+
+}  // namespace
+
+bool contended_between(const std::string& earlier, const std::string& later) {
+  uint64_t r0 = 0, w0 = 0, r1 = 0, w1 = 0;
+  std::istringstream a(earlier), b(later);
+  if (!(a >> r0 >> w0) || !(b >> r1 >> w1) || r1 < r0 || w1 < w0) return false;
+  const double run = double(r1 - r0), wait = double(w1 - w0);
+  return run + wait > 0 && wait > kContendedWaitShare * (run + wait);
+}
+
+bool cpus_contended() {
+  // Sampled per thread at most every 50 ms: one small file read, so the
+  // answer costs nothing next to the loops that ask.
+  struct Sample {
+    bool readable = true, contended = false, started = false;
+    uint64_t run = 0, wait = 0;
+    std::chrono::steady_clock::time_point at;
+  };
+  thread_local Sample s;
+  const auto now = std::chrono::steady_clock::now();
+  if (!s.readable || (s.started && now - s.at < std::chrono::milliseconds(50))) return s.contended;
+  uint64_t run = 0, wait = 0;
+  if (!read_schedstat(run, wait)) {
+    s.readable = false;
+    return s.contended = false;
+  }
+  // A window in which the thread hardly asked for a CPU says nothing: keep the last answer.
+  if (s.started && (run - s.run) + (wait - s.wait) > 5'000'000)
+    s.contended = double(wait - s.wait) > kContendedWaitShare * double((run - s.run) + (wait - s.wait));
+  s.started = true;
+  s.run = run;
+  s.wait = wait;
+  s.at = now;
+  return s.contended;
+}
+
+void parallel_for(long n, long grain, const std::function<void(long, long)>& body, Chunks kind) {
   if (n <= 0) return;
   grain = std::max(1L, grain);
   const long chunks = (n + grain - 1) / grain;
   const int threads = thread_count();
-  if (chunks == 1 || threads == 1) {
+  if (chunks == 1 || threads == 1 || (kind == Chunks::Short && cpus_contended())) {
     for (long k = 0; k < chunks; ++k) body(k * grain, std::min(n, (k + 1) * grain));
     return;
   }

@@ -32,10 +32,26 @@ int thread_count();
 // default above). Call it before parallel work starts, or between stages.
 void set_thread_count(int n);
 
+// How long a loop's chunks run between the joins around it. Short: well
+// under a millisecond (matrix products, per-row network loops, hundreds of
+// joins per synthesis). On a machine whose CPUs are contended, a join waits
+// for whichever worker the kernel has just preempted, for a whole time
+// slice; loops of short chunks then run serially on the caller instead
+// (measured, docs/rendering.md "Threads"), which changes no result.
+enum class Chunks { Long, Short };
+
 // Calls body(begin, end) for the chunks [k·grain, min(n, (k+1)·grain)) of
 // [0, n), concurrently on the pool; returns when all are done. Nested calls
 // run on the same pool. grain < 1 counts as 1.
-void parallel_for(long n, long grain, const std::function<void(long begin, long end)>& body);
+void parallel_for(long n, long grain, const std::function<void(long begin, long end)>& body, Chunks chunks = Chunks::Long);
+
+// Whether the calling thread waits for a CPU: over the last ≥ 50 ms, more
+// than a quarter of the time it was runnable went waiting on a run queue
+// (Linux's /proc/thread-self/schedstat). False where that file is missing.
+bool cpus_contended();
+// The wait share from two schedstat readings ("RUN_NS WAIT_NS SLICES"):
+// the contention test above, apart from the clock and the file.
+bool contended_between(const std::string& earlier, const std::string& later);
 
 // The CPU quota, in whole CPUs rounded up, that the cgroups named in
 // `proc_self_cgroup` (the text of /proc/self/cgroup) set under the cgroup

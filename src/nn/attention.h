@@ -46,21 +46,24 @@ struct SelfAttention {
     qkv.forward(x, qkv_out);
     probs.resize(Eigen::Index(batch) * heads * time, time);
     att.resize(x.rows(), dim);
-    parallel_for(batch * heads, 1, [&](long bh0, long) {
-      const int bh = int(bh0), b = bh / heads, h = bh % heads;
-      auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
-      auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
-      auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
-      p.noalias() = (q * k.transpose()) * scale;
-      if (mask) p += *mask;
-      for (int r = 0; r < time; ++r) {
-        auto row = p.row(r);
-        T mx = row.maxCoeff();
-        row = (row.array() - mx).exp();
-        row /= row.sum();
-      }
-      att.block(b * time, h * dh, time, dh).noalias() = p * v;
-    });
+    parallel_for(
+        batch * heads, 1,
+        [&](long bh0, long) {
+          const int bh = int(bh0), b = bh / heads, h = bh % heads;
+          auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
+          auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
+          auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
+          p.noalias() = (q * k.transpose()) * scale;
+          if (mask) p += *mask;
+          for (int r = 0; r < time; ++r) {
+            auto row = p.row(r);
+            T mx = row.maxCoeff();
+            row = (row.array() - mx).exp();
+            row /= row.sum();
+          }
+          att.block(b * time, h * dh, time, dh).noalias() = p * v;
+        },
+        Chunks::Short);
     proj.forward(att, y);
   }
 
@@ -77,21 +80,24 @@ struct SelfAttention {
     const T scale = T(1) / std::sqrt(T(dh));
     backward_through(self.proj, c.att, dy, &datt);
     dqkv.resize(x.rows(), 3 * dim);
-    parallel_for(batch * heads, 1, [&](long bh0, long) {
-      const int bh = int(bh0), b = bh / heads, h = bh % heads;
-      auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
-      auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
-      auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
-      auto dout = datt.block(b * time, h * dh, time, dh);
-      dqkv.block(b * time, 2 * dim + h * dh, time, dh).noalias() = p.transpose() * dout;
-      Matrix<T> ds = dout * v.transpose();  // dP, then dS in place
-      for (int r = 0; r < time; ++r) {
-        T dot = ds.row(r).dot(p.row(r));
-        ds.row(r) = (ds.row(r).array() - dot) * p.row(r).array();
-      }
-      dqkv.block(b * time, h * dh, time, dh).noalias() = (ds * k) * scale;
-      dqkv.block(b * time, dim + h * dh, time, dh).noalias() = (ds.transpose() * q) * scale;
-    });
+    parallel_for(
+        batch * heads, 1,
+        [&](long bh0, long) {
+          const int bh = int(bh0), b = bh / heads, h = bh % heads;
+          auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
+          auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
+          auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
+          auto dout = datt.block(b * time, h * dh, time, dh);
+          dqkv.block(b * time, 2 * dim + h * dh, time, dh).noalias() = p.transpose() * dout;
+          Matrix<T> ds = dout * v.transpose();  // dP, then dS in place
+          for (int r = 0; r < time; ++r) {
+            T dot = ds.row(r).dot(p.row(r));
+            ds.row(r) = (ds.row(r).array() - dot) * p.row(r).array();
+          }
+          dqkv.block(b * time, h * dh, time, dh).noalias() = (ds * k) * scale;
+          dqkv.block(b * time, dim + h * dh, time, dh).noalias() = (ds.transpose() * q) * scale;
+        },
+        Chunks::Short);
     backward_through(self.qkv, x, dqkv, dx);
   }
 

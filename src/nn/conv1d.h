@@ -21,21 +21,24 @@ template <typename T>
 void im2col(const Matrix<T>& x, int batch, int kernel, Matrix<T>& cols) {
   const int rows = int(x.rows()), in = int(x.cols()), time = rows / batch, pad = (kernel - 1) / 2;
   cols.resize(rows, in * kernel);
-  parallel_for(rows, kRowGrain, [&](long r0, long r1) {
-    for (int r = int(r0); r < int(r1); ++r) {
-      const int b = r / time, t = r % time;
-      T* out = cols.row(r).data();
-      for (int k = 0; k < kernel; ++k) {
-        const int s = t + k - pad;
-        if (s < 0 || s >= time) {
-          for (int i = 0; i < in; ++i) out[i * kernel + k] = T(0);
-        } else {
-          const T* src = x.row(b * time + s).data();
-          for (int i = 0; i < in; ++i) out[i * kernel + k] = src[i];
+  parallel_for(
+      rows, kRowGrain,
+      [&](long r0, long r1) {
+        for (int r = int(r0); r < int(r1); ++r) {
+          const int b = r / time, t = r % time;
+          T* out = cols.row(r).data();
+          for (int k = 0; k < kernel; ++k) {
+            const int s = t + k - pad;
+            if (s < 0 || s >= time) {
+              for (int i = 0; i < in; ++i) out[i * kernel + k] = T(0);
+            } else {
+              const T* src = x.row(b * time + s).data();
+              for (int i = 0; i < in; ++i) out[i * kernel + k] = src[i];
+            }
+          }
         }
-      }
-    }
-  });
+      },
+      Chunks::Short);
 }
 
 // The adjoint of im2col: x[b, s, i] = Σ over (t, k) with t+k−P = s of cols[b·T+t, i·K+k].
@@ -43,18 +46,21 @@ template <typename T>
 void col2im(const Matrix<T>& cols, int batch, int kernel, int in, Matrix<T>& x) {
   const int rows = int(cols.rows()), time = rows / batch, pad = (kernel - 1) / 2;
   x.setZero(rows, in);
-  parallel_for(rows, kRowGrain, [&](long r0, long r1) {
-    for (int r = int(r0); r < int(r1); ++r) {  // gather form: each output row is written by one task
-      const int b = r / time, s = r % time;
-      T* dst = x.row(r).data();
-      for (int k = 0; k < kernel; ++k) {
-        const int t = s - k + pad;
-        if (t < 0 || t >= time) continue;
-        const T* src = cols.row(b * time + t).data();
-        for (int i = 0; i < in; ++i) dst[i] += src[i * kernel + k];
-      }
-    }
-  });
+  parallel_for(
+      rows, kRowGrain,
+      [&](long r0, long r1) {
+        for (int r = int(r0); r < int(r1); ++r) {  // gather form: each output row is written by one task
+          const int b = r / time, s = r % time;
+          T* dst = x.row(r).data();
+          for (int k = 0; k < kernel; ++k) {
+            const int t = s - k + pad;
+            if (t < 0 || t >= time) continue;
+            const T* src = cols.row(b * time + t).data();
+            for (int i = 0; i < in; ++i) dst[i] += src[i * kernel + k];
+          }
+        }
+      },
+      Chunks::Short);
 }
 
 template <typename T>

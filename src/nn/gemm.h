@@ -24,23 +24,26 @@ template <typename T, typename A, typename B>
 void gemm_nt(const A& a, const B& b, Matrix<T>& c) {
   c.resize(a.rows(), b.rows());
   const double flops = double(a.rows()) * double(a.cols()) * double(b.rows());
-  parallel_for(long(a.rows()), gemm_grain(long(a.rows()), flops),
-               [&](long r0, long r1) { c.middleRows(r0, r1 - r0).noalias() = a.middleRows(r0, r1 - r0) * b.transpose(); });
+  parallel_for(
+      long(a.rows()), gemm_grain(long(a.rows()), flops),
+      [&](long r0, long r1) { c.middleRows(r0, r1 - r0).noalias() = a.middleRows(r0, r1 - r0) * b.transpose(); }, Chunks::Short);
 }
 
 template <typename T, typename A, typename B>
 void gemm_nn(const A& a, const B& b, Matrix<T>& c) {
   c.resize(a.rows(), b.cols());
   const double flops = double(a.rows()) * double(a.cols()) * double(b.cols());
-  parallel_for(long(a.rows()), gemm_grain(long(a.rows()), flops),
-               [&](long r0, long r1) { c.middleRows(r0, r1 - r0).noalias() = a.middleRows(r0, r1 - r0) * b; });
+  parallel_for(
+      long(a.rows()), gemm_grain(long(a.rows()), flops),
+      [&](long r0, long r1) { c.middleRows(r0, r1 - r0).noalias() = a.middleRows(r0, r1 - r0) * b; }, Chunks::Short);
 }
 
 template <typename T, typename A, typename B>
 void gemm_tn_add(const A& a, const B& b, Matrix<T>& c) {
   const double flops = double(a.rows()) * double(a.cols()) * double(b.cols());
-  parallel_for(long(c.rows()), gemm_grain(long(c.rows()), flops),
-               [&](long r0, long r1) { c.middleRows(r0, r1 - r0).noalias() += a.middleCols(r0, r1 - r0).transpose() * b; });
+  parallel_for(
+      long(c.rows()), gemm_grain(long(c.rows()), flops),
+      [&](long r0, long r1) { c.middleRows(r0, r1 - r0).noalias() += a.middleCols(r0, r1 - r0).transpose() * b; }, Chunks::Short);
 }
 
 }  // namespace strider::nn

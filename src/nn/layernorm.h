@@ -32,16 +32,19 @@ struct LayerNorm {
     xhat.resize(n, c);
     rstd.resize(n);
     y.resize(n, c);
-    parallel_for(long(n), kRowGrain, [&](long r0, long r1) {
-      for (Eigen::Index r = r0; r < r1; ++r) {
-        T mean = x.row(r).mean();
-        T var = (x.row(r).array() - mean).square().mean();
-        T rs = T(1) / std::sqrt(var + eps);
-        rstd[r] = rs;
-        xhat.row(r) = (x.row(r).array() - mean) * rs;
-        y.row(r) = xhat.row(r).cwiseProduct(gamma.value.row(0)) + beta.value.row(0);
-      }
-    });
+    parallel_for(
+        long(n), kRowGrain,
+        [&](long r0, long r1) {
+          for (Eigen::Index r = r0; r < r1; ++r) {
+            T mean = x.row(r).mean();
+            T var = (x.row(r).array() - mean).square().mean();
+            T rs = T(1) / std::sqrt(var + eps);
+            rstd[r] = rs;
+            xhat.row(r) = (x.row(r).array() - mean) * rs;
+            y.row(r) = xhat.row(r).cwiseProduct(gamma.value.row(0)) + beta.value.row(0);
+          }
+        },
+        Chunks::Short);
   }
   void backward(const Matrix<T>& dy, Matrix<T>& dx, const Cache& cache) {
     gamma.grad.row(0) += dy.cwiseProduct(cache.xhat).colwise().sum();
@@ -53,13 +56,16 @@ struct LayerNorm {
     const Vector<T>& rstd = cache.rstd;
     const Eigen::Index n = dy.rows(), c = dy.cols();
     dx.resize(n, c);
-    parallel_for(long(n), kRowGrain, [&](long r0, long r1) {
-      for (Eigen::Index r = r0; r < r1; ++r) {
-        auto g = (dy.row(r).cwiseProduct(gamma.value.row(0))).array();
-        T mg = g.mean(), mgx = (g * xhat.row(r).array()).mean();
-        dx.row(r) = (g - mg - xhat.row(r).array() * mgx) * rstd[r];
-      }
-    });
+    parallel_for(
+        long(n), kRowGrain,
+        [&](long r0, long r1) {
+          for (Eigen::Index r = r0; r < r1; ++r) {
+            auto g = (dy.row(r).cwiseProduct(gamma.value.row(0))).array();
+            T mg = g.mean(), mgx = (g * xhat.row(r).array()).mean();
+            dx.row(r) = (g - mg - xhat.row(r).array() * mgx) * rstd[r];
+          }
+        },
+        Chunks::Short);
   }
 };
 

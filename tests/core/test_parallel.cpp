@@ -1,5 +1,3 @@
-#include "core/parallel.h"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -7,8 +5,10 @@
 #include <fstream>
 #include <mutex>
 #include <set>
+#include <vector>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "test_support.h"
 
 using namespace strider;
@@ -60,9 +60,10 @@ TEST(Parallel, ForVisitsEveryIndexOnceInChunksThatDoNotDependOnThreads) {
 
 TEST(Parallel, ErrorsInsideTheLoopReachTheCaller) {
   Threads t(2);
-  EXPECT_THROW(parallel_for(100, 1, [](long b, long) {
-                 if (b == 37) fail("chunk 37");
-               }),
+  EXPECT_THROW(parallel_for(100, 1,
+                            [](long b, long) {
+                              if (b == 37) fail("chunk 37");
+                            }),
                InputError);
 }
 
@@ -118,4 +119,33 @@ TEST(Parallel, CgroupQuotasAreReadAsSlurmAndKubernetesSetThem) {
   EXPECT_EQ(cgroup_cpu_quota("4:cpu,cpuacct:/free\n", root.string()), 0);
   EXPECT_EQ(cgroup_cpu_quota("", root.string()), 0);
   EXPECT_EQ(cgroup_cpu_quota("garbage without colons\n0::/missing/dir\n", root.string()), 0);
+}
+
+// Loops of short chunks go serial when the caller waits for a CPU more than
+// a quarter of the time it is runnable (schedstat: run ns, wait ns, slices).
+TEST(Parallel, ContentionIsTheShareOfRunnableTimeSpentWaiting) {
+  EXPECT_FALSE(contended_between("1000 0 1", "2000 0 2")) << "never waited";
+  EXPECT_FALSE(contended_between("0 0 0", "1000 200 3")) << "waited 1/6 of the time";
+  EXPECT_TRUE(contended_between("0 0 0", "1000 500 3")) << "waited 1/3 of the time";
+  EXPECT_TRUE(contended_between("5000 7000 9", "6000 9000 12")) << "counts only what changed";
+  EXPECT_FALSE(contended_between("garbage", "1000 500 3"));
+  EXPECT_FALSE(contended_between("2000 0 1", "1000 500 3")) << "a counter that went back";
+}
+
+// Whether it goes serial or not, a loop of short chunks gives the same result.
+TEST(Parallel, ShortChunksGiveTheSameResultEitherWay) {
+  std::vector<long> a(1000, 0), b(1000, 0);
+  parallel_for(
+      1000, 7,
+      [&](long i0, long i1) {
+        for (long i = i0; i < i1; ++i) a[size_t(i)] = i * i + i0;
+      },
+      Chunks::Short);
+  parallel_for(
+      1000, 7,
+      [&](long i0, long i1) {
+        for (long i = i0; i < i1; ++i) b[size_t(i)] = i * i + i0;
+      },
+      Chunks::Long);
+  EXPECT_EQ(a, b);
 }
