@@ -65,7 +65,7 @@ add_executable(strider tools/strider_main.cpp tools/cli_flags.cpp tools/cli_mode
 target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_shot)
 
-add_executable(strider-bench tools/strider_bench.cpp tools/bench_nn.cpp tools/bench_footsteps.cpp tools/bench_synth.cpp tools/bench_body.cpp tools/bench_shot.cpp tools/bench_threads.cpp)
+add_executable(strider-bench tools/strider_bench.cpp tools/cli_flags.cpp tools/bench_nn.cpp tools/bench_footsteps.cpp tools/bench_synth.cpp tools/bench_body.cpp tools/bench_shot.cpp tools/bench_threads.cpp)
 target_include_directories(strider-bench PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider-bench PRIVATE strider_shot)
 

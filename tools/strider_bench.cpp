@@ -28,6 +28,7 @@
 #include "tools/bench_shot.h"
 #include "tools/bench_synth.h"
 #include "tools/bench_threads.h"
+#include "tools/cli_flags.h"
 #include "motion/contacts.h"
 #include "motion/load.h"
 #include "render/embree_scene.h"
@@ -143,6 +144,7 @@ int bench_contacts(const std::string& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  label_options_with_cli_flags();
   CLI::App app{"strider-bench: performance figures (printed, not asserted)"};
   app.require_subcommand(1);
   app.fallthrough();

@@ -52,14 +52,14 @@ struct WindowDecoder {
   const std::vector<int>& starts;
   int window, stride;
   std::vector<float> coef;
-  std::unique_ptr<Autoencoder::Workspace> ws = ae.make_workspace();
+  Autoencoder::Workspace& ws;
   MatrixF zw, y, dy, dzw;
 
   void decode(const MatrixF& z, MatrixF& seq) {
     const int windows = int(starts.size()), steps = window / stride;
     zw.resize(Eigen::Index(windows) * steps, z.cols());
     for (int w = 0; w < windows; ++w) zw.middleRows(Eigen::Index(w) * steps, steps) = z.middleRows(starts[size_t(w)] / stride, steps);
-    ae.decode(zw, windows, y, *ws, nullptr);
+    ae.decode(zw, windows, y, ws, nullptr);
     MatrixF raw = y;
     norm.invert(raw);
     seq = MatrixF::Zero(z.rows() * stride, raw.cols());
@@ -79,7 +79,7 @@ struct WindowDecoder {
         for (Eigen::Index k = 0; k < y.cols(); ++k)
           dy(Eigen::Index(w) * window + i, k) = c * dseq(starts[size_t(w)] + i, k) * norm.std[size_t(k)];
       }
-    ae.decode_input_gradient(dy, windows, dzw, *ws);
+    ae.decode_input_gradient(dy, windows, dzw, ws);
     dz = MatrixF::Zero(Eigen::Index(dseq.rows() / stride), dzw.cols());
     for (int w = 0; w < windows; ++w) dz.middleRows(starts[size_t(w)] / stride, steps) += dzw.middleRows(Eigen::Index(w) * steps, steps);
   }
@@ -125,6 +125,25 @@ void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const Constr
 }
 
 }  // namespace
+
+std::unique_ptr<SynthesisWork> SynthesisWorkPool::take(const Autoencoder& model) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!free_.empty()) {
+      std::unique_ptr<SynthesisWork> w = std::move(free_.back());
+      free_.pop_back();
+      return w;
+    }
+  }
+  auto w = std::make_unique<SynthesisWork>();
+  w->decoder = model.make_workspace();
+  return w;
+}
+
+void SynthesisWorkPool::give_back(std::unique_ptr<SynthesisWork> work) {
+  std::lock_guard lock(mutex_);
+  free_.push_back(std::move(work));
+}
 
 Pipeline load_pipeline(const std::filesystem::path& mapper, const std::filesystem::path& footsteps) {
   Pipeline p;
@@ -195,8 +214,10 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
   }
   p.autoencoder.norm.apply(rows);
   MatrixF z;
-  ControlMapper::Work mapper_work;
-  p.mapper.mapper.forward(mapper_inputs(rows), 1, z, mapper_work);
+  // Returned to the pool when this call ends, however it ends.
+  auto give_back = [&p](SynthesisWork* w) { p.work->give_back(std::unique_ptr<SynthesisWork>(w)); };
+  std::unique_ptr<SynthesisWork, decltype(give_back)> work(p.work->take(ae).release(), give_back);
+  p.mapper.mapper.forward(mapper_inputs(rows), 1, z, work->mapper);
   if (o.extra_latent_sigma > 0) {
     MatrixF raw = z;
     smooth_time(raw, 1, o.extra_latent_sigma / stride, z);
@@ -210,8 +231,13 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
     int a = (o.overlap > 0 ? next : next - 2) - lead, b = (o.overlap > 0 ? e : next + 2) - lead;
     if (a < n && b > 0) out.blends.push_back({std::max(a, 0), std::min(b, n)});
   }
-  WindowDecoder dec{
-      ae, p.autoencoder.norm, out.window_starts, o.window, stride, blend_coefficients(out.window_starts, o.window, o.overlap, padded)};
+  WindowDecoder dec{ae,
+                    p.autoencoder.norm,
+                    out.window_starts,
+                    o.window,
+                    stride,
+                    blend_coefficients(out.window_starts, o.window, o.overlap, padded),
+                    *work->decoder};
   MatrixF seq;
   auto t0 = std::chrono::steady_clock::now();
   dec.decode(z, seq);

@@ -21,6 +21,8 @@
 // call keeps its own workspaces), so one pipeline serves many threads.
 #pragma once
 #include <filesystem>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,11 +37,33 @@
 
 namespace strider {
 
+// The working buffers of one synthesis call (the networks hold only weights).
+struct SynthesisWork {
+  ControlMapper::Work mapper;
+  std::unique_ptr<Autoencoder::Workspace> decoder;
+};
+
+// Buffers a pipeline lends to its calls: a call takes one (or makes one) and
+// gives it back, so repeated calls reuse memory the first one touched (a
+// 10 s TAE synthesis keeps about 15 MB of caches; touched afresh each call,
+// the page faults cost more than the blending). Concurrent calls each get
+// their own; the lock guards only the hand-over.
+class SynthesisWorkPool {
+ public:
+  std::unique_ptr<SynthesisWork> take(const Autoencoder& model);
+  void give_back(std::unique_ptr<SynthesisWork> work);
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<SynthesisWork>> free_;
+};
+
 struct Pipeline {
   std::string name;  // "tae" | "convae" (the autoencoder's kind)
   ModelFile autoencoder;
   MapperFile mapper;
   FootstepNet footsteps{FootstepNetConfig{}};
+  std::unique_ptr<SynthesisWorkPool> work = std::make_unique<SynthesisWorkPool>();
 };
 
 // The mapper's file names its autoencoder; FootstepNet is separate.
