@@ -11,6 +11,7 @@
 #pragma once
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "core/parallel.h"
@@ -38,6 +39,13 @@ struct SelfAttention {
 
   // The (T, dh) block of sequence b starting at column `col`.
   static auto head(const Matrix<T>& m, int b, int col, int time, int dh) { return m.block(Eigen::Index(b) * time, col, time, dh); }
+  // Pair bh = b·H + h: its Q, K, V blocks (T, dh) and its probabilities (T, T).
+  template <class Probs>
+  static auto head_blocks(const Matrix<T>& qkv_out, Probs& probs, int bh, int heads, int dim, int time) {
+    const int b = bh / heads, h = bh % heads, dh = dim / heads;
+    return std::tuple{head(qkv_out, b, h * dh, time, dh), head(qkv_out, b, dim + h * dh, time, dh),
+                      head(qkv_out, b, 2 * dim + h * dh, time, dh), probs.block(Eigen::Index(bh) * time, 0, time, time)};
+  }
 
   void forward(const Matrix<T>& x, int batch, Matrix<T>& y, Cache& c) const {
     Matrix<T>&qkv_out = c.qkv_out, &probs = c.probs, &att = c.att;
@@ -50,9 +58,7 @@ struct SelfAttention {
         batch * heads, 1,
         [&](long bh0, long) {
           const int bh = int(bh0), b = bh / heads, h = bh % heads;
-          auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
-          auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
-          auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
+          auto [q, k, v, p] = head_blocks(qkv_out, probs, bh, heads, dim, time);
           p.noalias() = (q * k.transpose()) * scale;
           if (mask) p += *mask;
           for (int r = 0; r < time; ++r) {
@@ -84,9 +90,7 @@ struct SelfAttention {
         batch * heads, 1,
         [&](long bh0, long) {
           const int bh = int(bh0), b = bh / heads, h = bh % heads;
-          auto q = head(qkv_out, b, 0 * dim + h * dh, time, dh), k = head(qkv_out, b, dim + h * dh, time, dh);
-          auto v = head(qkv_out, b, 2 * dim + h * dh, time, dh);
-          auto p = probs.block(Eigen::Index(bh) * time, 0, time, time);
+          const auto [q, k, v, p] = head_blocks(qkv_out, probs, bh, heads, dim, time);
           auto dout = datt.block(b * time, h * dh, time, dh);
           dqkv.block(b * time, 2 * dim + h * dh, time, dh).noalias() = p.transpose() * dout;
           Matrix<T> ds = dout * v.transpose();  // dP, then dS in place
