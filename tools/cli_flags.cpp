@@ -8,6 +8,7 @@ namespace strider {
 
 void label_options_with_cli_flags() {
   static const std::pair<const char*, const char*> kFlags[] = {
+      {"batch.fail_fast", "--fail-fast"},
       {"batch.shard", "--shard"},
       {"eval.data", "--data"},
       {"eval.figure_window", "--figure-window"},

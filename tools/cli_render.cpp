@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/text.h"
 #include "render/embree_scene.h"
 #include "shot/batch.h"
 #include "shot/golden.h"
@@ -26,8 +27,7 @@ void add_override_options(CLI::App* c, OverrideArgs& a) {
   c->add_option("--size", a.size, "panel size WIDTHxHEIGHT, overrides the preset");
   c->add_option("--spp", a.ov.spp, "camera samples per pixel, overrides the preset")->check(CLI::Range(1, 4096));
   c->add_option("--fps", a.ov.fps, "rendered frames per second (the motion is 60 fps)")->check(CLI::Range(1.0, 60.0));
-  c->add_option("--seconds", a.ov.seconds, "render only the first SECONDS of each shot (quick looks, tests)")
-      ->check(CLI::PositiveNumber);
+  c->add_option("--seconds", a.ov.seconds, "render only the first SECONDS of each shot (quick looks, tests)")->check(CLI::PositiveNumber);
   c->add_option("--models", a.models, "folder with the shipped weights (default: models/)");
   c->add_option("--data", a.data, "CMU clips for the motion-matching baseline (default: ../shared/mocap/cmu)");
 }
@@ -35,12 +35,7 @@ void add_override_options(CLI::App* c, OverrideArgs& a) {
 ShotOverrides overrides_of(OverrideArgs& a) {
   ShotOverrides ov = a.ov;
   ov.quality = a.quality;
-  if (!a.size.empty()) {
-    char x = 0;
-    if (std::sscanf(a.size.c_str(), "%d%c%d", &ov.width, &x, &ov.height) != 3 || (x != 'x' && x != 'X') || ov.width < 16 ||
-        ov.height < 16 || ov.width > 8192 || ov.height > 8192)
-      fail({"", 0, "--size"}, "expected WIDTHxHEIGHT between 16x16 and 8192x8192, found '" + a.size + "'");
-  }
+  if (!a.size.empty()) parse_image_size(a.size, {"", 0, "--size"}, ov.width, ov.height);
   return ov;
 }
 
@@ -67,17 +62,23 @@ std::function<bool()> add_render_commands(CLI::App& app) {
   struct BatchArgs {
     std::string manifest, out, shard;
     int jobs = 1;
-    bool force = false;
+    bool force = false, fail_fast = false;
     OverrideArgs o;
   };
   auto b = std::make_shared<BatchArgs>();
   auto* bc = app.add_subcommand("batch", "render a manifest's shots, skipping up-to-date ones; --shard for clusters (docs/shots.md)");
-  bc->add_option("MANIFEST", b->manifest, "batch manifest (.toml): [[shot]] file = ... or glob = ...")->required()->check(CLI::ExistingFile);
+  bc->add_option("MANIFEST", b->manifest, "batch manifest (.toml): [[shot]] file = ... or glob = ...")
+      ->required()
+      ->check(CLI::ExistingFile);
   bc->add_option("-o,--out", b->out, "output root (default: the manifest's `out`, else renders/batch)");
-  bc->add_option("--shard", b->shard, "I/N: render the I-th of N deterministic slices (1-based), e.g. "
-                                      "$((SLURM_ARRAY_TASK_ID+1))/N or $((JOB_COMPLETION_INDEX+1))/N");
-  bc->add_option("--jobs", b->jobs, "shots rendered at once (each also uses every core)")->default_val(1)->check(CLI::Range(1, 64));
+  bc->add_option("--shard", b->shard,
+                 "I/N: render the I-th of N deterministic slices (1-based), e.g. "
+                 "$((SLURM_ARRAY_TASK_ID+1))/N or $((JOB_COMPLETION_INDEX+1))/N");
+  bc->add_option("--jobs", b->jobs, "shots rendered at once (they share the one thread pool and the loaded synthesizers)")
+      ->default_val(1)
+      ->check(CLI::Range(1, 64));
   bc->add_flag("--force", b->force, "render even the shots whose outputs are up to date");
+  bc->add_flag("--fail-fast", b->fail_fast, "render nothing when a shot file cannot be read (default: report it, render the others)");
   add_override_options(bc, b->o);
 
   struct GoldenArgs {
@@ -88,16 +89,19 @@ std::function<bool()> add_render_commands(CLI::App& app) {
     OverrideArgs o;
   };
   auto g = std::make_shared<GoldenArgs>();
-  auto* gc = app.add_subcommand("golden", "golden-image tests of shots (your models too): render, compare with stored images, "
-                                          "report diffs (docs/shots.md)");
+  auto* gc = app.add_subcommand("golden",
+                                "golden-image tests of shots (your models too): render, compare with stored images, "
+                                "report diffs (docs/shots.md)");
   gc->add_option("SHOTS", g->shots, "shot files to render and compare")->required()->check(CLI::ExistingFile);
   gc->add_option("--goldens", g->goldens, "folder of golden images: GOLDENS/SHOT_NAME/...")->required();
   gc->add_option("--report", g->report, "renders, diffs and index.html go here")->default_val(g->report);
   gc->add_flag("--update-goldens", g->update, "write the goldens from this render (also: STRIDER_UPDATE_GOLDENS=1)");
   gc->add_option("--threshold", g->g.pixel_threshold, "a pixel fails when a channel differs by more (0-255)")
-      ->default_val(g->g.pixel_threshold)->check(CLI::Range(0, 255));
+      ->default_val(g->g.pixel_threshold)
+      ->check(CLI::Range(0, 255));
   gc->add_option("--fail-share", g->g.max_failing_share, "a file fails when more than this share of pixels fail")
-      ->default_val(g->g.max_failing_share)->check(CLI::Range(0.0, 1.0));
+      ->default_val(g->g.max_failing_share)
+      ->check(CLI::Range(0.0, 1.0));
   add_override_options(gc, g->o);
 
   return [r, rc, b, bc, g, gc]() {
@@ -115,8 +119,8 @@ std::function<bool()> add_render_commands(CLI::App& app) {
         log_info("updated " + std::to_string(rep.updated) + " goldens in " + g->goldens);
         return true;
       }
-      const std::string summary = std::to_string(rep.files.size() - size_t(rep.failed)) + " of " +
-                                  std::to_string(rep.files.size()) + " golden images match; report " + rep.index.string();
+      const std::string summary = std::to_string(rep.files.size() - size_t(rep.failed)) + " of " + std::to_string(rep.files.size()) +
+                                  " golden images match; report " + rep.index.string();
       if (rep.failed > 0) fail(summary);
       log_info(summary);
       return true;
@@ -129,8 +133,8 @@ std::function<bool()> add_render_commands(CLI::App& app) {
       ShotResult res = render_shot(shot, opts);
       char buf[320];
       std::snprintf(buf, sizeof buf, "wrote %s/: %d frames x %d panels in %.1f s (prepare %.1f s, trace %.1f s, video %.1f s; Embree %s)",
-                    res.dir.string().c_str(), res.frames, res.panels, res.timings.total, res.timings.prepare,
-                    res.timings.trace, res.timings.video, embree_isa().c_str());
+                    res.dir.string().c_str(), res.frames, res.panels, res.timings.total, res.timings.prepare, res.timings.trace,
+                    res.timings.video, embree_isa().c_str());
       log_info(buf);
       return true;
     }
@@ -141,6 +145,7 @@ std::function<bool()> add_render_commands(CLI::App& app) {
       opts.out_root = b->out;
       opts.jobs = b->jobs;
       opts.force = b->force;
+      opts.fail_fast = b->fail_fast;
       opts.shard = parse_shard(b->shard);
       BatchReport rep = run_batch(b->manifest, opts);
       log_info("batch: " + std::to_string(rep.rendered) + " rendered, " + std::to_string(rep.skipped) + " up to date, " +

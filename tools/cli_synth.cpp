@@ -19,9 +19,9 @@ namespace strider::cli {
 void add_constrain_options(CLI::App* c, ConstrainOptions& o) {
   c->add_flag("!--no-constrain", o.enabled, "the raw pipeline: no constrained refinement of the latent (docs/synthesis.md)");
   c->add_option("--constrain-iterations", o.iterations, "Adam steps of the constrained refinement")
-      ->default_val(o.iterations)->check(CLI::NonNegativeNumber);
-  c->add_option("--constrain-step", o.step, "Adam step of the constrained refinement")->default_val(o.step)
-      ->check(CLI::PositiveNumber);
+      ->default_val(o.iterations)
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--constrain-step", o.step, "Adam step of the constrained refinement")->default_val(o.step)->check(CLI::PositiveNumber);
   std::string names;
   for (const ConstraintTermInfo& t : kConstraintTerms) names += std::string(names.empty() ? "" : ", ") + t.name;
   c->add_option_function<std::vector<std::string>>(
@@ -41,9 +41,8 @@ std::string describe_refinement(const Synthesis& s, const ConstrainOptions& o) {
                 "constrained refinement, %d iterations in %.0f ms: foot skate %.2f → %.2f cm²/frame², hips off the root "
                 "%.2f → %.2f cm², planted feet hovering %.2f → %.2f cm², facing %.4f → %.4f, root channels %.3f → %.3f, "
                 "bones %.2f → %.2f cm²",
-                o.iterations, s.refine_ms, s.before.skate, s.after.skate, s.before.hips, s.after.hips, s.before.lift,
-                s.after.lift, s.before.facing,
-                s.after.facing, s.before.root, s.after.root, s.before.bones, s.after.bones);
+                o.iterations, s.refine_ms, s.before.skate, s.after.skate, s.before.hips, s.after.hips, s.before.lift, s.after.lift,
+                s.before.facing, s.after.facing, s.before.root, s.after.root, s.before.bones, s.after.bones);
   return buf;
 }
 
@@ -57,17 +56,21 @@ std::function<bool()> add_synth_command(CLI::App& app) {
   auto* c = app.add_subcommand("synth", "synthesize motion from a control script (docs/synthesis.md)");
   c->add_option("SCRIPT", a->script, "control script (.toml, docs/control.md)")->required();
   c->add_option("--model", a->model, "tae (TransformerAE pipeline), convae (ConvAE pipeline) or nn (motion matching)")
-      ->default_val(a->model)->check(CLI::IsMember({"tae", "convae", "nn"}));
+      ->default_val(a->model)
+      ->check(CLI::IsMember({"tae", "convae", "nn"}));
   c->add_option("--models", a->models, "folder with footsteps.safetensors and the *_mapper.safetensors")->default_val(a->models);
-  c->add_option("-o,--out", a->out, "output .npz (numpy: features, joints, contacts) or .bvh (Blender); "
-                                    "default renders/SCRIPT_MODEL.npz");
+  c->add_option("-o,--out", a->out,
+                "output .npz (numpy: features, joints, contacts) or .bvh (Blender); "
+                "default renders/SCRIPT_MODEL.npz");
   c->add_option("--data", a->data, "clips for the motion-matching database (--model nn)")->default_val(a->data);
   c->add_option("--hop", a->synth.hop, "frames between decoder windows")->default_val(a->synth.hop)->check(CLI::PositiveNumber);
   c->add_option("--overlap", a->synth.overlap, "blend frames at window edges (0: hard cuts)")
-      ->default_val(a->synth.overlap)->check(CLI::NonNegativeNumber);
+      ->default_val(a->synth.overlap)
+      ->check(CLI::NonNegativeNumber);
   c->add_flag("--no-lock-feet", a->raw, "the network's raw output: no foot locking (docs/synthesis.md)");
   c->add_option("--extra-latent-sigma", a->synth.extra_latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
-      ->default_val(0)->check(CLI::NonNegativeNumber);
+      ->default_val(0)
+      ->check(CLI::NonNegativeNumber);
   add_constrain_options(c, a->synth.constrain);
   return [a, c]() {
     if (!*c) return false;
@@ -100,12 +103,21 @@ std::function<bool()> add_synth_command(CLI::App& app) {
     if (ext == ".npz") {
       write_motion_npz(out, motion, s.features);
     } else {
-      write_bvh(out, joints_to_clip(motion));
+      // BVH keeps each bone's length fixed, synthesized joints do not: say how far the file is from the motion.
+      Clip clip = joints_to_clip(motion);
+      write_bvh(out, clip);
+      FitError e = fit_error(clip, motion);
+      char fit[160];
+      std::snprintf(fit, sizeof fit,
+                    "%s keeps fixed bone lengths: its joints are %.1f mm from the synthesized ones on average, %.1f mm at most",
+                    out.filename().string().c_str(), e.mean_m * 1000, e.max_m * 1000);
+      log_info(fit);
     }
     char buf[512];
-    std::snprintf(buf, sizeof buf, "wrote %s: %s, %d frames (%.1f s at 60 fps), %zu decoder windows, synthesized in %.1f ms",
-                  out.string().c_str(), synth.label().c_str(), s.features.frames(), s.features.frames() / 60.0,
-                  s.window_starts.size(), ms);
+    // Motion matching has no decoder: its windows are not worth a word.
+    const std::string windows = s.window_starts.empty() ? "" : ", " + std::to_string(s.window_starts.size()) + " decoder windows";
+    std::snprintf(buf, sizeof buf, "wrote %s: %s, %d frames (%.1f s at 60 fps)%s, synthesized in %.1f ms", out.string().c_str(),
+                  synth.label().c_str(), s.features.frames(), s.features.frames() / 60.0, windows.c_str(), ms);
     log_info(buf);
     if (s.refine_ms > 0) log_info(describe_refinement(s, a->synth.constrain));
     return true;

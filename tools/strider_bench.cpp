@@ -12,9 +12,9 @@
 // rays with bare Embree loops (one by one, and through the stream API the
 // renderer uses), so the ratio shows what shading, sampling and bookkeeping
 // cost on top of Embree.
-#include <CLI/CLI.hpp>
 #include <tbb/parallel_for.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -22,6 +22,11 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "motion/contacts.h"
+#include "motion/load.h"
+#include "render/embree_scene.h"
+#include "render/renderer.h"
+#include "shot/skeleton_scene.h"
 #include "tools/bench_body.h"
 #include "tools/bench_footsteps.h"
 #include "tools/bench_nn.h"
@@ -29,11 +34,6 @@
 #include "tools/bench_synth.h"
 #include "tools/bench_threads.h"
 #include "tools/cli_flags.h"
-#include "motion/contacts.h"
-#include "motion/load.h"
-#include "render/embree_scene.h"
-#include "render/renderer.h"
-#include "shot/skeleton_scene.h"
 
 using namespace strider;
 using Clock = std::chrono::steady_clock;
@@ -50,11 +50,10 @@ JointMotion default_motion() {
   JointMotion m;
   m.name = "synthetic";
   m.fps = 60;
-  const Vec3 pose[kJoints] = {{0, .95, 0}, {.09, .9, 0}, {.09, .5, .02}, {.09, .08, 0}, {.09, .02, .13},
-                              {-.09, .9, 0}, {-.09, .5, .02}, {-.09, .08, 0}, {-.09, .02, .13}, {0, 1.05, -.01},
-                              {0, 1.25, 0}, {0, 1.5, 0}, {0, 1.6, .02}, {.18, 1.42, 0}, {.22, 1.15, 0},
-                              {.24, .9, .03}, {.25, .8, .04}, {-.18, 1.42, 0}, {-.22, 1.15, 0}, {-.24, .9, .03},
-                              {-.25, .8, .04}};
+  const Vec3 pose[kJoints] = {{0, .95, 0},     {.09, .9, 0},    {.09, .5, .02},   {.09, .08, 0},   {.09, .02, .13}, {-.09, .9, 0},
+                              {-.09, .5, .02}, {-.09, .08, 0},  {-.09, .02, .13}, {0, 1.05, -.01}, {0, 1.25, 0},    {0, 1.5, 0},
+                              {0, 1.6, .02},   {.18, 1.42, 0},  {.22, 1.15, 0},   {.24, .9, .03},  {.25, .8, .04},  {-.18, 1.42, 0},
+                              {-.22, 1.15, 0}, {-.24, .9, .03}, {-.25, .8, .04}};
   for (int f = 0; f < 120; ++f)
     for (int j = 0; j < kJoints; ++j) m.positions.push_back(pose[j] + Vec3(0, 0, f * 0.02));
   return m;
@@ -93,15 +92,15 @@ int bench_render(int width, int height, int spp, int repeat, const std::string& 
   }
   double render = median(render_s), raw = median(raw_s), build = median(build_s), streams = median(stream_s);
   double total_rays = double(stats.total());
-  std::printf("render benchmark: skeleton scene %dx%d, %d spp, %d runs (median), Embree ISA %s, %s\n", width, height,
-              spp, repeat, embree_isa().c_str(), clip.empty() ? "synthetic pose" : clip.c_str());
+  std::printf("render benchmark: skeleton scene %dx%d, %d spp, %d runs (median), Embree ISA %s, %s\n", width, height, spp, repeat,
+              embree_isa().c_str(), clip.empty() ? "synthetic pose" : clip.c_str());
   std::printf("  rays per frame        %.0f (%.0f primary, %.0f shadow+AO)\n", total_rays, double(stats.primary_rays),
               double(stats.shadow_rays));
   std::printf("  scene build           %8.3f ms\n", build * 1e3);
   std::printf("  renderer frame        %8.2f ms   %7.2f Mrays/s\n", render * 1e3, total_rays / render * 1e-6);
   std::printf("  raw Embree, one by one %7.2f ms   %7.2f Mrays/s (rtcIntersect1/rtcOccluded1)\n", raw * 1e3, total_rays / raw * 1e-6);
-  std::printf("  raw Embree, streams   %8.2f ms   %7.2f Mrays/s (rtcIntersect1M/rtcOccluded1M, as the renderer)\n",
-              streams * 1e3, total_rays / streams * 1e-6);
+  std::printf("  raw Embree, streams   %8.2f ms   %7.2f Mrays/s (rtcIntersect1M/rtcOccluded1M, as the renderer)\n", streams * 1e3,
+              total_rays / streams * 1e-6);
   std::printf("  renderer / raw rays/s %8.2f (vs streams; %.2f vs one by one)\n", streams / render, raw / render);
   std::printf("  frames per second     %8.2f (build + render)\n", 1.0 / (render + build));
   return 0;
@@ -134,8 +133,8 @@ int bench_contacts(const std::string& dir) {
   }
   if (frames == 0) fail({dir}, "no .amc clips found");
   std::printf("contact detectors over %d clips, %lld foot-frames at 60 fps\n", clips, frames);
-  std::printf("  strider (heel < %.2f m, toe < %.2f m, speed < %.2f m/s): contact %.1f%% of foot-frames\n",
-              ours.heel_height, ours.toe_height, ours.max_speed, 100.0 * on_ours / frames);
+  std::printf("  strider (heel < %.2f m, toe < %.2f m, speed < %.2f m/s): contact %.1f%% of foot-frames\n", ours.heel_height,
+              ours.toe_height, ours.max_speed, 100.0 * on_ours / frames);
   std::printf("  LMM-style (speed < 0.15 m/s):                           contact %.1f%%\n", 100.0 * on_lmm / frames);
   std::printf("  agreement                                               %.1f%%\n", 100.0 * agree / frames);
   return 0;
@@ -197,9 +196,11 @@ int main(int argc, char** argv) {
   shot->add_flag("--demo", shot_demo, "also render scenes/demo.toml end to end (about two minutes)");
   int threads_repeat = 3;
   std::string threads_data = "../shared/mocap/cmu", threads_models = "models";
-  auto* threads_cmd = app.add_subcommand("threads", "each stage and two commands with 1 and 2 threads, quiet and beside 2 and 4 "
-                                                    "busy processes (issue 14: at most 4x slower, 2 threads never slower)");
-  threads_cmd->add_option("--repeat", threads_repeat, "timed runs per cell; the median is reported")->default_val(3)
+  auto* threads_cmd = app.add_subcommand("threads",
+                                         "each stage and two commands with 1 and 2 threads, quiet and beside 2 and 4 "
+                                         "busy processes (issue 14: at most 4x slower, 2 threads never slower)");
+  threads_cmd->add_option("--repeat", threads_repeat, "timed runs per cell; the median is reported")
+      ->default_val(3)
       ->check(CLI::PositiveNumber);
   threads_cmd->add_option("--data", threads_data, "CMU folder (its asfamc/16_15.amc is used)")->default_val(threads_data);
   threads_cmd->add_option("--models", threads_models, "folder with the shipped networks")->default_val(threads_models);

@@ -1,20 +1,20 @@
 // strider command line: parses arguments (CLI11) and calls the library.
 // Every user error exits with status 2 and one line naming what was wrong.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 
+#include "body/amass.h"
+#include "body/fit.h"
+#include "compose/gltf_export.h"
 #include "core/check.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "core/parallel.h"
-#include "body/amass.h"
-#include "body/fit.h"
-#include "compose/gltf_export.h"
+#include "core/text.h"
 #include "motion/bvh.h"
 #include "motion/contacts.h"
-#include "motion/foot_lock.h"
 #include "motion/features.h"
+#include "motion/foot_lock.h"
 #include "motion/load.h"
 #include "motion/motion_npz.h"
 #include "motion/pose_fit.h"
@@ -66,22 +66,18 @@ void parse_frames(const std::string& spec, ViewOptions& o) {
   }
 }
 
-void parse_size(const std::string& spec, ViewOptions& o) {
-  int w = 0, h = 0;
-  char x = 0;
-  if (std::sscanf(spec.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X'))
-    fail({"", 0, "--size"}, "expected WIDTHxHEIGHT, found '" + spec + "'");
-  o.width = w;
-  o.height = h;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   label_options_with_cli_flags();
-  CLI::App app{"strider: control inputs to human locomotion, ray-traced with Embree.\n"
-               "Motion is 60 fps, metres, Y up; see README.md and docs/."};
+  CLI::App app{
+      "strider: control inputs to human locomotion, ray-traced with Embree.\n"
+      "Motion is 60 fps, metres, Y up; see README.md and docs/."};
   app.require_subcommand(1);
+  app.footer(
+      "Through the launcher, tools/strider also runs:\n"
+      "  tools/strider test [ctest args]   build and run the whole test suite\n"
+      "  tools/strider bench ARGS          the benchmarks (strider-bench --help)");
   app.fallthrough();  // -q works before or after the subcommand
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "no progress or info output");
@@ -95,23 +91,26 @@ int main(int argc, char** argv) {
   ViewOptions view;
   std::string frames_spec, size_spec = "640x360", camera = "follow";
   std::string out_dir;
-  auto* view_cmd = app.add_subcommand("view", "render a clip as a ray-traced skeleton (or, with --body, a fitted body): frames and strip.png");
+  auto* view_cmd =
+      app.add_subcommand("view", "render a clip as a ray-traced skeleton (or, with --body, a fitted body): frames and strip.png");
   add_motion_args(view_cmd, view_args);
   view_cmd->add_option("-o,--out", out_dir, "output folder (default renders/<clip name>/)");
   view_cmd->add_option("--fps", view.fps, "rendered frames per second of motion (motion is 60 fps)")->default_val(30);
   view_cmd->add_option("--size", size_spec, "image size WIDTHxHEIGHT")->default_val("640x360");
   view_cmd->add_option("--spp", view.spp, "samples per pixel")->default_val(4);
   view_cmd->add_option("--camera", camera, "follow (damped) or fixed (frames the whole motion)")
-      ->check(CLI::IsMember({"follow", "fixed"}))->default_val("follow");
+      ->check(CLI::IsMember({"follow", "fixed"}))
+      ->default_val("follow");
   view_cmd->add_option("--frames", frames_spec, "motion frame range A:B at 60 fps (inclusive; A: or :B open)");
   view_cmd->add_option("--strip", view.strip_frames, "frames in strip.png")->default_val(8);
   bool strip_only = false;
   view_cmd->add_flag("--strip-only", strip_only, "write strip.png only, no per-frame PNGs");
   std::string body_file;
-  bool no_lock = false;
-  view_cmd->add_option("--body", body_file, "render a fitted body (default smpl/strider_neutral.npz when given "
-                                            "without a file) instead of the skeleton")
-      ->expected(0, 1)->default_str("smpl/strider_neutral.npz");
+  bool no_lock = false, with_body = false;
+  // A flag and a separate file option: an optional value after --body would
+  // swallow the CLIP that follows it ("view --body 16_15.amc").
+  view_cmd->add_flag("--body", with_body, "render a fitted body instead of the skeleton");
+  view_cmd->add_option("--body-file", body_file, "the body .npz for --body (implies --body)")->default_str("smpl/strider_neutral.npz");
   view_cmd->add_flag("--no-lock-feet", no_lock, "with --body: fit the joints as they are, without foot locking");
 
   MotionArgs feat_args;
@@ -150,15 +149,14 @@ int main(int argc, char** argv) {
   set_quiet(quiet);
   try {
     set_thread_count(threads);  // also checks STRIDER_THREADS
-    if (run_model_command() || run_control_command() || run_synth_command() || run_body_command() ||
-        run_render_command()) {
+    if (run_model_command() || run_control_command() || run_synth_command() || run_body_command() || run_render_command()) {
     } else if (*view_cmd) {
       parse_frames(frames_spec, view);
-      parse_size(size_spec, view);
+      parse_image_size(size_spec, {"", 0, "--size"}, view.width, view.height);
       view.camera = camera == "fixed" ? CameraMode::Fixed : CameraMode::Follow;
       view.out_dir = out_dir;
       view.write_frames = !strip_only;
-      if (view_cmd->count("--body")) view.body = body_file.empty() ? default_body_path() : std::filesystem::path(body_file);
+      if (with_body || !body_file.empty()) view.body = body_file.empty() ? default_body_path() : std::filesystem::path(body_file);
       view.lock_feet = !no_lock;
       JointMotion m = load_any_motion(view_args);
       ViewResult r = render_view(m, view);
@@ -193,8 +191,8 @@ int main(int argc, char** argv) {
       write_bvh(conv_out, clip);
       FitError e = fit_error(clip, m);
       char buf[160];
-      std::snprintf(buf, sizeof buf, "wrote %s: %d frames, joint error mean %.2f mm, max %.2f mm (bone-length variation)",
-                    conv_out.c_str(), clip.frames(), e.mean_m * 1000, e.max_m * 1000);
+      std::snprintf(buf, sizeof buf, "wrote %s: %d frames, joint error mean %.2f mm, max %.2f mm (bone-length variation)", conv_out.c_str(),
+                    clip.frames(), e.mean_m * 1000, e.max_m * 1000);
       log_info(buf);
     }
   } catch (const InputError& e) {

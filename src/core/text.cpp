@@ -7,8 +7,7 @@
 
 namespace strider {
 
-LineReader::LineReader(std::string text, std::string file)
-    : text_(std::move(text)), file_(std::move(file)) {}
+LineReader::LineReader(std::string text, std::string file) : text_(std::move(text)), file_(std::move(file)) {}
 
 bool LineReader::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;
@@ -52,19 +51,30 @@ double parse_double(std::string_view token, const Where& where) {
   const char* end = begin + token.size();
   if (begin != end && *begin == '+') ++begin;
   auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end)
-    fail(where, "expected a number, found '" + std::string(token) + "'");
-  if (!std::isfinite(value))
-    fail(where, "expected a finite number, found '" + std::string(token) + "'");
+  if (ec != std::errc() || ptr != end) fail(where, "expected a number, found '" + std::string(token) + "'");
+  if (!std::isfinite(value)) fail(where, "expected a finite number, found '" + std::string(token) + "'");
   return value;
 }
 
 long long parse_int(std::string_view token, const Where& where) {
   long long value = 0;
   auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (ec != std::errc() || ptr != token.data() + token.size())
-    fail(where, "expected an integer, found '" + std::string(token) + "'");
+  if (ec != std::errc() || ptr != token.data() + token.size()) fail(where, "expected an integer, found '" + std::string(token) + "'");
   return value;
+}
+
+void parse_image_size(std::string_view text, const Where& where, int& width, int& height) {
+  const size_t x = text.find_first_of("xX");
+  int w = 0, h = 0;
+  auto whole_int = [](std::string_view t, int& v) {
+    auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return !t.empty() && ec == std::errc() && ptr == t.data() + t.size();
+  };
+  if (x == std::string_view::npos || !whole_int(text.substr(0, x), w) || !whole_int(text.substr(x + 1), h) || w < 16 || h < 16 ||
+      w > 8192 || h > 8192)
+    fail(where, "expected WIDTHxHEIGHT between 16x16 and 8192x8192, found '" + std::string(text) + "'");
+  width = w;
+  height = h;
 }
 
 std::string format_number(double v, const char* printf_format) {
@@ -83,11 +93,16 @@ std::string csv_field(const std::string& text) {
 std::string html_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }

@@ -35,6 +35,9 @@ std::string format_number(double v, const char* printf_format = "%.3f");
 // Parse a finite number or fail at `where` naming what was expected.
 double parse_double(std::string_view token, const Where& where);
 long long parse_int(std::string_view token, const Where& where);
+// "WIDTHxHEIGHT" (x or X), each between 16 and 8192, nothing else; fails at
+// `where` naming what was expected and what was found.
+void parse_image_size(std::string_view text, const Where& where, int& width, int& height);
 
 // Text safe inside HTML element content and attribute values (& < > " escaped).
 std::string html_escape(const std::string& text);

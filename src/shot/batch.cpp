@@ -8,12 +8,14 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "core/error.h"
 #include "core/files.h"
-#include "core/text.h"
 #include "core/log.h"
+#include "core/option_label.h"
+#include "core/text.h"
 #include "core/toml_fields.h"
 #include "shot/shot_sidecar.h"
 
@@ -38,8 +40,8 @@ Shard parse_shard(const std::string& text) {
   Shard s;
   if (text.empty()) return s;
   char slash = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &s.index, &slash, &s.count, &extra) != 3 || slash != '/' || s.count < 1 ||
-      s.index < 1 || s.index > s.count)
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &s.index, &slash, &s.count, &extra) != 3 || slash != '/' || s.count < 1 || s.index < 1 ||
+      s.index > s.count)
     fail(Where{"", 0, "batch.shard"}, "expected I/N with 1 <= I <= N (e.g. 2/4), found '" + text + "'");
   return s;
 }
@@ -90,31 +92,53 @@ BatchReport run_batch(const std::filesystem::path& manifest, const BatchOptions&
   const std::vector<std::filesystem::path> all = manifest_shots(manifest, &manifest_out);
   BatchReport report;
   report.out_root = o.out_root.empty() ? manifest_out : o.out_root;
-  // Read every shot (also the other shards'): names must be unique across the whole batch.
-  std::vector<ShotSpec> specs;
+  // Read every shot first (also the other shards': names must be unique
+  // across the whole batch), so one run reports every bad shot file. A bad
+  // one keeps its place in the order, so the shards stay the same.
+  std::vector<std::optional<ShotSpec>> specs;
+  std::vector<std::string> unreadable, why(all.size());
   std::map<std::string, std::filesystem::path> names;
   for (const auto& f : all) {
-    specs.push_back(read_shot(f, o.overrides));
-    auto [it, fresh] = names.emplace(specs.back().name, f);
-    if (!fresh)
-      fail(Where{f.string(), 0, "shot.name"}, "'" + specs.back().name + "' is also the name of " + it->second.string() +
-                                                  "; outputs would collide (set [shot] name)");
+    specs.emplace_back();
+    try {
+      ShotSpec spec = read_shot(f, o.overrides);
+      auto [it, fresh] = names.emplace(spec.name, f);
+      if (!fresh)
+        fail(Where{f.string(), 0, "shot.name"},
+             "'" + spec.name + "' is also the name of " + it->second.string() + "; outputs would collide (set [shot] name)");
+      specs.back() = std::move(spec);
+    } catch (const InputError& e) {
+      why[specs.size() - 1] = e.what();
+      unreadable.push_back(e.what());
+    }
+  }
+  if (!unreadable.empty()) {
+    std::string msg = std::to_string(unreadable.size()) + " of " + std::to_string(all.size()) + " shot files cannot be rendered:";
+    for (auto& u : unreadable) msg += "\n  " + u;
+    if (o.fail_fast) fail(msg + "\nnothing rendered (" + option_label("batch.fail_fast") + ")");
+    log_warn(msg + "\nrendering the others");
   }
   std::vector<size_t> mine;
+  std::vector<std::string> failures;  // this shard's unreadable shots, then those that fail to render
   for (size_t k = 0; k < all.size(); ++k)
-    if (int(k % size_t(o.shard.count)) + 1 == o.shard.index) mine.push_back(k);
+    if (int(k % size_t(o.shard.count)) + 1 == o.shard.index) {
+      if (specs[k])
+        mine.push_back(k);
+      else
+        failures.push_back(why[k]);
+    }
   report.in_other_shards = int(all.size() - mine.size());
-  log_info("batch " + manifest.string() + ": " + std::to_string(all.size()) + " shots, shard " + std::to_string(o.shard.index) +
-           "/" + std::to_string(o.shard.count) + " renders " + std::to_string(mine.size()) + " into " + report.out_root.string());
+  log_info("batch " + manifest.string() + ": " + std::to_string(all.size()) + " shots, shard " + std::to_string(o.shard.index) + "/" +
+           std::to_string(o.shard.count) + " renders " + std::to_string(mine.size()) + " into " + report.out_root.string());
   ensure_directory(report.out_root);
 
   Progress progress("batch", int64_t(mine.size()), "shots");
   std::atomic<size_t> next{0};
   std::mutex mutex;
-  std::vector<std::string> failures;
+  const size_t in_shard = mine.size() + failures.size();
   auto worker = [&] {
     for (size_t i; (i = next++) < mine.size();) {
-      const ShotSpec& spec = specs[mine[i]];
+      const ShotSpec& spec = *specs[mine[i]];
       try {
         const std::string hash = shot_input_hash(spec, o.paths);
         if (!o.force && recorded_input_hash(report.out_root / spec.name / "shot.json") == hash) {
@@ -143,7 +167,7 @@ BatchReport run_batch(const std::filesystem::path& manifest, const BatchOptions&
   progress.finish();
   report.index = write_batch_index(report.out_root);
   if (!failures.empty()) {
-    std::string msg = std::to_string(failures.size()) + " of " + std::to_string(mine.size()) + " shots failed:";
+    std::string msg = std::to_string(failures.size()) + " of " + std::to_string(in_shard) + " shots failed:";
     for (auto& f : failures) msg += "\n  " + f;
     fail(msg);
   }
@@ -170,20 +194,22 @@ std::filesystem::path write_batch_index(const std::filesystem::path& root) {
     const std::string name = d.filename().string();
     const auto& t = j["timings_s"];
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%s\n", name.c_str(),
-                  j.value("file", "").c_str(), j.value("frames", 0), j.value("panels", 0), t.value("prepare", 0.0),
-                  t.value("skin", 0.0), t.value("scene", 0.0), t.value("trace", 0.0), t.value("write", 0.0),
-                  t.value("stills", 0.0), t.value("video", 0.0), t.value("total", 0.0), j.value("input_hash", "").c_str());
+    std::snprintf(row, sizeof row, "%s,%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%s\n", name.c_str(), j.value("file", "").c_str(),
+                  j.value("frames", 0), j.value("panels", 0), t.value("prepare", 0.0), t.value("skin", 0.0), t.value("scene", 0.0),
+                  t.value("trace", 0.0), t.value("write", 0.0), t.value("stills", 0.0), t.value("video", 0.0), t.value("total", 0.0),
+                  j.value("input_hash", "").c_str());
     csv += row;
     html += "<section><h2>" + html_escape(name) + "</h2>\n<p>" + html_escape(j.value("file", "")) + " &middot; " +
-            std::to_string(j.value("frames", 0)) + " frames &middot; " + std::to_string(int(t.value("total", 0.0) + 0.5)) +
-            " s</p>\n";
+            std::to_string(j.value("frames", 0)) + " frames &middot; " + std::to_string(int(t.value("total", 0.0) + 0.5)) + " s</p>\n";
     for (const auto& out : j["outputs"]) {
       const std::string o = out.get<std::string>();
       const std::string href = html_escape(name + "/" + o);
-      if (o == "strip.png" || o == "sequence.png") html += "<a href=\"" + href + "\"><img src=\"" + href + "\" loading=\"lazy\"></a>\n";
-      else if (o.size() > 4 && o.substr(o.size() - 4) == ".gif") html += "<img src=\"" + href + "\" loading=\"lazy\">\n";
-      else html += "<a href=\"" + href + "\">" + html_escape(o) + "</a> ";
+      if (o == "strip.png" || o == "sequence.png")
+        html += "<a href=\"" + href + "\"><img src=\"" + href + "\" loading=\"lazy\"></a>\n";
+      else if (o.size() > 4 && o.substr(o.size() - 4) == ".gif")
+        html += "<img src=\"" + href + "\" loading=\"lazy\">\n";
+      else
+        html += "<a href=\"" + href + "\">" + html_escape(o) + "</a> ";
     }
     html += "</section>\n";
   }

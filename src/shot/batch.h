@@ -31,6 +31,7 @@ struct BatchOptions {
   Shard shard;
   int jobs = 1;
   bool force = false;
+  bool fail_fast = false;  // a shot file that cannot be read stops the batch before anything renders
 };
 
 struct BatchReport {
@@ -43,7 +44,9 @@ std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& m
 // The shots of one shard, from the full list.
 std::vector<std::filesystem::path> shard_slice(const std::vector<std::filesystem::path>& shots, const Shard& shard);
 
-// Renders the shard's shots. Fails (after finishing the others) naming every shot that failed.
+// Reads every shot file first and reports all that cannot be read; unless
+// fail_fast, renders the shard's other shots. Fails (after finishing the
+// others) naming every shot of the shard that could not be read or rendered.
 BatchReport run_batch(const std::filesystem::path& manifest, const BatchOptions& options);
 
 // Rewrites OUT_ROOT/index.html and index.csv from every OUT_ROOT/*/shot.json.

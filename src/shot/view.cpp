@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <memory>
 
+#include "body/fit.h"
 #include "compose/picture.h"
 #include "compose/strip.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/log.h"
-#include "body/fit.h"
 #include "motion/contacts.h"
 #include "motion/foot_lock.h"
 #include "shot/body_scene.h"
@@ -21,9 +21,12 @@ namespace strider {
 
 std::vector<int> view_frames(const JointMotion& m, const ViewOptions& o) {
   int last = o.last < 0 ? m.frames() - 1 : o.last;
+  if (last < o.first && o.first < m.frames() && last >= 0)
+    fail({m.source, 0, "view.frames"},
+         "range " + std::to_string(o.first) + ":" + std::to_string(last) + " is reversed (expected A:B with A <= B)");
   if (o.first < 0 || o.first >= m.frames() || last >= m.frames() || last < o.first)
     fail({m.source, 0, "view.frames"}, "range " + std::to_string(o.first) + ":" + std::to_string(last) +
-                                        " is outside the clip's frames 0:" + std::to_string(m.frames() - 1));
+                                           " is outside the clip's frames 0:" + std::to_string(m.frames() - 1));
   if (!(o.fps > 0 && o.fps <= m.fps)) fail({"", 0, "view.fps"}, "expected a rate in (0, " + std::to_string(int(m.fps)) + "]");
   int step = std::max(1, int(std::lround(m.fps / o.fps)));
   std::vector<int> out;
@@ -81,9 +84,7 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
   ensure_directory(dir);  // after every input has been read: bad input leaves nothing behind
   std::vector<int> strip_index = evenly_spaced(0, int(frames.size()) - 1, o.strip_frames);
   std::vector<StripPanel> panels;
-  auto in_strip = [&](size_t i) {
-    return std::find(strip_index.begin(), strip_index.end(), int(i)) != strip_index.end();
-  };
+  auto in_strip = [&](size_t i) { return std::find(strip_index.begin(), strip_index.end(), int(i)) != strip_index.end(); };
   std::unique_ptr<EmbreeScene> scene;
   Progress progress("rendering " + m.name, int64_t(o.write_frames ? frames.size() : strip_index.size()), "frames");
   for (size_t i = 0; i < frames.size(); ++i) {
@@ -98,8 +99,10 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
       desc.meshes.push_back(body_mesh(body, posed, Colour(0.62f, 0.5f, 0.42f)));
     }
     // One scene for the whole clip: a body is refitted frame to frame, not rebuilt.
-    if (scene) scene->update(std::move(desc));
-    else scene = std::make_unique<EmbreeScene>(desc);
+    if (scene)
+      scene->update(std::move(desc));
+    else
+      scene = std::make_unique<EmbreeScene>(desc);
     Picture pic = to_picture(render_image(*scene, cameras[size_t(f)], settings, uint32_t(f)));
     if (o.write_frames) {
       char name[32];
@@ -116,8 +119,9 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
   }
   progress.finish();
   result.strip = dir / "strip.png";
-  write_picture(result.strip, make_strip(panels, m.name + "  (" + std::to_string(m.frames()) + " frames at " +
-                                                     std::to_string(int(m.fps)) + " fps)", std::min(o.height, 240)));
+  write_picture(result.strip,
+                make_strip(panels, m.name + "  (" + std::to_string(m.frames()) + " frames at " + std::to_string(int(m.fps)) + " fps)",
+                           std::min(o.height, 240)));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -64,7 +64,8 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
   model->init(o.seed);
   std::vector<nn::Param<float>*> params = model->params();
   nn::Adam<float> adam({o.lr, 0.9, 0.999, 1e-8, o.weight_decay, o.clip_norm});
-  std::filesystem::path ckpt = o.checkpoint.empty() ? std::filesystem::path(o.out.string() + ".ckpt.safetensors") : o.checkpoint;
+  // models/tae.safetensors → models/tae.ckpt.safetensors, as the docs say.
+  std::filesystem::path ckpt = o.checkpoint.empty() ? std::filesystem::path(o.out).replace_extension(".ckpt.safetensors") : o.checkpoint;
   std::filesystem::path csv = o.out;
   csv.replace_extension(".csv");
 

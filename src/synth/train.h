@@ -14,7 +14,7 @@ namespace strider {
 struct TrainOptions {
   nlohmann::json model;              // architecture config ({"kind": ...})
   std::filesystem::path out;         // weights; the CSV log goes beside it (.csv)
-  std::filesystem::path checkpoint;  // default: <out>.ckpt.safetensors
+  std::filesystem::path checkpoint;  // default: <out> with the extension .ckpt.safetensors
   int epochs = 300, batch = 32, patience = 25;
   double lr = 1e-3, weight_decay = 0, clip_norm = 1.0;
   uint64_t seed = 1;

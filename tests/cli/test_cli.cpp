@@ -14,8 +14,7 @@ using namespace strider;
 
 namespace {
 
-std::filesystem::path walk_bvh(const test::ScratchDir& dir, const std::string& prefix = "",
-                               const std::string& name = "walk.bvh") {
+std::filesystem::path walk_bvh(const test::ScratchDir& dir, const std::string& prefix = "", const std::string& name = "walk.bvh") {
   Clip c = joints_to_clip(test::walking_motion(30));
   for (auto& n : c.skeleton.names) n = prefix + n;
   write_bvh(dir / name, c);
@@ -33,7 +32,9 @@ int count_files(const std::filesystem::path& dir) {
 TEST(Cli, HelpListsSubcommands) {
   std::string out;
   EXPECT_EQ(test::run_strider("--help", &out), 0);
-  for (const char* cmd : {"render", "batch", "golden", "view", "features", "convert", "export", "synth", "body", "train", "eval", "control"}) EXPECT_NE(out.find(cmd), std::string::npos) << out;
+  for (const char* cmd :
+       {"render", "batch", "golden", "view", "features", "convert", "export", "synth", "body", "train", "eval", "control"})
+    EXPECT_NE(out.find(cmd), std::string::npos) << out;
   EXPECT_EQ(test::run_strider("view --help", &out), 0);
   EXPECT_NE(out.find("--camera"), std::string::npos);
 }
@@ -44,8 +45,8 @@ TEST(Cli, ViewWritesFramesAndStrip) {
   std::string out;
   int rc = test::run_strider(bvh.string() + " -o " + (dir / "r").string(), &out);
   EXPECT_EQ(rc, 2) << "a missing subcommand is a usage error";
-  rc = test::run_strider("view " + bvh.string() + " -o " + (dir / "r").string() +
-                             " --size 64x48 --spp 1 --frames 0:10 --fps 30 --camera fixed -q", &out);
+  rc = test::run_strider(
+      "view " + bvh.string() + " -o " + (dir / "r").string() + " --size 64x48 --spp 1 --frames 0:10 --fps 30 --camera fixed -q", &out);
   ASSERT_EQ(rc, 0) << out;
   for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::filesystem::exists(dir / "r" / ("frame_0000" + std::to_string(i) + ".png"))) << i;
   EXPECT_FALSE(std::filesystem::exists(dir / "r" / "frame_00006.png"));
@@ -119,4 +120,6 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_NE(output.find("--frames"), std::string::npos) << output;
   EXPECT_EQ(test::run_strider("view " + good.string() + " --size 64by48", &output), 2);
   EXPECT_NE(output.find("--size"), std::string::npos) << output;
+  EXPECT_EQ(test::run_strider("view " + good.string() + " --frames 3:1 -o " + (dir / "v").string(), &output), 2);
+  EXPECT_NE(output.find("--frames: range 3:1 is reversed"), std::string::npos) << output;
 }

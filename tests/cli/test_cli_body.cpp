@@ -56,17 +56,26 @@ TEST(CliBody, ViewRendersTheFittedBody) {
   test::ScratchDir dir;
   std::string out;
   const std::string clip = (test::cmu_dir() / "asfamc" / "16_15.amc").string();
-  ASSERT_EQ(test::run_strider("view " + clip + " --body " + kBody.string() + " --strip-only --strip 2 --size 96x64 --spp 1 -o " +
-                                  (dir / "v").string(), &out), 0) << out;
+  ASSERT_EQ(test::run_strider("view " + clip + " --body-file " + kBody.string() + " --strip-only --strip 2 --size 96x64 --spp 1 -o " +
+                                  (dir / "v").string(),
+                              &out),
+            0)
+      << out;
   EXPECT_TRUE(std::filesystem::exists(dir / "v" / "strip.png"));
   // The fit is reported and close: a 2-frame summary of the error in mm.
   size_t at = out.find("body fitted to the joints: mean error ");
   ASSERT_NE(at, std::string::npos) << out;
   double mean_mm = std::stod(out.substr(at + 38));
   EXPECT_LT(mean_mm, 40) << out;
-  EXPECT_EQ(test::run_strider("view " + clip + " --body " + (dir / "none.npz").string() + " -o " + (dir / "w").string(), &out), 2);
+  EXPECT_EQ(test::run_strider("view " + clip + " --body-file " + (dir / "none.npz").string() + " -o " + (dir / "w").string(), &out), 2);
   EXPECT_NE(out.find("none.npz"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "w")) << "nothing left behind";
+  // --body is a flag: the clip after it stays the clip (issue 17: it used to be taken as the body file).
+  ASSERT_EQ(test::run_strider(
+                "view --body " + clip + " --frames 0:0 --strip-only --strip 1 --size 64x48 --spp 1 -o " + (dir / "f").string(), &out),
+            0)
+      << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "f" / "strip.png"));
 }
 
 TEST(CliBody, ExportWritesAGlbAndRefusesOtherNames) {

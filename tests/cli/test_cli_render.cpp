@@ -14,7 +14,8 @@ TEST(CliRender, RendersAShotWithOverrides) {
   test::write_walks(dir);
   auto shot = dir.write("walks.toml", test::tiny_shot("walks"));
   std::string out;
-  ASSERT_EQ(test::run_strider("render -q " + shot.string() + " -o " + (dir / "out").string() + " --size 48x32 --seconds 0.5", &out), 0) << out;
+  ASSERT_EQ(test::run_strider("render -q " + shot.string() + " -o " + (dir / "out").string() + " --size 48x32 --seconds 0.5", &out), 0)
+      << out;
   Picture f = read_picture(dir / "out" / "walks" / "frames" / "frame_00000.png");
   EXPECT_EQ(f.width, 96);
   EXPECT_EQ(f.height, 32);
@@ -43,9 +44,16 @@ TEST(CliRender, BatchShardsAndGolden) {
   dir.write("b.toml", test::tiny_shot("b"));
   auto manifest = dir.write("m.toml", "out = \"renders\"\n[[shot]]\nglob = \"*.toml\"\n");
   std::string out;
-  // m.toml matches its own glob but is not a shot: the batch says so and names it.
-  EXPECT_EQ(test::run_strider("batch -q " + manifest.string(), &out), 2);
+  // m.toml matches its own glob but is not a shot: with --fail-fast the batch
+  // names it and renders nothing; without, it renders the others and still fails.
+  EXPECT_EQ(test::run_strider("batch -q " + manifest.string() + " --fail-fast", &out), 2);
   EXPECT_NE(out.find("m.toml"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "renders"));
+  EXPECT_EQ(test::run_strider("batch -q " + manifest.string() + " -o " + (dir / "all").string(), &out), 2);
+  EXPECT_NE(out.find("1 of 3 shots failed"), std::string::npos) << out;
+  EXPECT_NE(out.find("m.toml"), std::string::npos) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "all" / "a" / "shot.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "all" / "b" / "shot.json"));
   manifest = dir.write("m.toml", "out = \"renders\"\n[[shot]]\nglob = \"[ab].toml\"\n");
   ASSERT_EQ(test::run_strider("batch -q " + manifest.string() + " --shard 2/2", &out), 0) << out;
   EXPECT_TRUE(std::filesystem::exists(dir / "renders" / "b" / "shot.json"));
@@ -53,8 +61,8 @@ TEST(CliRender, BatchShardsAndGolden) {
   EXPECT_TRUE(std::filesystem::exists(dir / "renders" / "index.html"));
   EXPECT_EQ(test::run_strider("batch -q " + manifest.string() + " --shard 3/2", &out), 2);
   // golden: write, then compare clean; the report lands where asked.
-  const std::string golden = "golden -q " + (dir / "a.toml").string() + " --goldens " + (dir / "g").string() +
-                             " --report " + (dir / "report").string();
+  const std::string golden =
+      "golden -q " + (dir / "a.toml").string() + " --goldens " + (dir / "g").string() + " --report " + (dir / "report").string();
   ASSERT_EQ(test::run_strider(golden + " --update-goldens", &out), 0) << out;
   EXPECT_TRUE(std::filesystem::exists(dir / "g" / "a" / "strip.png"));
   EXPECT_EQ(test::run_strider(golden, &out), 0) << out;

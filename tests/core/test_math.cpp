@@ -5,9 +5,7 @@
 
 using namespace strider;
 
-static double quat_distance(const Quat& a, const Quat& b) {
-  return 1.0 - std::abs(glm::dot(glm::normalize(a), glm::normalize(b)));
-}
+static double quat_distance(const Quat& a, const Quat& b) { return 1.0 - std::abs(glm::dot(glm::normalize(a), glm::normalize(b))); }
 
 TEST(Math, EulerRoundTripAllOrders) {
   const char* orders[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"};
@@ -56,3 +54,24 @@ TEST(Text, StrictNumbers) {
     EXPECT_STREQ(e.what(), "f.bvh:12: OFFSET: expected a number, found 'abc'");
   }
 }
+
+namespace strider {
+
+// --size for render, view and batch (issue 17: "320x180x2" was accepted).
+TEST(Text, ImageSizesAreTwoWholeNumbersInRange) {
+  int w = 0, h = 0;
+  parse_image_size("320x180", {}, w, h);
+  EXPECT_EQ(w, 320);
+  EXPECT_EQ(h, 180);
+  parse_image_size("16X8192", {}, w, h);
+  EXPECT_EQ(h, 8192);
+  for (const char* bad : {"320x180x2", "320x", "x180", "320*180", "320 x 180", "15x100", "100x9000", "1e3x100", ""})
+    EXPECT_THROW(parse_image_size(bad, {"", 0, "--size"}, w, h), InputError) << bad;
+  try {
+    parse_image_size("320x180x2", {"", 0, "--size"}, w, h);
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--size: expected WIDTHxHEIGHT between 16x16 and 8192x8192, found '320x180x2'");
+  }
+}
+
+}  // namespace strider

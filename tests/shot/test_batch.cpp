@@ -77,8 +77,7 @@ TEST(Batch, ShardsTogetherEqualTheUnshardedBatch) {
   ASSERT_EQ(a.size(), b.size());
   for (auto& [path, bytes] : a) EXPECT_TRUE(b.count(path) && b[path] == bytes) << path;
   for (const char* shot : {"a", "b", "c"})
-    EXPECT_EQ(recorded_input_hash(dir / "whole" / shot / "shot.json"),
-              recorded_input_hash(dir / "sharded" / shot / "shot.json"));
+    EXPECT_EQ(recorded_input_hash(dir / "whole" / shot / "shot.json"), recorded_input_hash(dir / "sharded" / shot / "shot.json"));
   // The last shard's index lists every shot.
   std::string csv = read_file(dir / "sharded" / "index.csv");
   for (const char* shot : {"\na,", "\nb,", "\nc,"}) EXPECT_NE(csv.find(shot), std::string::npos) << csv;
@@ -145,14 +144,21 @@ TEST(Batch, Errors) {
   EXPECT_NE(message("[[shot]]\nfile = \"nope.toml\"\n").find("shot[0].file: no such shot file"), std::string::npos);
   EXPECT_NE(message("[[shot]]\nfile = \"a\"\nglob = \"b\"\n").find("exactly one of"), std::string::npos);
   EXPECT_NE(message("jobs = 2\n").find("m.toml:1: jobs: unknown key"), std::string::npos);
-  // Two shots with one name would overwrite each other's outputs.
+  // Two shots with one name would overwrite each other's outputs. With
+  // fail_fast nothing renders; without it the others do, and the batch still
+  // fails naming the bad one (issue 17: it used to stop at the first).
   dir.write("shots/d.toml", read_file(dir / "shots" / "a.toml"));
-  try {
+  const auto dup = dir.write("dup.toml", "[[shot]]\nglob = \"shots/*.toml\"\n");
+  for (bool fail_fast : {true, false}) {
     BatchOptions o;
-    o.out_root = dir / "out";
-    run_batch(dir.write("dup.toml", "[[shot]]\nglob = \"shots/*.toml\"\n"), o);
-    ADD_FAILURE() << "expected an error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'a' is also the name of"), std::string::npos) << e.what();
+    o.out_root = dir / (fail_fast ? "fast" : "all");
+    o.fail_fast = fail_fast;
+    try {
+      run_batch(dup, o);
+      ADD_FAILURE() << "expected an error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("d.toml: shot.name: 'a' is also the name of"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(std::filesystem::exists(o.out_root / "a" / "shot.json"), !fail_fast) << "fail_fast " << fail_fast;
   }
 }

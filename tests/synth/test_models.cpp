@@ -200,8 +200,8 @@ TEST(Models, TrainingLearnsRepeatsPerSeedAndResumesExactly) {
   o.out = dir / "d.safetensors";
   o.resume = false;
   train_autoencoder(o, train, val, norm);
-  load_checkpoint(dir / "c.safetensors.ckpt.safetensors", *resumed, n1);
-  load_checkpoint(dir / "d.safetensors.ckpt.safetensors", *straight, n2);
+  load_checkpoint(dir / "c.ckpt.safetensors", *resumed, n1);
+  load_checkpoint(dir / "d.ckpt.safetensors", *straight, n2);
   auto pr = resumed->params(), ps = straight->params();
   for (size_t i = 0; i < pr.size(); ++i) EXPECT_EQ(pr[i]->value, ps[i]->value) << pr[i]->name;
 }
