@@ -21,14 +21,16 @@ std::function<bool()> add_control_command(CLI::App& app) {
   c->add_option("SCRIPT", a->script, "control script (.toml)")->required();
   c->add_option("--plot", a->plot, "write a PNG of forward/sideways speed, turn rate and the ground path");
   c->add_option("-o,--out", a->csv, "write the per-frame signal as CSV");
-  c->add_option("--model", a->models, "warn where the script leaves the control range this model was trained on "
-                                      "(\"\" to skip)")->default_val(a->models);
+  c->add_option("--model", a->models,
+                "warn where the script leaves the control range this model was trained on "
+                "(\"\" to skip)")
+      ->default_val(a->models);
   return [a, c]() {
     if (!*c) return false;
     ReplayLoader replay = [](const std::filesystem::path& clip, int) { return replay_control(clip); };
     ControlScriptInfo info;
     ControlSignal s = read_control_script(a->script, replay, &info);
-    std::printf("%s: %d parts; %s\n", a->script.c_str(), info.parts, control_summary(s).c_str());
+    std::printf("%s: %d part%s; %s\n", a->script.c_str(), info.parts, info.parts == 1 ? "" : "s", control_summary(s).c_str());
     std::fflush(stdout);
     std::error_code ec;
     if (!a->models.empty() && std::filesystem::exists(a->models, ec)) {

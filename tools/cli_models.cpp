@@ -1,22 +1,21 @@
 #include "tools/cli_models.h"
 
-
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/files.h"
-#include "core/parallel.h"
-#include "shot/any_motion.h"
 #include "core/log.h"
+#include "core/parallel.h"
 #include "motion/features.h"
+#include "shot/any_motion.h"
 #include "shot/eval_report.h"
 #include "shot/synthesis_report.h"
-#include "synth/model_file.h"
-#include "synth/synthesizer.h"
 #include "synth/control_mapper_file.h"
 #include "synth/footstep_net.h"
 #include "synth/mapper_training.h"
+#include "synth/model_file.h"
+#include "synth/synthesizer.h"
 #include "synth/training_run.h"
 #include "tools/cli_synth.h"
 
@@ -83,8 +82,10 @@ void run_train_footsteps(const TrainArgs& a, const std::string& command) {
   info["validation_loss"] = r.best_validation;
   info["training_seconds"] = r.seconds;
   char buf[320];
-  std::snprintf(buf, sizeof buf, "wrote %s: best validation loss %.4f at epoch %d of %d, %.1f s; contacts from its square waves agree with the detected ones on",
-                t.out.string().c_str(), r.best_validation, r.best_epoch, r.epochs_run, r.seconds);
+  std::snprintf(
+      buf, sizeof buf,
+      "wrote %s: best validation loss %.4f at epoch %d of %d, %.1f s; contacts from its square waves agree with the detected ones on",
+      t.out.string().c_str(), r.best_validation, r.best_epoch, r.epochs_run, r.seconds);
   std::string line = buf;
   for (const char* role : {"train", "validation", "test"}) {
     long frames = 0;
@@ -121,8 +122,14 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
   t.clip_norm = a.clip;
   t.seed = uint64_t(a.seed);
   t.mirror = !a.no_mirror;
-  t.info = {{"data", a.data}, {"command", command}, {"seed", a.seed}, {"lr", t.lr}, {"l2", t.weight_decay},
-            {"constraint_loss", t.constraint_loss}, {"constraint_weights", a.constraint_weights}, {"threads", thread_count()},
+  t.info = {{"data", a.data},
+            {"command", command},
+            {"seed", a.seed},
+            {"lr", t.lr},
+            {"l2", t.weight_decay},
+            {"constraint_loss", t.constraint_loss},
+            {"constraint_weights", a.constraint_weights},
+            {"threads", thread_count()},
             {"subjects", {{"validation", a.validation}, {"test", a.test}}}};
   MapperTrainResult r = train_control_mapper(clips, split, t);
   MapperFile f = load_control_mapper(t.out);
@@ -131,8 +138,8 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
   f.info["windows_per_second"] = r.windows_per_second;
   save_control_mapper(t.out, f.mapper, f.autoencoder, f.info);
   char buf[320];
-  std::snprintf(buf, sizeof buf, "wrote %s: best validation loss %.5f at epoch %d of %d, %.1f min, %.1f windows/s",
-                t.out.string().c_str(), r.best_validation, r.best_epoch, r.epochs_run, r.seconds / 60, r.windows_per_second);
+  std::snprintf(buf, sizeof buf, "wrote %s: best validation loss %.5f at epoch %d of %d, %.1f min, %.1f windows/s", t.out.string().c_str(),
+                r.best_validation, r.best_epoch, r.epochs_run, r.seconds / 60, r.windows_per_second);
   log_info(buf);
 }
 
@@ -148,9 +155,15 @@ void run_train(const TrainArgs& a, const std::string& command) {
   if (a.kind == "convae") {
     model = {{"kind", "convae"}, {"channels", a.channels}, {"kernel", a.kernel}, {"dropout", a.dropout}, {"alpha", a.alpha}};
   } else {
-    model = {{"kind", "tae"},          {"dim", a.dim},         {"heads", a.heads},
-             {"ff", a.ff},              {"encoder_layers", a.enc_layers}, {"decoder_layers", a.dec_layers},
-             {"latent", a.latent},      {"max_time", 240},      {"positions", a.positions},
+    model = {{"kind", "tae"},
+             {"dim", a.dim},
+             {"heads", a.heads},
+             {"ff", a.ff},
+             {"encoder_layers", a.enc_layers},
+             {"decoder_layers", a.dec_layers},
+             {"latent", a.latent},
+             {"max_time", 240},
+             {"positions", a.positions},
              {"encoder_attention", !a.no_encoder_attention}};
   }
   run.train.model = model;
@@ -170,8 +183,7 @@ void run_train(const TrainArgs& a, const std::string& command) {
   TrainResult r = run_training(run);
   char buf[320];
   std::snprintf(buf, sizeof buf, "wrote %s: best validation loss %.5f at epoch %d of %d, %.1f min, %.1f windows/s",
-                run.train.out.string().c_str(), r.best_validation, r.best_epoch, r.epochs_run, r.seconds / 60,
-                r.windows_per_second);
+                run.train.out.string().c_str(), r.best_validation, r.best_epoch, r.epochs_run, r.seconds / 60, r.windows_per_second);
   log_info(buf);
 }
 
@@ -254,7 +266,8 @@ void run_eval(const EvalArgs& a) {
       bool xc = x.stem().string().rfind("convae", 0) == 0, yc = y.stem().string().rfind("convae", 0) == 0;
       return xc != yc ? xc : x < y;
     });
-    if (files.empty() && a.synthesis != "only") fail(Where{a.models, 0, "--models"}, "no autoencoder weights (.safetensors) in this folder");
+    if (files.empty() && a.synthesis != "only")
+      fail(Where{a.models, 0, "--models"}, "no autoencoder weights (.safetensors) in this folder");
   }
   DatasetOptions dopt = dataset_options(a.skeleton_for);
   Split split;
@@ -286,9 +299,11 @@ void run_eval(const EvalArgs& a) {
 
 std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   auto a = std::make_shared<TrainArgs>();
-  auto* t = app.add_subcommand("train", "train a motion autoencoder (ConvAE, TransformerAE), FootstepNet or a ControlMapper on a folder of clips");
+  auto* t = app.add_subcommand("train",
+                               "train a motion autoencoder (ConvAE, TransformerAE), FootstepNet or a ControlMapper on a folder of clips");
   t->add_option("MODEL", a->kind, "convae, tae, footsteps (FootstepNet) or mapper (ControlMapper for --autoencoder)")
-      ->required()->check(CLI::IsMember({"convae", "tae", "footsteps", "mapper"}));
+      ->required()
+      ->check(CLI::IsMember({"convae", "tae", "footsteps", "mapper"}));
   t->add_option("--data", a->data, "folder of clips (.amc/.bvh/.npz, recursive)")->default_val(a->data);
   t->add_option("--out", a->out, "weights file (.safetensors is added); the CSV log goes beside it")->required();
   t->add_option("--checkpoint", a->checkpoint, "checkpoint file (default OUT.ckpt.safetensors)");
@@ -297,13 +312,13 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   t->add_option("--batch", a->batch, "windows per batch")->default_val(a->batch)->check(CLI::PositiveNumber);
   t->add_option("--lr", a->lr, "Adam learning rate (default 1e-3 ConvAE, 5e-4 TAE)")->check(CLI::PositiveNumber);
   t->add_option("--patience", a->patience, "early stop after this many epochs without a better validation loss")
-      ->default_val(a->patience)->check(CLI::PositiveNumber);
+      ->default_val(a->patience)
+      ->check(CLI::PositiveNumber);
   t->add_option("--weight-decay", a->weight_decay, "AdamW decoupled weight decay")->default_val(0.0)->check(CLI::NonNegativeNumber);
   t->add_option("--clip", a->clip, "gradient norm clip (0: off)")->default_val(1.0)->check(CLI::NonNegativeNumber);
   t->add_option("--seed", a->seed, "seed for init, shuffling, dropout")->default_val(1);
   t->add_flag("--no-mirror", a->no_mirror, "no left/right mirror augmentation");
-  t->add_option("--skeleton-for", a->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")
-      ->default_str("35=09.asf");
+  t->add_option("--skeleton-for", a->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")->default_str("35=09.asf");
   t->add_option("--validation-subjects", a->validation, "subjects held out for early stopping")->default_str("13 49");
   t->add_option("--test-subjects", a->test, "subjects never trained on (strider eval)")->default_str("09 35");
   auto* conv = t->add_option_group("ConvAE");
@@ -313,20 +328,28 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   conv->add_option("--dropout", a->dropout, "input dropout")->default_val(a->dropout)->check(CLI::Range(0.0, 0.95));
   auto* steps = t->add_option_group("FootstepNet");
   steps->add_option("--hidden", a->hidden, "hidden channels")->default_val(a->hidden)->check(CLI::PositiveNumber);
-  steps->add_option("--width1", a->width1, "first convolution's width (thesis 5, Holden 65)")->default_val(a->width1)->check(CLI::PositiveNumber);
-  steps->add_option("--width2", a->width2, "second convolution's width (thesis 3, Holden 45)")->default_val(a->width2)->check(CLI::PositiveNumber);
+  steps->add_option("--width1", a->width1, "first convolution's width (thesis 5, Holden 65)")
+      ->default_val(a->width1)
+      ->check(CLI::PositiveNumber);
+  steps->add_option("--width2", a->width2, "second convolution's width (thesis 3, Holden 45)")
+      ->default_val(a->width2)
+      ->check(CLI::PositiveNumber);
   auto* map = t->add_option_group("ControlMapper");
   map->add_option("--autoencoder", a->autoencoder, "the frozen, pretrained autoencoder (models/tae.safetensors)");
-  map->add_option("--context", a->context, "control frames on each side of a latent step")->default_val(a->context)
+  map->add_option("--context", a->context, "control frames on each side of a latent step")
+      ->default_val(a->context)
       ->check(CLI::NonNegativeNumber);
   map->add_option("--latent-sigma", a->mapper_sigma, "the mapper's fixed Gaussian low-pass over time (frames; 0: off)")
-      ->default_val(a->mapper_sigma)->check(CLI::NonNegativeNumber);
+      ->default_val(a->mapper_sigma)
+      ->check(CLI::NonNegativeNumber);
   map->add_option("--constraint-loss", a->constraint_loss,
                   "weight of the refinement's costs (skate, ground, hips, facing, root, bones) in the loss; 0: off")
-      ->default_val(a->constraint_loss)->check(CLI::NonNegativeNumber);
+      ->default_val(a->constraint_loss)
+      ->check(CLI::NonNegativeNumber);
   map->add_option("--constraint-weight", a->constraint_weights,
                   "TERM=WEIGHT of one of those costs in the loss (as synth's --constrain-weight; defaults: the refinement's)");
-  map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")->default_val(a->l2)
+  map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")
+      ->default_val(a->l2)
       ->check(CLI::NonNegativeNumber);
   auto* tae = t->add_option_group("TransformerAE");
   tae->add_option("--dim", a->dim, "model width d")->default_val(a->dim)->check(CLI::PositiveNumber);
@@ -336,37 +359,49 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   tae->add_option("--decoder-layers", a->dec_layers, "decoder layers")->default_val(a->dec_layers)->check(CLI::PositiveNumber);
   tae->add_option("--latent", a->latent, "per-frame latent size")->default_val(a->latent)->check(CLI::PositiveNumber);
   tae->add_option("--positions", a->positions, "positional encoding: learned or sinusoidal")
-      ->default_val(a->positions)->check(CLI::IsMember({"learned", "sinusoidal"}));
+      ->default_val(a->positions)
+      ->check(CLI::IsMember({"learned", "sinusoidal"}));
   tae->add_flag("--no-encoder-attention", a->no_encoder_attention, "ablation: per-frame feed-forward encoder");
   auto e = std::make_shared<EvalArgs>();
   auto* ev = app.add_subcommand("eval", "score the autoencoders (Table 4.2) and control → motion on held-out clips: tables, CSV, figures");
-  ev->add_option("--data", e->data, "evaluate every clip in this folder, treated as unseen (default: the test "
-                                    "subjects of ../shared/mocap/cmu)");
+  ev->add_option("--data", e->data,
+                 "evaluate every clip in this folder, treated as unseen (default: the test "
+                 "subjects of ../shared/mocap/cmu)");
   ev->add_option("--models", e->models, "folder of weights (.safetensors)")->default_val(e->models);
   ev->add_option("--weights", e->weights, "weights files to evaluate instead of --models");
   ev->add_option("-o,--out", e->out, "output folder for eval.md, eval.csv and the figures")->default_val(e->out);
   ev->add_option("--test-subjects", e->test, "subjects of the test split")->default_str("09 35");
-  ev->add_option("--skeleton-for", e->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")
-      ->default_str("35=09.asf");
-  ev->add_option("--synthesis", e->synthesis, "control → motion table: auto (when --models has the pipeline files), "
-                                             "on, off, only")->default_val(e->synthesis)
+  ev->add_option("--skeleton-for", e->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")->default_str("35=09.asf");
+  ev->add_option("--synthesis", e->synthesis,
+                 "control → motion table: auto (when --models has the pipeline files), "
+                 "on, off, only")
+      ->default_val(e->synthesis)
       ->check(CLI::IsMember({"auto", "on", "off", "only"}));
-  ev->add_option("--cmu", e->cmu, "the split's folder: its test subjects are evaluated (without --data) and its "
-                                  "training subjects form the motion-matching database")->default_val(e->cmu);
+  ev->add_option("--cmu", e->cmu,
+                 "the split's folder: its test subjects are evaluated (without --data) and its "
+                 "training subjects form the motion-matching database")
+      ->default_val(e->cmu);
   ev->add_option("--extra-latent-sigma", e->latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
-      ->default_val(e->latent_sigma)->check(CLI::NonNegativeNumber);
-  ev->add_option("--hop", e->hop, "frames between decoder windows")->default_val(e->hop)->check(CLI::PositiveNumber);
-  ev->add_option("--overlap", e->overlap, "blend frames at window edges (0: hard cuts)")->default_val(e->overlap)
+      ->default_val(e->latent_sigma)
       ->check(CLI::NonNegativeNumber);
-  ev->add_flag("!--no-lock-feet", e->lock_feet, "leave out the rows with foot locking");
+  ev->add_option("--hop", e->hop, "frames between decoder windows")->default_val(e->hop)->check(CLI::PositiveNumber);
+  ev->add_option("--overlap", e->overlap, "blend frames at window edges (0: hard cuts)")
+      ->default_val(e->overlap)
+      ->check(CLI::NonNegativeNumber);
+  // A plain flag with its own callback: CLI11's negated "!--flag" form printed "{false}" in --help.
+  ev->add_flag_callback(
+      "--no-lock-feet", [e] { e->lock_feet = false; }, "leave out the rows with foot locking");
   add_constrain_options(ev, e->constrain);
   ev->add_option("--figure-clip", e->figure_clip, "clip index the control figure shows (default: the longest)");
   ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one without padding)");
   std::string command = join_args(argc, argv);
   return [a, t, e, ev, command]() {
-    if (*t) run_train(*a, command);
-    else if (*ev) run_eval(*e);
-    else return false;
+    if (*t)
+      run_train(*a, command);
+    else if (*ev)
+      run_eval(*e);
+    else
+      return false;
     return true;
   };
 }

@@ -1,5 +1,6 @@
 #include "tools/cli_render.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -27,7 +28,15 @@ void add_override_options(CLI::App* c, OverrideArgs& a) {
   c->add_option("--size", a.size, "panel size WIDTHxHEIGHT, overrides the preset");
   c->add_option("--spp", a.ov.spp, "camera samples per pixel, overrides the preset")->check(CLI::Range(1, 4096));
   c->add_option("--fps", a.ov.fps, "rendered frames per second (the motion is 60 fps)")->check(CLI::Range(1.0, 60.0));
-  c->add_option("--seconds", a.ov.seconds, "render only the first SECONDS of each shot (quick looks, tests)")->check(CLI::PositiveNumber);
+  // CLI::PositiveNumber's message printed the whole range up to DBL_MAX (issue 17).
+  const CLI::Validator positive_seconds(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return end != text.c_str() && *end == 0 && std::isfinite(v) && v > 0 ? "" : "expected a number of seconds > 0, found " + text;
+      },
+      "SECONDS > 0");
+  c->add_option("--seconds", a.ov.seconds, "render only the first SECONDS of each shot (quick looks, tests)")->check(positive_seconds);
   c->add_option("--models", a.models, "folder with the shipped weights (default: models/)");
   c->add_option("--data", a.data, "CMU clips for the motion-matching baseline (default: ../shared/mocap/cmu)");
 }

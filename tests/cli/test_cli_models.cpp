@@ -28,8 +28,8 @@ TEST(CliModels, TrainWritesWeightsLogAndCheckpointThenResumes) {
   test::ScratchDir dir;
   write_clips(dir);
   std::string out;
-  std::string args = "train tae -q --data " + (dir / "clips").string() + " --out " + (dir / "m" / "tae").string() +
-                     kTinyTae + " --epochs 2";
+  std::string args =
+      "train tae -q --data " + (dir / "clips").string() + " --out " + (dir / "m" / "tae").string() + kTinyTae + " --epochs 2";
   ASSERT_EQ(test::run_strider(args, &out), 0) << out;
   ModelFile mf = load_model(dir / "m" / "tae.safetensors");
   EXPECT_EQ(mf.model->kind(), "tae");
@@ -40,6 +40,7 @@ TEST(CliModels, TrainWritesWeightsLogAndCheckpointThenResumes) {
   std::string csv = read_file(dir / "m" / "tae.csv");
   EXPECT_EQ(csv.rfind("epoch,train_loss,validation_loss", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_TRUE(std::filesystem::exists(dir / "m" / "tae.ckpt.safetensors")) << "the checkpoint name the docs give";
   // `strider control` warns where a script leaves the control this model was trained on.
   auto fast = dir.write("fast.toml", "[[segment]]\nduration = 1\nforward = 9\n");
   ASSERT_EQ(test::run_strider("control " + fast.string() + " --model " + (dir / "m" / "tae.safetensors").string(), &out), 0) << out;
@@ -53,13 +54,21 @@ TEST(CliModels, EvalPrintsTheTableAndWritesCsvAndFigures) {
   test::ScratchDir dir;
   write_clips(dir);
   std::string out;
-  ASSERT_EQ(test::run_strider("train convae -q --channels 16 --kernel 5 --epochs 1 --data " + (dir / "clips").string() +
-                                  " --out " + (dir / "m" / "convae").string(), &out), 0) << out;
-  ASSERT_EQ(test::run_strider("train tae -q --epochs 1 --data " + (dir / "clips").string() + " --out " +
-                                  (dir / "m" / "tae").string() + kTinyTae, &out), 0) << out;
+  ASSERT_EQ(test::run_strider("train convae -q --channels 16 --kernel 5 --epochs 1 --data " + (dir / "clips").string() + " --out " +
+                                  (dir / "m" / "convae").string(),
+                              &out),
+            0)
+      << out;
+  ASSERT_EQ(test::run_strider(
+                "train tae -q --epochs 1 --data " + (dir / "clips").string() + " --out " + (dir / "m" / "tae").string() + kTinyTae, &out),
+            0)
+      << out;
   // --data: every clip of the folder counts as unseen.
-  ASSERT_EQ(test::run_strider("eval -q --data " + (dir / "clips").string() + " --models " + (dir / "m").string() +
-                                  " -o " + (dir / "eval").string(), &out), 0) << out;
+  ASSERT_EQ(
+      test::run_strider(
+          "eval -q --data " + (dir / "clips").string() + " --models " + (dir / "m").string() + " -o " + (dir / "eval").string(), &out),
+      0)
+      << out;
   EXPECT_NE(out.find("| ground truth |"), std::string::npos) << out;
   EXPECT_NE(out.find("| ConvAE"), std::string::npos) << out;
   EXPECT_LT(out.find("| ConvAE"), out.find("| TransformerAE")) << "ConvAE first, as in Table 4.2";
@@ -68,6 +77,7 @@ TEST(CliModels, EvalPrintsTheTableAndWritesCsvAndFigures) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header, ground truth, two models
   EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "mpjpe_heatmap.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "spine_height.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "training_curves.png")) << "both models have their training logs";
   EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "training_curves.png")) << "from the CSV logs beside the weights";
 }
 
@@ -78,8 +88,8 @@ TEST(CliModels, BadInputsExitTwoWithAClearMessage) {
   EXPECT_EQ(test::run_strider("train tae --data " + (dir / "nowhere").string() + " --out " + (dir / "x").string(), &out), 2);
   EXPECT_NE(out.find("nowhere"), std::string::npos) << out;
   EXPECT_EQ(test::run_strider("train rnn --out " + (dir / "x").string(), &out), 2);
-  EXPECT_EQ(test::run_strider("train tae --dim 30 --heads 4 --data " + (dir / "clips").string() + " --out " +
-                                  (dir / "x").string(), &out), 2);
+  EXPECT_EQ(test::run_strider("train tae --dim 30 --heads 4 --data " + (dir / "clips").string() + " --out " + (dir / "x").string(), &out),
+            2);
   EXPECT_NE(out.find("heads"), std::string::npos) << out;
   EXPECT_EQ(test::run_strider("train tae --resume --data " + (dir / "clips").string() + " --out " + (dir / "x").string(), &out), 2);
   EXPECT_NE(out.find("no checkpoint"), std::string::npos) << out;

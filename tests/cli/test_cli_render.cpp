@@ -35,6 +35,9 @@ TEST(CliRender, BadShotIsAClearErrorAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
   EXPECT_EQ(test::run_strider("render " + shot.string() + " --size 10x", &out), 2);
   EXPECT_NE(out.find("--size"), std::string::npos) << out;
+  // A bound, not a 300-digit range (issue 17).
+  EXPECT_EQ(test::run_strider("render " + shot.string() + " --seconds 0", &out), 2);
+  EXPECT_NE(out.find("--seconds: expected a number of seconds > 0, found 0"), std::string::npos) << out;
 }
 
 TEST(CliRender, BatchShardsAndGolden) {
