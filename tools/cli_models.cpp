@@ -1,5 +1,6 @@
 #include "tools/cli_models.h"
 
+#include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -7,6 +8,7 @@
 #include "core/files.h"
 #include "core/log.h"
 #include "core/parallel.h"
+#include "core/safetensors.h"
 #include "motion/features.h"
 #include "shot/any_motion.h"
 #include "shot/eval_report.h"
@@ -295,6 +297,46 @@ void run_eval(const EvalArgs& a) {
     write_file_atomic(std::filesystem::path(a.out) / "eval.md", reconstruction + "\n## Control → motion\n\n" + synthesis);
 }
 
+// `strider model info FILE`: what a weights file is and what it was trained
+// on, from its own metadata (docs/models.md "Weights files").
+void run_model_info(const std::filesystem::path& path) {
+  const SafeTensors st = read_safetensors(path);
+  auto meta = [&](const std::string& key) {
+    auto it = st.metadata.find(key);
+    return it == st.metadata.end() ? std::string() : it->second;
+  };
+  auto json_of = [&](const std::string& key) {
+    const std::string text = meta(key);
+    nlohmann::json j = text.empty() ? nlohmann::json::object() : nlohmann::json::parse(text, nullptr, false);
+    if (j.is_discarded()) fail(Where{path.string(), 0, "__metadata__." + key}, "expected JSON");
+    return j;
+  };
+  const std::string format = meta("format");
+  if (format.rfind("strider-", 0) != 0)
+    fail(Where{path.string(), 0, "__metadata__.format"},
+         "not a strider weights file (expected strider-model-1, strider-controlmapper-1 or strider-footstepnet-1)");
+  int64_t parameters = 0;
+  for (const auto& [name, t] : st.tensors)
+    if (name.rfind("norm.", 0) != 0) parameters += t.count();
+  const nlohmann::json config = json_of("config"), info = json_of("info");
+  std::printf("%s: %s, %s, %lld values in %zu tensors\n", path.string().c_str(), format.c_str(), config.value("kind", "?").c_str(),
+              (long long)parameters, st.tensors.size());
+  std::printf("config: %s\n", config.dump().c_str());
+  if (!meta("autoencoder").empty()) std::printf("autoencoder: %s\n", meta("autoencoder").c_str());
+  for (const auto& [key, value] : info.items()) {
+    if (key == "clip_list") continue;
+    std::printf("%s: %s\n", key.c_str(), value.is_string() ? value.get<std::string>().c_str() : value.dump().c_str());
+  }
+  if (info.contains("clip_list"))
+    for (const auto& [role, list] : info["clip_list"].items()) {
+      std::printf("%s clips (%zu):", role.c_str(), list.size());
+      for (const auto& c : list) std::printf(" %s", c.get<std::string>().c_str());
+      std::printf("\n");
+    }
+  else
+    std::printf("(no clip list: this file was trained before strider recorded one)\n");
+}
+
 }  // namespace
 
 std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
@@ -394,12 +436,22 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   add_constrain_options(ev, e->constrain);
   ev->add_option("--figure-clip", e->figure_clip, "clip index the control figure shows (default: the longest)");
   ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one without padding)");
+  auto* model = app.add_subcommand("model", "describe strider weights files");
+  model->require_subcommand(1);
+  auto info_file = std::make_shared<std::string>();
+  auto* minfo = model->add_subcommand(
+      "info", "what a weights file is and what it was trained on: kind, config, data, subjects, clip counts and list, command");
+  minfo->add_option("FILE", *info_file, "a .safetensors strider wrote (autoencoder, mapper or footsteps)")
+      ->required()
+      ->check(CLI::ExistingFile);
   std::string command = join_args(argc, argv);
-  return [a, t, e, ev, command]() {
+  return [a, t, e, ev, minfo, info_file, command]() {
     if (*t)
       run_train(*a, command);
     else if (*ev)
       run_eval(*e);
+    else if (*minfo)
+      run_model_info(*info_file);
     else
       return false;
     return true;

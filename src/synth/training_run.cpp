@@ -1,6 +1,5 @@
 #include "synth/training_run.h"
 
-
 #include <set>
 
 #include "core/error.h"
@@ -45,12 +44,20 @@ TrainResult run_training(const TrainingRun& run) {
     return std::vector<std::string>(s.begin(), s.end());
   };
   std::vector<int> test_ids = clips_with_role(clips, run.split, "test");
+  // Each clip by its path under the data folder, so a later reader knows the exact set
+  // (the shared folder grows; `strider model info FILE` prints it).
+  auto clip_list = [&](const std::vector<int>& ids) {
+    std::vector<std::string> out;
+    for (int i : ids) out.push_back(std::filesystem::path(clips[size_t(i)].path).lexically_relative(run.data).generic_string());
+    return out;
+  };
   TrainOptions o = run.train;
   o.info = {{"data", run.data.string()},
             {"command", run.command},
             {"clips", {{"train", train_ids.size()}, {"validation", val_ids.size()}, {"test", test_ids.size()}}},
             {"windows", {{"train", train.count()}, {"validation", val.count()}, {"length", 240}, {"stride", 120}}},
             {"subjects", {{"train", subjects(train_ids)}, {"validation", subjects(val_ids)}, {"test", subjects(test_ids)}}},
+            {"clip_list", {{"train", clip_list(train_ids)}, {"validation", clip_list(val_ids)}, {"test", clip_list(test_ids)}}},
             {"mirror", o.mirror},
             {"seed", o.seed},
             {"threads", thread_count()}};

@@ -41,6 +41,12 @@ TEST(CliModels, TrainWritesWeightsLogAndCheckpointThenResumes) {
   EXPECT_EQ(csv.rfind("epoch,train_loss,validation_loss", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_TRUE(std::filesystem::exists(dir / "m" / "tae.ckpt.safetensors")) << "the checkpoint name the docs give";
+  // The weights say what they were trained on, clip by clip (issue 17).
+  ASSERT_EQ(test::run_strider("model info " + (dir / "m" / "tae.safetensors").string(), &out), 0) << out;
+  EXPECT_NE(out.find("strider-model-1, tae"), std::string::npos) << out;
+  EXPECT_NE(out.find("test clips (1):"), std::string::npos) << out;
+  EXPECT_NE(out.find("command: strider train tae"), std::string::npos) << out;
+  EXPECT_EQ(test::run_strider("model info " + (dir / "m" / "tae.csv").string(), &out), 2) << out;
   // `strider control` warns where a script leaves the control this model was trained on.
   auto fast = dir.write("fast.toml", "[[segment]]\nduration = 1\nforward = 9\n");
   ASSERT_EQ(test::run_strider("control " + fast.string() + " --model " + (dir / "m" / "tae.safetensors").string(), &out), 0) << out;
