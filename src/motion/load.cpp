@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "core/option_label.h"
 #include "core/log.h"
 #include "core/npz.h"
+#include "core/option_label.h"
 #include "core/text.h"
 #include "motion/asf_amc.h"
 #include "motion/bvh.h"
@@ -20,8 +20,7 @@ JointMotion load_npz_motion(const std::filesystem::path& path, double fps) {
   auto it = npz.find("joints");
   if (it == npz.end()) fail({path.string(), 0, "joints"}, "motion .npz lacks 'joints' (frames, 21, 3)");
   const NpyArray& a = it->second;
-  if (a.shape.size() != 3 || a.shape[1] != kJoints || a.shape[2] != 3)
-    fail({path.string(), 0, "joints"}, "expected shape (frames, 21, 3)");
+  if (a.shape.size() != 3 || a.shape[1] != kJoints || a.shape[2] != 3) fail({path.string(), 0, "joints"}, "expected shape (frames, 21, 3)");
   std::vector<double> v = a.to_doubles(path.string() + ":joints");
   JointMotion m;
   m.name = path.stem().string();
@@ -65,14 +64,7 @@ LoadedClip load_clip(const std::filesystem::path& path, const LoadOptions& o) {
     fail({path.string()}, "unknown motion format '" + ext + "' (expected .amc, .bvh or .npz)");
   }
   out.rig = o.joint_map.empty() ? detect_rig(out.clip.skeleton, path.string()) : read_joint_map(o.joint_map);
-  if (!o.joint_map.empty()) {
-    auto missing = missing_joints(out.clip.skeleton, out.rig);
-    if (!missing.empty()) {
-      std::string list;
-      for (auto& m : missing) list += (list.empty() ? "" : ", ") + m;
-      fail({o.joint_map}, "joint map names joints that " + path.string() + " lacks: " + list);
-    }
-  }
+  if (!o.joint_map.empty()) check_joint_map_fits(out.clip.skeleton, out.rig, path.string());
   if (ext == ".bvh") {
     double k = o.metres_per_unit > 0 ? o.metres_per_unit : guess_metres_per_unit(out.clip.skeleton, out.rig);
     scale_clip(out.clip, k);

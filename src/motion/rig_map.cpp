@@ -11,9 +11,7 @@
 namespace strider {
 namespace {
 
-RigMap make(const char* name, std::array<std::string, kJoints> s, double units = 0) {
-  return RigMap{name, std::move(s), units};
-}
+RigMap make(const char* name, std::array<std::string, kJoints> s, double units = 0) { return RigMap{name, std::move(s), units}; }
 
 // Resolves "Name" / "Name:end" to (joint index, is_end); joint -1 if absent.
 std::pair<int, bool> resolve(const Skeleton& s, const std::string& source) {
@@ -31,26 +29,22 @@ std::pair<int, bool> resolve(const Skeleton& s, const std::string& source) {
 const std::vector<RigMap>& builtin_rigs() {
   static const std::vector<RigMap> rigs = {
       // Joint = start of the named ASF bone (DESIGN.md's CMU correspondence).
-      make("cmu_asf", {"root", "lfemur", "ltibia", "lfoot", "ltoes", "rfemur", "rtibia", "rfoot",
-                       "rtoes", "upperback", "thorax", "upperneck", "head", "lhumerus", "lradius",
-                       "lwrist", "lhand:end", "rhumerus", "rradius", "rwrist", "rhand:end"}, 1.0),
+      make("cmu_asf",
+           {"root",      "lfemur", "ltibia",   "lfoot",   "ltoes",  "rfemur",    "rtibia",   "rfoot",   "rtoes",  "upperback", "thorax",
+            "upperneck", "head",   "lhumerus", "lradius", "lwrist", "lhand:end", "rhumerus", "rradius", "rwrist", "rhand:end"},
+           1.0),
       make("cgspeed_motionbuilder",
-           {"Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg", "RightLeg",
-            "RightFoot", "RightToeBase", "Spine", "Spine1", "Neck1", "Head", "LeftArm",
-            "LeftForeArm", "LeftHand", "LeftHand:end", "RightArm", "RightForeArm", "RightHand",
-            "RightHand:end"}),
-      make("cgspeed_3dsmax",
-           {"Hips", "LeftHip", "LeftKnee", "LeftAnkle", "LeftToe", "RightHip", "RightKnee",
-            "RightAnkle", "RightToe", "Chest", "Chest2", "Neck", "Head", "LeftShoulder",
-            "LeftElbow", "LeftWrist", "lhand:end", "RightShoulder", "RightElbow", "RightWrist",
-            "rhand:end"}),
+           {"Hips",        "LeftUpLeg",    "LeftLeg",      "LeftFoot", "LeftToeBase",  "RightUpLeg", "RightLeg",
+            "RightFoot",   "RightToeBase", "Spine",        "Spine1",   "Neck1",        "Head",       "LeftArm",
+            "LeftForeArm", "LeftHand",     "LeftHand:end", "RightArm", "RightForeArm", "RightHand",  "RightHand:end"}),
+      make("cgspeed_3dsmax", {"Hips",       "LeftHip",   "LeftKnee",  "LeftAnkle",     "LeftToe",    "RightHip",   "RightKnee",
+                              "RightAnkle", "RightToe",  "Chest",     "Chest2",        "Neck",       "Head",       "LeftShoulder",
+                              "LeftElbow",  "LeftWrist", "lhand:end", "RightShoulder", "RightElbow", "RightWrist", "rhand:end"}),
       make("iclone_cc_base",
-           {"CC_Base_Hip", "CC_Base_L_Thigh", "CC_Base_L_Calf", "CC_Base_L_Foot",
-            "CC_Base_L_ToeBase", "CC_Base_R_Thigh", "CC_Base_R_Calf", "CC_Base_R_Foot",
-            "CC_Base_R_ToeBase", "CC_Base_Spine01", "CC_Base_Spine02", "CC_Base_NeckTwist02",
-            "CC_Base_Head", "CC_Base_L_Upperarm", "CC_Base_L_Forearm", "CC_Base_L_Hand",
-            "CC_Base_L_Mid1", "CC_Base_R_Upperarm", "CC_Base_R_Forearm", "CC_Base_R_Hand",
-            "CC_Base_R_Mid1"}),
+           {"CC_Base_Hip",       "CC_Base_L_Thigh",    "CC_Base_L_Calf",    "CC_Base_L_Foot",  "CC_Base_L_ToeBase", "CC_Base_R_Thigh",
+            "CC_Base_R_Calf",    "CC_Base_R_Foot",     "CC_Base_R_ToeBase", "CC_Base_Spine01", "CC_Base_Spine02",   "CC_Base_NeckTwist02",
+            "CC_Base_Head",      "CC_Base_L_Upperarm", "CC_Base_L_Forearm", "CC_Base_L_Hand",  "CC_Base_L_Mid1",    "CC_Base_R_Upperarm",
+            "CC_Base_R_Forearm", "CC_Base_R_Hand",     "CC_Base_R_Mid1"}),
   };
   return rigs;
 }
@@ -66,6 +60,7 @@ RigMap read_joint_map(const std::filesystem::path& path) {
   }
   RigMap rig;
   rig.name = path.stem().string();
+  rig.file = path.string();
   for (auto&& [key, node] : t) {
     int line = int(node.source().begin.line);
     if (key == "units") {
@@ -87,6 +82,7 @@ RigMap read_joint_map(const std::filesystem::path& path) {
     auto v = node.value<std::string>();
     if (!v || v->empty()) fail({path.string(), line, "joints." + std::string(key.str())}, "expected a joint name string");
     rig.sources[j] = *v;
+    rig.lines[size_t(j)] = line;
   }
   std::string missing;
   for (int j = 0; j < kJoints; ++j)
@@ -98,9 +94,21 @@ RigMap read_joint_map(const std::filesystem::path& path) {
 std::vector<std::string> missing_joints(const Skeleton& skeleton, const RigMap& rig) {
   std::vector<std::string> out;
   for (int j = 0; j < kJoints; ++j)
-    if (resolve(skeleton, rig.sources[j]).first < 0)
-      out.push_back(std::string(kJointNames[j]) + " (" + rig.sources[j] + ")");
+    if (resolve(skeleton, rig.sources[j]).first < 0) out.push_back(std::string(kJointNames[j]) + " (" + rig.sources[j] + ")");
   return out;
+}
+
+void check_joint_map_fits(const Skeleton& skeleton, const RigMap& rig, const std::string& clip) {
+  int first = -1;
+  std::string list;
+  for (int j = 0; j < kJoints; ++j)
+    if (resolve(skeleton, rig.sources[j]).first < 0) {
+      if (first < 0) first = j;
+      list += (list.empty() ? "" : ", ") + std::string(kJointNames[j]) + " ('" + rig.sources[j] + "')";
+    }
+  if (first >= 0)
+    fail({rig.file, rig.lines[size_t(first)], "joints." + std::string(kJointNames[first])},
+         "names source joints that " + clip + " lacks: " + list);
 }
 
 const RigMap& detect_rig(const Skeleton& skeleton, const std::string& file) {
@@ -116,9 +124,9 @@ const RigMap& detect_rig(const Skeleton& skeleton, const std::string& file) {
   }
   std::string list;
   for (auto& m : best_missing) list += (list.empty() ? "" : ", ") + m;
-  fail({file}, "unknown rig: could not place " + std::to_string(best_missing.size()) +
-                   " of the 21 joints (closest built-in rig '" + best->name + "' lacks " + list +
-                   "); write a joint map (docs/joint-maps.md) and pass it as " + option_label("load.joint_map"));
+  fail({file}, "unknown rig: could not place " + std::to_string(best_missing.size()) + " of the 21 joints (closest built-in rig '" +
+                   best->name + "' lacks " + list + "); write a joint map (docs/joint-maps.md) and pass it as " +
+                   option_label("load.joint_map"));
 }
 
 double guess_metres_per_unit(const Skeleton& s, const RigMap& rig) {
@@ -168,9 +176,12 @@ JointMotion extract_joints(const Clip& clip, const RigMap& rig) {
     forward_kinematics(clip, f, pos, &glob);
     for (int j = 0; j < kJoints; ++j) {
       int k = src[j].first;
-      if (!src[j].second) out.at(f, j) = pos[k];
-      else if (end_child[j] >= 0) out.at(f, j) = pos[end_child[j]];
-      else out.at(f, j) = pos[k] + glob[k] * s.end_sites[k];
+      if (!src[j].second)
+        out.at(f, j) = pos[k];
+      else if (end_child[j] >= 0)
+        out.at(f, j) = pos[end_child[j]];
+      else
+        out.at(f, j) = pos[k] + glob[k] * s.end_sites[k];
     }
   }
   return out;

@@ -24,7 +24,9 @@ namespace strider {
 struct RigMap {
   std::string name;
   std::array<std::string, kJoints> sources;
-  double metres_per_unit = 0;  // 0: guess from the leg length
+  std::array<int, kJoints> lines{};  // where a joint map file names each joint (0: built in)
+  std::string file;                  // that file, for errors (empty: built in)
+  double metres_per_unit = 0;        // 0: guess from the leg length
 };
 
 const std::vector<RigMap>& builtin_rigs();
@@ -32,6 +34,9 @@ RigMap read_joint_map(const std::filesystem::path& path);
 
 // Source joints of `rig` that `skeleton` lacks (empty when the rig fits).
 std::vector<std::string> missing_joints(const Skeleton& skeleton, const RigMap& rig);
+// Fails when a joint map names source joints `skeleton` lacks: at the map's
+// line of the first, listing them all.
+void check_joint_map_fits(const Skeleton& skeleton, const RigMap& rig, const std::string& clip);
 // The first built-in rig that fits; fails naming `file` and the joints the
 // closest rig could not place.
 const RigMap& detect_rig(const Skeleton& skeleton, const std::string& file);

@@ -41,10 +41,9 @@ TEST(RigMap, JointMapFilePlacesACustomRig) {
   test::ScratchDir dir;
   JointMotion m = test::walking_motion(60);
   auto bvh = custom_rig_bvh(dir, m);
-  const char* names[] = {"Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg", "RightLeg",
-                         "RightFoot", "RightToeBase", "Spine", "Spine1", "Neck1", "Head", "LeftArm",
-                         "LeftForeArm", "LeftHand", "LeftHandIndex1", "RightArm", "RightForeArm", "RightHand",
-                         "RightHandIndex1"};
+  const char* names[] = {"Hips",        "LeftUpLeg",    "LeftLeg",        "LeftFoot", "LeftToeBase",  "RightUpLeg", "RightLeg",
+                         "RightFoot",   "RightToeBase", "Spine",          "Spine1",   "Neck1",        "Head",       "LeftArm",
+                         "LeftForeArm", "LeftHand",     "LeftHandIndex1", "RightArm", "RightForeArm", "RightHand",  "RightHandIndex1"};
   std::string map = "# test rig\nunits = 0.01\n[joints]\n";
   for (int j = 0; j < kJoints; ++j) map += std::string(kJointNames[j]) + " = \"rig_" + names[j] + "\"\n";
   LoadOptions o;
@@ -58,9 +57,19 @@ TEST(RigMap, JointMapFilePlacesACustomRig) {
   JointMotion fitted_joints = extract_joints(fitted, detect_rig(fitted.skeleton, "fitted"));
   place_on_ground(fitted_joints);
   double worst = 0;
-  for (size_t i = 0; i < got.positions.size(); ++i)
-    worst = std::max(worst, glm::length(got.positions[i] - fitted_joints.positions[i]));
+  for (size_t i = 0; i < got.positions.size(); ++i) worst = std::max(worst, glm::length(got.positions[i] - fitted_joints.positions[i]));
   EXPECT_LT(worst, 1e-6);
+  // A map naming a joint the clip lacks points at its own line (issue 17: it had none).
+  std::string wrong = map;
+  wrong.replace(wrong.find("rig_LeftLeg"), 11, "rig_LeftShin");
+  o.joint_map = dir.write("wrong.toml", wrong).string();
+  try {
+    load_motion(bvh, o);
+    ADD_FAILURE() << "a joint the clip lacks was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wrong.toml:6: joints.l_knee: names source joints that"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("l_knee ('rig_LeftShin')"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RigMap, JointMapErrorsNameFileLineAndKey) {
@@ -92,14 +101,17 @@ TEST(RigMap, GuessesUnitsFromLegLength) {
 TEST(RigMap, DetectsTheCgspeed3dsMaxNaming) {
   // The cgspeed "3dsMax-friendly" names of the CMU skeleton, on our exported hierarchy.
   Clip c = joints_to_clip(test::walking_motion(5));
-  const std::pair<const char*, const char*> rename[] = {
-      {"LeftUpLeg", "LeftHip"}, {"LeftLeg", "LeftKnee"}, {"LeftFoot", "LeftAnkle"}, {"LeftToeBase", "LeftToe"},
-      {"RightUpLeg", "RightHip"}, {"RightLeg", "RightKnee"}, {"RightFoot", "RightAnkle"},
-      {"RightToeBase", "RightToe"}, {"LowerBack", "lowerback"}, {"Spine", "Chest"}, {"Spine1", "Chest2"},
-      {"Neck1", "Neck"}, {"LeftShoulder", "LeftCollar"}, {"LeftArm", "LeftShoulder"},
-      {"LeftForeArm", "LeftElbow"}, {"LeftHand", "LeftWrist"}, {"LeftHandIndex1", "lhand"},
-      {"RightShoulder", "RightCollar"}, {"RightArm", "RightShoulder"}, {"RightForeArm", "RightElbow"},
-      {"RightHand", "RightWrist"}, {"RightHandIndex1", "rhand"}};
+  const std::pair<const char*, const char*> rename[] = {{"LeftUpLeg", "LeftHip"},       {"LeftLeg", "LeftKnee"},
+                                                        {"LeftFoot", "LeftAnkle"},      {"LeftToeBase", "LeftToe"},
+                                                        {"RightUpLeg", "RightHip"},     {"RightLeg", "RightKnee"},
+                                                        {"RightFoot", "RightAnkle"},    {"RightToeBase", "RightToe"},
+                                                        {"LowerBack", "lowerback"},     {"Spine", "Chest"},
+                                                        {"Spine1", "Chest2"},           {"Neck1", "Neck"},
+                                                        {"LeftShoulder", "LeftCollar"}, {"LeftArm", "LeftShoulder"},
+                                                        {"LeftForeArm", "LeftElbow"},   {"LeftHand", "LeftWrist"},
+                                                        {"LeftHandIndex1", "lhand"},    {"RightShoulder", "RightCollar"},
+                                                        {"RightArm", "RightShoulder"},  {"RightForeArm", "RightElbow"},
+                                                        {"RightHand", "RightWrist"},    {"RightHandIndex1", "rhand"}};
   for (auto& name : c.skeleton.names)
     for (auto [from, to] : rename)
       if (name == from) {
