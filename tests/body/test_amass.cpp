@@ -5,12 +5,12 @@
 
 #include <Eigen/Geometry>
 
+#include "amass_fixture.h"
 #include "body/amass.h"
 #include "body/fit.h"
 #include "body/neutral_body.h"
 #include "core/error.h"
 #include "core/npz.h"
-#include "amass_fixture.h"
 #include "test_support.h"
 
 using namespace strider;
@@ -63,11 +63,19 @@ TEST(Amass, BadFilesNameTheKey) {
   }
 }
 
-TEST(Amass, StriderViewTakesAnAmassFile) {
+// The CLI reads AMASS wherever it reads a clip: features and view (issue 16:
+// the test was named after view and ran only features).
+TEST(Amass, StriderFeaturesAndViewTakeAnAmassFile) {
   test::ScratchDir dir;
   write_amass(dir / "walk_poses.npz", 121);
   std::string out;
   ASSERT_EQ(test::run_strider("features -q " + (dir / "walk_poses.npz").string() + " -o " + (dir / "f.npz").string(), &out), 0) << out;
   NpzArchive f = read_npz(dir / "f.npz");
   EXPECT_EQ(f.at("joints").shape, (std::vector<size_t>{61, 21, 3}));
+  ASSERT_EQ(
+      test::run_strider(
+          "view -q " + (dir / "walk_poses.npz").string() + " --strip-only --strip 2 --size 64x48 --spp 1 -o " + (dir / "v").string(), &out),
+      0)
+      << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "v" / "strip.png"));
 }

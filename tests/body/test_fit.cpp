@@ -18,7 +18,8 @@ const BodyModel& neutral() {
 
 Eigen::Matrix3d rot(double x, double y, double z) {
   return (Eigen::AngleAxisd(y, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(x, Eigen::Vector3d::UnitX()) *
-          Eigen::AngleAxisd(z, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+          Eigen::AngleAxisd(z, Eigen::Vector3d::UnitZ()))
+      .toRotationMatrix();
 }
 
 // A walk-like pose for frame f, turning and moving.
@@ -67,13 +68,14 @@ TEST(BodyFit, RecoversShapeAndJointsOfABodyPosedByTheTest) {
   JointMotion m = joints_of(b, betas, 30);
   BodyFit fit = fit_body(b, m);
   ASSERT_EQ(fit.poses.size(), 30u);
-  EXPECT_LT(fit.mean_error_m, 0.002);
-  EXPECT_LT(fit.max_error_m, 0.005) << "every fitted joint within 5 mm of its target";
+  // Measured 0.008 mm mean, 0.05 mm max (docs/body.md); the bounds leave a
+  // margin of 10x for other CPUs and builds (issue 16: it was 2 mm).
+  EXPECT_LT(fit.mean_error_m, 0.0001);
+  EXPECT_LT(fit.max_error_m, 0.0005) << "every fitted joint within 0.5 mm of its target";
   RecordProperty("mean_error_mm", std::to_string(fit.mean_error_m * 1000));
   RecordProperty("max_error_mm", std::to_string(fit.max_error_m * 1000));
   // The bone lengths determine the length-like shapes.
-  EXPECT_NEAR(fit.betas[0] * 0.03 * 1.70 + fit.betas[4] * 0.012 * 1.70,
-              betas[0] * 0.03 * 1.70 + betas[4] * 0.012 * 1.70, 0.01);
+  EXPECT_NEAR(fit.betas[0] * 0.03 * 1.70 + fit.betas[4] * 0.012 * 1.70, betas[0] * 0.03 * 1.70 + betas[4] * 0.012 * 1.70, 0.01);
 }
 
 TEST(BodyFit, TheRestPoseFitsToIdentity) {
@@ -120,9 +122,7 @@ TEST(BodyFit, MarkerOffsetsAbsorbASkeletonThatPutsJointsElsewhere) {
 namespace {
 
 // Angle (radians) between two rotations.
-double angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return Eigen::AngleAxisd(a.transpose() * b).angle();
-}
+double angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) { return Eigen::AngleAxisd(a.transpose() * b).angle(); }
 
 // Limbs whose roots are twisted about their bones and whose elbows and knees
 // flex about their anatomical hinges (elbows to the front, knees to the back).

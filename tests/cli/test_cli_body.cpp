@@ -66,7 +66,7 @@ TEST(CliBody, ViewRendersTheFittedBody) {
   size_t at = out.find("body fitted to the joints: mean error ");
   ASSERT_NE(at, std::string::npos) << out;
   double mean_mm = std::stod(out.substr(at + 38));
-  EXPECT_LT(mean_mm, 40) << out;
+  EXPECT_LT(mean_mm, 2.0) << "measured 1.1 mm on 16_15 (docs/body.md: 1.2 mm over the test subjects): " << out;
   EXPECT_EQ(test::run_strider("view " + clip + " --body-file " + (dir / "none.npz").string() + " -o " + (dir / "w").string(), &out), 2);
   EXPECT_NE(out.find("none.npz"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "w")) << "nothing left behind";
