@@ -5,10 +5,14 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "synth/control_mapper_file.h"
 #include "synth/conv_ae.h"
+#include "synth/model_file.h"
 #include "synth/synthesis_eval.h"
 #include "synth/synthesize.h"
+#include "synth/synthesizer.h"
 #include "synth/transformer_ae.h"
+#include "test_support.h"
 
 using namespace strider;
 
@@ -184,4 +188,36 @@ TEST(Synthesis, ControlFollowingOfMocapAgainstItsOwnControlIsZero) {
   // The untrained decoder's body does not go where its root is told.
   ControlFollowing g = control_following(s.features, walk_control(400));
   EXPECT_GT(g.forward_cm_s + g.sideways_cm_s + g.turn_deg_s, 1.0);
+}
+
+// Model-loading error paths (issue 16): a mapper whose latent does not fit
+// its autoencoder, and a mapper file that names another kind than the
+// synthesizer asked for, are errors naming the file and the field.
+TEST(Synthesis, AMismatchedPipelineIsALocatedError) {
+  test::ScratchDir dir;
+  Pipeline tae = tiny_pipeline("tae"), convae = tiny_pipeline("convae");
+  save_model(dir / "tae.safetensors", *tae.autoencoder.model, tae.autoencoder.norm, {});
+  save_model(dir / "convae.safetensors", *convae.autoencoder.model, convae.autoencoder.norm, {});
+  save_footstep_net(dir / "footsteps.safetensors", tae.footsteps, {});
+  // The ConvAE's mapper (latent 16 every 2 frames) against the TAE (8 every frame).
+  save_control_mapper(dir / "tae_mapper.safetensors", convae.mapper.mapper, dir / "tae.safetensors", {});
+  try {
+    load_pipeline(dir / "tae_mapper.safetensors", dir / "footsteps.safetensors");
+    ADD_FAILURE() << "a mapper that does not fit its autoencoder loaded";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("tae_mapper.safetensors: __metadata__.autoencoder: the mapper's latent (16 every 2 frames) does not fit"),
+              std::string::npos)
+        << msg;
+  }
+  // A tae_mapper that names the ConvAE: the TAE synthesizer refuses it by name.
+  save_control_mapper(dir / "tae_mapper.safetensors", convae.mapper.mapper, dir / "convae.safetensors", {});
+  SynthesizerPaths paths;
+  paths.models = dir.path();
+  try {
+    Synthesizer synth("tae", paths);
+    ADD_FAILURE() << "a tae_mapper naming a ConvAE loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("names a convae autoencoder, expected tae"), std::string::npos) << e.what();
+  }
 }
