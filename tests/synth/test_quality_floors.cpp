@@ -1,0 +1,84 @@
+// Quality floors for the shipped models (issue 16): the test subjects run
+// through reconstruction and control → motion exactly as `strider eval`
+// scores them, and each headline figure of the model card
+// (models/README.md) must hold within the margin written beside it. A
+// retrained or broken model, or a change to synthesis that makes the motion
+// worse, cannot land silently; a better one updates the card and these.
+// Lower is better for every figure here; the margins (5–10 %) leave room
+// for another CPU's rounding, not for a regression.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "test_support.h"
+
+namespace strider {
+namespace {
+
+// rows[first column][header] of a CSV strider wrote (no quoted fields).
+std::map<std::string, std::map<std::string, double>> read_table(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, cell, ',');) header.push_back(cell);
+  std::map<std::string, std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::string key;
+    std::getline(r, key, ',');
+    for (size_t c = 1; c < header.size() && std::getline(r, cell, ','); ++c)
+      if (char* end = nullptr; !cell.empty()) {
+        const double v = std::strtod(cell.c_str(), &end);
+        if (*end == 0) rows[key][header[c]] = v;  // text columns (the model's kind) are not figures
+      }
+  }
+  return rows;
+}
+
+struct Floor {
+  const char* row;
+  const char* column;
+  double card, bound;  // the model card's figure and the most this test accepts
+};
+
+void check(const std::map<std::string, std::map<std::string, double>>& table, const Floor& f) {
+  auto row = table.find(f.row);
+  ASSERT_NE(row, table.end()) << "no row " << f.row;
+  auto value = row->second.find(f.column);
+  ASSERT_NE(value, row->second.end()) << "no " << f.column << " for " << f.row;
+  EXPECT_LE(value->second, f.bound) << f.row << " " << f.column << " is " << value->second << ", the model card says " << f.card;
+}
+
+}  // namespace
+
+TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
+  if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
+  test::ScratchDir dir;
+  std::string out;
+  ASSERT_EQ(test::run_strider("eval -q --models " + (std::filesystem::path(STRIDER_SOURCE_DIR) / "models").string() + " --cmu " +
+                                  test::cmu_dir().string() + " -o " + (dir / "eval").string(),
+                              &out),
+            0)
+      << out;
+  // Reconstruction (models/README.md "Evaluation").
+  const auto recon = read_table(dir / "eval" / "eval.csv");
+  for (const Floor& f : {Floor{"tae", "mpjpe_cm", 1.370, 1.45}, Floor{"convae", "mpjpe_cm", 2.446, 2.60},
+                         Floor{"tae", "skate_ratio", 0.138, 0.15}, Floor{"convae", "skate_ratio", 0.236, 0.26}})
+    check(recon, f);
+  // Control → motion (models/README.md, the synthesizer table).
+  const auto synth = read_table(dir / "eval" / "synthesis.csv");
+  for (const Floor& f :
+       {Floor{"tae", "mpjpe_cm", 15.29, 16.0}, Floor{"tae-raw", "skate_ratio", 0.815, 0.86}, Floor{"tae", "skate_ratio", 0.711, 0.75},
+        Floor{"tae+lock", "skate_ratio", 0.086, 0.095}, Floor{"tae", "sideways_rmse_cm_s", 12.4, 13.5},
+        Floor{"tae", "forward_rmse_cm_s", 9.2, 10.0}, Floor{"tae", "seam_accel_ratio", 0.94, 1.1}, Floor{"convae", "mpjpe_cm", 14.64, 15.4},
+        Floor{"convae", "skate_ratio", 0.698, 0.74}, Floor{"convae+lock", "skate_ratio", 0.074, 0.085},
+        Floor{"convae", "sideways_rmse_cm_s", 9.0, 10.0}, Floor{"convae", "seam_accel_ratio", 1.00, 1.1},
+        Floor{"nn+lock", "skate_ratio", 0.025, 0.03}})
+    check(synth, f);
+}
+
+}  // namespace strider
