@@ -17,7 +17,10 @@
 namespace strider::cli {
 
 void add_constrain_options(CLI::App* c, ConstrainOptions& o) {
-  c->add_flag("!--no-constrain", o.enabled, "the raw pipeline: no constrained refinement of the latent (docs/synthesis.md)");
+  // A callback, not CLI11's negated "!--flag", which printed "{false}" in --help (issue 17).
+  // `o` lives in the subcommand's arguments, which outlive parsing.
+  c->add_flag_callback(
+      "--no-constrain", [&o] { o.enabled = false; }, "the raw pipeline: no constrained refinement of the latent (docs/synthesis.md)");
   c->add_option("--constrain-iterations", o.iterations, "Adam steps of the constrained refinement")
       ->default_val(o.iterations)
       ->check(CLI::NonNegativeNumber);

@@ -35,8 +35,14 @@ TEST(Cli, HelpListsSubcommands) {
   for (const char* cmd :
        {"render", "batch", "golden", "view", "features", "convert", "export", "synth", "body", "train", "eval", "control"})
     EXPECT_NE(out.find(cmd), std::string::npos) << out;
+  EXPECT_NE(out.find("tools/strider test"), std::string::npos) << "the launcher's commands are listed too: " << out;
   EXPECT_EQ(test::run_strider("view --help", &out), 0);
   EXPECT_NE(out.find("--camera"), std::string::npos);
+  // No flag shows CLI11's "{false}" default (issue 17).
+  for (const char* cmd : {"synth", "eval", "view", "render", "batch"}) {
+    EXPECT_EQ(test::run_strider(std::string(cmd) + " --help", &out), 0);
+    EXPECT_EQ(out.find("{false}"), std::string::npos) << cmd << ":\n" << out;
+  }
 }
 
 TEST(Cli, ViewWritesFramesAndStrip) {
