@@ -1,11 +1,9 @@
 #include "core/check.h"
 
-#include <cstring>
-
 namespace strider {
 
 void check_failed(const char* file, int line, const char* condition, const std::string& message) {
-  // __FILE__ is the compiler's path; from the last "src/" on it reads the same on every machine.
+  // __FILE__ is the compiler's path; from src/ (tests/, tools/) on it reads the same on every machine.
   std::string path = file;
   for (const char* root : {"/src/", "/tests/", "/tools/"}) {
     const size_t at = path.rfind(root);

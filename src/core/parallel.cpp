@@ -112,11 +112,20 @@ int cgroup_cpu_quota(const std::string& proc_self_cgroup, const std::string& roo
   return best;
 }
 
-int usable_cpus() {
+namespace {
+
+// The quota of this process's own cgroups (0: none).
+int own_cgroup_quota() {
   std::ifstream in("/proc/self/cgroup");
   std::stringstream text;
   text << in.rdbuf();
-  const int quota = cgroup_cpu_quota(text.str(), "/sys/fs/cgroup"), affinity = affinity_cpus();
+  return cgroup_cpu_quota(text.str(), "/sys/fs/cgroup");
+}
+
+}  // namespace
+
+int usable_cpus() {
+  const int quota = own_cgroup_quota(), affinity = affinity_cpus();
   return quota > 0 ? std::min(quota, affinity) : affinity;
 }
 
@@ -142,7 +151,8 @@ bool read_schedstat(uint64_t& run, uint64_t& wait) {
   return bool(in >> run >> wait);
 }
 
-constexpr double kContendedWaitShare = 0.25;
+// More than a quarter of the runnable time spent waiting on a run queue.
+bool waited_too_long(double run_ns, double wait_ns) { return run_ns + wait_ns > 0 && wait_ns > 0.25 * (run_ns + wait_ns); }
 
 }  // namespace
 
@@ -150,8 +160,7 @@ bool contended_between(const std::string& earlier, const std::string& later) {
   uint64_t r0 = 0, w0 = 0, r1 = 0, w1 = 0;
   std::istringstream a(earlier), b(later);
   if (!(a >> r0 >> w0) || !(b >> r1 >> w1) || r1 < r0 || w1 < w0) return false;
-  const double run = double(r1 - r0), wait = double(w1 - w0);
-  return run + wait > 0 && wait > kContendedWaitShare * (run + wait);
+  return waited_too_long(double(r1 - r0), double(w1 - w0));
 }
 
 bool cpus_contended() {
@@ -171,8 +180,7 @@ bool cpus_contended() {
     return s.contended = false;
   }
   // A window in which the thread hardly asked for a CPU says nothing: keep the last answer.
-  if (s.started && (run - s.run) + (wait - s.wait) > 5'000'000)
-    s.contended = double(wait - s.wait) > kContendedWaitShare * double((run - s.run) + (wait - s.wait));
+  if (s.started && (run - s.run) + (wait - s.wait) > 5'000'000) s.contended = waited_too_long(double(run - s.run), double(wait - s.wait));
   s.started = true;
   s.run = run;
   s.wait = wait;
@@ -201,10 +209,7 @@ void parallel_for(long n, long grain, const std::function<void(long, long)>& bod
 }
 
 std::string describe_threads() {
-  std::ifstream in("/proc/self/cgroup");
-  std::stringstream text;
-  text << in.rdbuf();
-  const int quota = cgroup_cpu_quota(text.str(), "/sys/fs/cgroup");
+  const int quota = own_cgroup_quota();
   return std::to_string(thread_count()) + " threads (affinity " + std::to_string(affinity_cpus()) + " CPUs, cgroup quota " +
          (quota > 0 ? std::to_string(quota) + " CPUs" : std::string("none")) + ")";
 }

@@ -96,7 +96,8 @@ BatchReport run_batch(const std::filesystem::path& manifest, const BatchOptions&
   // across the whole batch), so one run reports every bad shot file. A bad
   // one keeps its place in the order, so the shards stay the same.
   std::vector<std::optional<ShotSpec>> specs;
-  std::vector<std::string> unreadable, why(all.size());
+  std::vector<std::string> why(all.size());  // why each shot that cannot be read cannot, by position
+  size_t unreadable = 0;
   std::map<std::string, std::filesystem::path> names;
   for (const auto& f : all) {
     specs.emplace_back();
@@ -109,12 +110,13 @@ BatchReport run_batch(const std::filesystem::path& manifest, const BatchOptions&
       specs.back() = std::move(spec);
     } catch (const InputError& e) {
       why[specs.size() - 1] = e.what();
-      unreadable.push_back(e.what());
+      ++unreadable;
     }
   }
-  if (!unreadable.empty()) {
-    std::string msg = std::to_string(unreadable.size()) + " of " + std::to_string(all.size()) + " shot files cannot be rendered:";
-    for (auto& u : unreadable) msg += "\n  " + u;
+  if (unreadable > 0) {
+    std::string msg = std::to_string(unreadable) + " of " + std::to_string(all.size()) + " shot files cannot be rendered:";
+    for (auto& w : why)
+      if (!w.empty()) msg += "\n  " + w;
     if (o.fail_fast) fail(msg + "\nnothing rendered (" + option_label("batch.fail_fast") + ")");
     log_warn(msg + "\nrendering the others");
   }
