@@ -42,10 +42,11 @@ std::string describe_refinement(const Synthesis& s, const ConstrainOptions& o) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "constrained refinement, %d iterations in %.0f ms: foot skate %.2f → %.2f cm²/frame², hips off the root "
-                "%.2f → %.2f cm², planted feet hovering %.2f → %.2f cm², facing %.4f → %.4f, root channels %.3f → %.3f, "
-                "bones %.2f → %.2f cm²",
+                "%.2f → %.2f cm², planted feet hovering %.2f → %.2f cm², swinging feet dragging %.2f → %.2f cm², facing %.4f → %.4f, "
+                "root channels %.3f → %.3f, bones %.2f → %.2f cm²",
                 o.iterations, s.refine_ms, s.before.skate, s.after.skate, s.before.hips, s.after.hips, s.before.lift, s.after.lift,
-                s.before.facing, s.after.facing, s.before.root, s.after.root, s.before.bones, s.after.bones);
+                s.before.clearance, s.after.clearance, s.before.facing, s.after.facing, s.before.root, s.after.root, s.before.bones,
+                s.after.bones);
   return buf;
 }
 

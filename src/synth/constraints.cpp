@@ -16,9 +16,7 @@ constexpr int kFeet[4] = {kLAnkle, kLToe, kRAnkle, kRToe};
 constexpr double kLowFootCm = 5;  // DESIGN.md's skating gate
 constexpr double kHoverCm = 10;   // lift: above planted height + this, a foot is in the air
 
-Vec3 local_cm(const MatrixF& s, int t, int j) {
-  return Vec3(s(t, 3 + 3 * j), s(t, 4 + 3 * j), s(t, 5 + 3 * j)) * kCm;
-}
+Vec3 local_cm(const MatrixF& s, int t, int j) { return Vec3(s(t, 3 + 3 * j), s(t, 4 + 3 * j), s(t, 5 + 3 * j)) * kCm; }
 void add_grad(MatrixF& g, int t, int j, const Vec3& d_cm) {
   // d cost / d raw metres = d cost / d cm · 100
   g(t, 3 + 3 * j) += float(d_cm.x * kCm);
@@ -101,9 +99,7 @@ ConstraintTerms constraint_cost(const MatrixF& s, const ConstraintTargets& tg, c
       }
   }
   // lift: planted feet on the floor
-  auto lifts = [&](int t, int i) {
-    return tg.contacts[size_t(t)][size_t(i)] && (tg.trusted.empty() || tg.trusted[size_t(t)]);
-  };
+  auto lifts = [&](int t, int i) { return tg.contacts[size_t(t)][size_t(i)] && (tg.trusted.empty() || tg.trusted[size_t(t)]); };
   long in_contact = 0;
   for (int t = 0; t < n; ++t)
     for (int i = 0; i < 4; ++i) in_contact += lifts(t, i);
@@ -120,6 +116,20 @@ ConstraintTerms constraint_cost(const MatrixF& s, const ConstraintTargets& tg, c
         e = std::min(e, kHoverCm);
         c.lift += e * e / double(in_contact);
         if (grad && !airborne) add_grad(*grad, t, kFeet[i], Vec3(0, 2 * w.lift * e / double(in_contact), 0));
+      }
+  // clearance: a foot the square waves have in the air clears the floor
+  auto swings = [&](int t, int i) { return !tg.contacts[size_t(t)][size_t(i)] && (tg.trusted.empty() || tg.trusted[size_t(t)]); };
+  long in_air = 0;
+  for (int t = 0; t < n; ++t)
+    for (int i = 0; i < 4; ++i) in_air += swings(t, i);
+  if (in_air)
+    for (int t = 0; t < n; ++t)
+      for (int i = 0; i < 4; ++i) {
+        if (!swings(t, i)) continue;
+        const double e = kSwingClearanceCm - local_cm(s, t, kFeet[i]).y;
+        if (e <= 0) continue;
+        c.clearance += e * e / double(in_air);
+        if (grad) add_grad(*grad, t, kFeet[i], Vec3(0, -2 * w.clearance * e / double(in_air), 0));
       }
   // ground, hips, root, bones: per frame
   const double per_foot = 1.0 / (4.0 * n), per_frame = 1.0 / n, per_bone = 1.0 / (double(kJoints - 1) * n);

@@ -15,6 +15,10 @@
 //           while in contact: heel 8 cm, toe 3 cm; docs/synthesis.md). More
 //           than 10 cm above h_i the foot is in the air: no pull. Frames
 //           whose request was saturated are left out (targets.trusted)
+//   clearance  mean max(0, 6 − P_ti.y)²  over foot joints the square waves
+//           have in the air (trusted frames): a swinging foot clears the
+//           floor instead of dragging through the skating gate. Without it
+//           the skate term holds a dragging toe still in mid-stride
 //   hips    mean (P_t,hips.x² + P_t,hips.z²)  the hips over the root: features
 //           put the root at the hips' ground projection, so any offset is drift
 //   hips_velocity  mean |Δ_t P_hips.xz|²  (cm/frame)²: the offset's change,
@@ -40,7 +44,7 @@ namespace strider {
 using MatrixF = nn::Matrix<float>;
 
 struct ConstraintWeights {
-  double skate = 100, ground = 1, lift = 0, hips = 1, hips_velocity = 200, facing = 100, root = 1, bones = 1;
+  double skate = 100, ground = 1, lift = 2, clearance = 2, hips = 1, hips_velocity = 200, facing = 100, root = 1, bones = 1;
 };
 
 // The terms by name, for options and reports: one table, in the order above.
@@ -49,29 +53,34 @@ struct ConstraintTermInfo {
   double ConstraintWeights::*weight;
 };
 constexpr ConstraintTermInfo kConstraintTerms[] = {
-    {"skate", &ConstraintWeights::skate}, {"ground", &ConstraintWeights::ground},
-    {"lift", &ConstraintWeights::lift},   {"hips", &ConstraintWeights::hips},
-    {"hips_velocity", &ConstraintWeights::hips_velocity}, {"facing", &ConstraintWeights::facing},
-    {"root", &ConstraintWeights::root},   {"bones", &ConstraintWeights::bones}};
+    {"skate", &ConstraintWeights::skate},   {"ground", &ConstraintWeights::ground},
+    {"lift", &ConstraintWeights::lift},     {"clearance", &ConstraintWeights::clearance},
+    {"hips", &ConstraintWeights::hips},     {"hips_velocity", &ConstraintWeights::hips_velocity},
+    {"facing", &ConstraintWeights::facing}, {"root", &ConstraintWeights::root},
+    {"bones", &ConstraintWeights::bones}};
 // Sets the weight of term `name` from "NAME=VALUE"; false when the name is
 // not a term or the value not a finite number ≥ 0.
 bool set_constraint_weight(ConstraintWeights& w, const std::string& assignment);
 
 struct ConstraintTerms {
-  double skate = 0, ground = 0, lift = 0, hips = 0, hips_velocity = 0, facing = 0, root = 0, bones = 0;
+  double skate = 0, ground = 0, lift = 0, clearance = 0, hips = 0, hips_velocity = 0, facing = 0, root = 0, bones = 0;
   double total(const ConstraintWeights& w) const {
-    return w.skate * skate + w.ground * ground + w.lift * lift + w.hips * hips + w.hips_velocity * hips_velocity + w.facing * facing +
-           w.root * root + w.bones * bones;
+    return w.skate * skate + w.ground * ground + w.lift * lift + w.clearance * clearance + w.hips * hips + w.hips_velocity * hips_velocity +
+           w.facing * facing + w.root * root + w.bones * bones;
   }
 };
+
+// Lowest a swinging heel or toe may pass, cm: 1 cm above DESIGN.md's 5 cm
+// skating gate, so feet in the air are not measured (or pulled) as planted.
+constexpr double kSwingClearanceCm = 6;
 
 // Highest a planted heel and toe (l_heel, l_toe, r_heel, r_toe) sit, cm.
 constexpr std::array<double, 4> kPlantedFootCm = {8, 3, 8, 3};
 
 struct ConstraintTargets {
-  std::vector<RootFrame> root;         // n frames, from the control
-  Contacts contacts;                   // n frames
-  MatrixF control;                     // (n, 3) feature units
+  std::vector<RootFrame> root;                // n frames, from the control
+  Contacts contacts;                          // n frames
+  MatrixF control;                            // (n, 3) feature units
   std::array<float, 3> control_std{1, 1, 1};  // the autoencoder's std of channels 66..68
   std::array<double, kJoints> bone_cm{};      // L_j (cm) of joint j to its parent; [0] unused
   // Per frame: 0 where the request was saturated at the training range (or

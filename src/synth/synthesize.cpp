@@ -85,6 +85,17 @@ struct WindowDecoder {
   }
 };
 
+// The low-pass of step 4b on the hips' root-local x and z (columns 3, 5).
+void filter_hips_jitter(MatrixF& seq, double sigma) {
+  if (sigma <= 0) return;
+  MatrixF h(seq.rows(), 2), smooth;
+  h.col(0) = seq.col(3 + 3 * kHips);
+  h.col(1) = seq.col(5 + 3 * kHips);
+  smooth_time(h, 1, sigma, smooth);
+  seq.col(3 + 3 * kHips) = smooth.col(0);
+  seq.col(5 + 3 * kHips) = smooth.col(1);
+}
+
 // Adam through the decoder (synthesize.h step 5) on an offset δ that passes
 // the mapper's own low-pass: z = z_mapper + G_σ δ. Updates to a per-frame
 // latent are otherwise free to jitter from frame to frame, and the decoder
@@ -92,18 +103,29 @@ struct WindowDecoder {
 // is on the smoothed offset. Costs count frames [lead, lead + n) of the
 // padded timeline. `seq` comes in as the decode of z (the decoder's caches
 // still hold it) and goes out as the decode of the refined z.
+// The result is the best latent visited, not the last: the skate term's
+// planted set changes as feet cross 5 cm, so the cost is not smooth and Adam
+// does not descend it monotonically (on 39_06 it fell from 623 to 158 by
+// step 15 and was back at 282 at step 40; docs/synthesis.md).
 void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const ConstraintTargets& targets, const ConstrainOptions& o,
                    double sigma, bool non_negative, ConstraintTerms& before, ConstraintTerms& after, MatrixF& seq) {
   nn::Param<float> offset("latent offset", z.rows(), z.cols());
   const MatrixF z0 = z;
   nn::Adam<float> adam(nn::AdamConfig{o.step});
-  MatrixF grad, dseq, dz, smoothed, current = z0;
+  MatrixF grad, dseq, dz, smoothed, current = z0, best_z, best_seq;
+  double best_total = 0;
   const double prior = o.prior / double(z.rows());
   for (int it = 0; it <= o.iterations; ++it) {
     if (it > 0) dec.decode(current, seq);
     ConstraintTerms terms = constraint_cost(seq.middleRows(lead, n), targets, o.weights, &grad);
     if (it == 0) before = terms;
-    after = terms;
+    const double total = terms.total(o.weights) + prior * double((current - z0).squaredNorm());
+    if (it == 0 || total < best_total) {
+      best_total = total;
+      after = terms;
+      best_z = current;
+      best_seq = seq;
+    }
     if (it == o.iterations) break;
     dseq = MatrixF::Zero(seq.rows(), seq.cols());
     dseq.middleRows(lead, n) = grad;
@@ -121,7 +143,8 @@ void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const Constr
     current = z0 + smoothed;
     if (non_negative) current = current.cwiseMax(0.f);
   }
-  z = current;
+  z = std::move(best_z);
+  seq = std::move(best_seq);
 }
 
 }  // namespace
@@ -266,6 +289,8 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
                   out.after, seq);
     out.refine_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   }
+
+  filter_hips_jitter(seq, o.hips_sigma);
 
   Features& f = out.features;
   f.fps = 60;

@@ -15,7 +15,8 @@
 //      plus a prior `prior`·mean|z − z_mapper|² that keeps it near the
 //      mapper's (Holden 2016 §7 on the whole sequence at once, so windows
 //      that share frames agree)
-//   6. the root channels [66:69] are the requested control exactly and the
+//   6. the hips' horizontal offset passes a low-pass (kHipsJitterSigma);
+//      the root channels [66:69] are the requested control exactly and the
 //      contacts [69:73] the square waves; integration places the root.
 // Deterministic: inference mode throughout. The pipeline is only read (each
 // call keeps its own workspaces), so one pipeline serves many threads.
@@ -69,6 +70,16 @@ struct Pipeline {
 // The mapper's file names its autoencoder; FootstepNet is separate.
 Pipeline load_pipeline(const std::filesystem::path& mapper, const std::filesystem::path& footsteps);
 
+// The hips' horizontal offset from the root is 0 in every training frame
+// (features put the root at the hips' ground projection), so that channel
+// has no variance: normalization leaves it in metres and the loss never
+// teaches the decoder to hold it still. What the decoder writes there is a
+// slow drift of the whole body (which the refinement's hips terms correct)
+// plus ~1.5 mm of frame-to-frame noise, which differentiating the root
+// turns into ~11 cm/s of velocity error. A Gaussian of 2 frames removes the
+// noise and keeps the gait (2 Hz passes at 0.91). docs/synthesis.md.
+constexpr double kHipsJitterSigma = 2;
+
 struct ConstrainOptions {
   bool enabled = true;  // --no-constrain: the raw pipeline
   int iterations = 40;  // --constrain-iterations
@@ -83,6 +94,7 @@ struct SynthesisOptions {
   double extra_latent_sigma = 0;              // frames of Gaussian smoothing on top of the mapper's own (ablation)
   int phase = 0;                              // the window grid starts this many frames before the first frame (seam measurement)
   bool lock_feet = false;                     // motion/foot_lock.h on the result, with its contact channels
+  double hips_sigma = kHipsJitterSigma;       // frames of low-pass on the decoded hips offset (step 6; 0: off)
   ConstrainOptions constrain;                 // the autoencoder pipelines only (motion matching has no latent)
 };
 

@@ -52,7 +52,8 @@ Case make_case(int n) {
 TEST(Constraints, GradientMatchesFiniteDifferences) {
   Case c = make_case(50);
   ConstraintWeights w;
-  w.skate = 1.3, w.ground = 0.7, w.lift = 0.8, w.hips = 1.1, w.hips_velocity = 30, w.facing = 90, w.root = 0.9, w.bones = 1.2;
+  w.skate = 1.3, w.ground = 0.7, w.lift = 0.8, w.clearance = 0.6, w.hips = 1.1, w.hips_velocity = 30, w.facing = 90, w.root = 0.9,
+  w.bones = 1.2;
   MatrixF grad;
   constraint_cost(c.seq, c.targets, w, &grad);
   double worst = 0;
@@ -64,8 +65,8 @@ TEST(Constraints, GradientMatchesFiniteDifferences) {
       MatrixF a = c.seq, b = c.seq;
       a(t, k) += h;
       b(t, k) -= h;
-      double fd = (constraint_cost(a, c.targets, w).total(w) - constraint_cost(b, c.targets, w).total(w)) /
-                  (double(a(t, k)) - double(b(t, k)));
+      double fd =
+          (constraint_cost(a, c.targets, w).total(w) - constraint_cost(b, c.targets, w).total(w)) / (double(a(t, k)) - double(b(t, k)));
       double an = grad(t, k);
       double err = std::abs(fd - an) / std::max(1e-2, std::abs(fd) + std::abs(an));
       worst = std::max(worst, err);
@@ -92,6 +93,7 @@ TEST(Constraints, EachTermVanishesOnMotionThatMeetsIt) {
   EXPECT_LT(z.skate, 1e-9);
   EXPECT_LT(z.ground, 1e-9);
   EXPECT_LT(z.lift, 1e-9);
+  EXPECT_LT(z.clearance, 1e-9);
   EXPECT_LT(z.hips, 1e-9);
   EXPECT_LT(z.facing, 1e-9);
   EXPECT_LT(z.root, 1e-9);
@@ -115,6 +117,16 @@ TEST(Constraints, EachTermVanishesOnMotionThatMeetsIt) {
                toe = test::standing_pose()[kLToe].y * 100 + 10 - kPlantedFootCm[1];
   EXPECT_NEAR(l.lift, 0.5 * (heel * heel + toe * toe), 1.0);
   EXPECT_LT(l.ground, 1e-9);
+  // The square waves have every foot in the air while it stands on the
+  // floor: each heel and toe below the clearance height costs its shortfall.
+  ConstraintTargets swinging = constraint_targets(MatrixF::Zero(n, 3), Contacts(size_t(n), {0, 0, 0, 0}), {1, 1, 1});
+  swinging.bone_cm = tg.bone_cm;
+  ConstraintTerms a = constraint_cost(seq, swinging, {});
+  auto shortfall = [](int j) { return std::max(0.0, kSwingClearanceCm - test::standing_pose()[size_t(j)].y * 100); };
+  const double sl = shortfall(kLAnkle), st = shortfall(kLToe);
+  EXPECT_GT(st, 0);
+  EXPECT_NEAR(a.clearance, 0.5 * (sl * sl + st * st), 1e-3);
+  EXPECT_LT(constraint_cost(lifted, swinging, {}).clearance, 1e-9) << "10 cm up, the feet clear the floor";
 }
 
 TEST(Constraints, RefinementMakesTheShippedBodyFollowItsRoot) {
@@ -138,18 +150,19 @@ TEST(Constraints, RefinementMakesTheShippedBodyFollowItsRoot) {
   EXPECT_LT(b.after.total(refined.constrain.weights), 0.5 * b.before.total(refined.constrain.weights));
   ControlFollowing fa = control_following(a.features, control), fb = control_following(b.features, control);
   // The hips-derived root follows the request: sideways and forward RMSE at
-  // most half the raw pipeline's, and within 12 cm/s (measured 27.1 → 10.7
-  // and 24.6 → 9.2; issue 12's target of 8 is not met on this script).
+  // most half the raw pipeline's, and within issue 12's 8 cm/s (measured
+  // 21.9 → 3.9 and 20.0 → 1.9 with the hips jitter filter; 10.7 and 9.2
+  // without it).
   EXPECT_LT(fb.sideways_cm_s, 0.5 * fa.sideways_cm_s + 1e-9) << fa.sideways_cm_s << " → " << fb.sideways_cm_s;
   EXPECT_LT(fb.forward_cm_s, 0.5 * fa.forward_cm_s + 1e-9) << fa.forward_cm_s << " → " << fb.forward_cm_s;
-  EXPECT_LT(fb.sideways_cm_s, 12.0);
-  EXPECT_LT(fb.forward_cm_s, 12.0);
+  EXPECT_LT(fb.sideways_cm_s, 8.0);
+  EXPECT_LT(fb.forward_cm_s, 8.0);
   // Planted feet stay put: the world speed of heels and toes while the
   // square waves hold them in contact falls (the skate term itself is not
   // comparable before and after, as lowered feet join its below-5-cm set),
   // and the feet are not lifted far out of the measure to get there
-  // (measured 0.76 → 0.41 m/s with the lift cost on, 32 % → 49 % of foot
-  // frames below 5 cm; with the shipped weights 32 % → 30 %).
+  // (measured with the shipped weights, lift and clearance at 2: 0.76 →
+  // 0.30 m/s, 32 % → 38 % of foot frames below 5 cm).
   auto planted_speed = [&](const Synthesis& s, double* down) {
     JointMotion w = integrate_features(s.features);
     double sum = 0;
@@ -169,7 +182,7 @@ TEST(Constraints, RefinementMakesTheShippedBodyFollowItsRoot) {
   };
   double down_a = 0, down_b = 0;
   const double va = planted_speed(a, &down_a), vb = planted_speed(b, &down_b);
-  EXPECT_LT(vb, 0.7 * va) << va << " → " << vb << " m/s";
+  EXPECT_LT(vb, 0.5 * va) << va << " → " << vb << " m/s";
   EXPECT_GT(down_b, down_a - 0.05) << "feet below 5 cm: " << down_a << " → " << down_b;
   // Same input, same output.
   Synthesis again = synthesize(p, control, refined);

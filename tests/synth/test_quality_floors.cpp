@@ -42,7 +42,8 @@ std::map<std::string, std::map<std::string, double>> read_table(const std::files
 struct Floor {
   const char* row;
   const char* column;
-  double card, bound;  // the model card's figure and the most this test accepts
+  double card, bound;     // the model card's figure and the most this test accepts
+  bool at_least = false;  // the bound is the least it accepts (feet down: hovering feet escape the skate ratio)
 };
 
 void check(const std::map<std::string, std::map<std::string, double>>& table, const Floor& f) {
@@ -50,6 +51,10 @@ void check(const std::map<std::string, std::map<std::string, double>>& table, co
   ASSERT_NE(row, table.end()) << "no row " << f.row;
   auto value = row->second.find(f.column);
   ASSERT_NE(value, row->second.end()) << "no " << f.column << " for " << f.row;
+  if (f.at_least) {
+    EXPECT_GE(value->second, f.bound) << f.row << " " << f.column << " is " << value->second << ", the model card says " << f.card;
+    return;
+  }
   EXPECT_LE(value->second, f.bound) << f.row << " " << f.column << " is " << value->second << ", the model card says " << f.card;
 }
 
@@ -72,11 +77,12 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
   // Control → motion (models/README.md, the synthesizer table).
   const auto synth = read_table(dir / "eval" / "synthesis.csv");
   for (const Floor& f :
-       {Floor{"tae", "mpjpe_cm", 15.29, 16.0}, Floor{"tae-raw", "skate_ratio", 0.815, 0.86}, Floor{"tae", "skate_ratio", 0.711, 0.75},
-        Floor{"tae+lock", "skate_ratio", 0.086, 0.095}, Floor{"tae", "sideways_rmse_cm_s", 12.4, 13.5},
-        Floor{"tae", "forward_rmse_cm_s", 9.2, 10.0}, Floor{"tae", "seam_accel_ratio", 0.94, 1.1}, Floor{"convae", "mpjpe_cm", 14.64, 15.4},
-        Floor{"convae", "skate_ratio", 0.698, 0.74}, Floor{"convae+lock", "skate_ratio", 0.074, 0.085},
-        Floor{"convae", "sideways_rmse_cm_s", 9.0, 10.0}, Floor{"convae", "seam_accel_ratio", 1.00, 1.1},
+       {Floor{"tae", "mpjpe_cm", 15.34, 16.0}, Floor{"tae-raw", "skate_ratio", 0.815, 0.86}, Floor{"tae", "skate_ratio", 0.529, 0.57},
+        Floor{"tae", "feet_down", 0.365, 0.33, true}, Floor{"tae+lock", "skate_ratio", 0.024, 0.03},
+        Floor{"tae", "sideways_rmse_cm_s", 9.6, 10.5}, Floor{"tae", "forward_rmse_cm_s", 3.1, 3.6},
+        Floor{"tae", "seam_accel_ratio", 0.945, 1.1}, Floor{"convae", "mpjpe_cm", 14.66, 15.4}, Floor{"convae", "skate_ratio", 0.674, 0.72},
+        Floor{"convae", "feet_down", 0.291, 0.26, true}, Floor{"convae+lock", "skate_ratio", 0.044, 0.05},
+        Floor{"convae", "sideways_rmse_cm_s", 6.3, 7.0}, Floor{"convae", "seam_accel_ratio", 1.00, 1.1},
         Floor{"nn+lock", "skate_ratio", 0.025, 0.03}})
     check(synth, f);
 }

@@ -221,3 +221,46 @@ TEST(Synthesis, AMismatchedPipelineIsALocatedError) {
     EXPECT_NE(std::string(e.what()).find("names a convae autoencoder, expected tae"), std::string::npos) << e.what();
   }
 }
+
+// The hips' horizontal offset is a channel the decoder never learns (it is
+// 0 in every training frame), and its frame-to-frame noise becomes root
+// velocity error (synthesize.h step 6). The filter takes the noise out of
+// that channel and touches nothing else.
+TEST(Synthesis, HipsJitterFilterSmoothsOnlyTheHipsOffset) {
+  Pipeline p = tiny_pipeline("tae");
+  MatrixF c = walk_control(500);
+  SynthesisOptions off;
+  off.hips_sigma = 0;
+  Synthesis raw = synthesize(p, c, off), filtered = synthesize(p, c);
+  auto roughness = [](const Features& f, int column) {
+    double sum = 0;
+    for (int t = 1; t + 1 < f.frames(); ++t) sum += std::pow(f.row(t + 1)[column] - 2 * f.row(t)[column] + f.row(t - 1)[column], 2);
+    return std::sqrt(sum / (f.frames() - 2));
+  };
+  for (int column : {3 + 3 * kHips, 5 + 3 * kHips}) {
+    const double before = roughness(raw.features, column), after = roughness(filtered.features, column);
+    EXPECT_GT(before, 0) << "the untrained decoder's hips move";
+    EXPECT_LT(after, 0.5 * before) << "column " << column;
+  }
+  for (int t = 0; t < raw.features.frames(); ++t)
+    for (int k = 0; k < kFeatures; ++k)
+      if (k != 3 + 3 * kHips && k != 5 + 3 * kHips) ASSERT_EQ(raw.features.row(t)[k], filtered.features.row(t)[k]) << t << " " << k;
+  // Root velocity from the hips' ground projection follows the request
+  // better once the offset's noise is gone.
+  EXPECT_LT(control_following(filtered.features, c).forward_cm_s, control_following(raw.features, c).forward_cm_s);
+}
+
+// Adam on a cost whose planted-foot set changes as feet cross 5 cm does not
+// descend monotonically; the refinement keeps the best latent it visits, so
+// the result never costs more than the mapper's own, however large the step.
+TEST(Synthesis, RefinementReturnsTheBestLatentItVisits) {
+  Pipeline p = tiny_pipeline("tae");
+  MatrixF c = walk_control(300);
+  for (double step : {0.015, 0.5, 3.0}) {
+    SynthesisOptions o;
+    o.constrain.step = step;
+    o.constrain.iterations = 12;
+    Synthesis s = synthesize(p, c, o);
+    EXPECT_LE(s.after.total(o.constrain.weights), s.before.total(o.constrain.weights)) << "step " << step;
+  }
+}
