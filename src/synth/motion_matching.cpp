@@ -24,8 +24,7 @@ void MotionMatcher::pose_part(const float* row, const float* prev, float* out) c
     }
 }
 
-MotionMatcher::MotionMatcher(const std::vector<DatasetClip>& clips, const std::vector<int>& which, MatchingOptions o)
-    : o_(o) {
+MotionMatcher::MotionMatcher(const std::vector<DatasetClip>& clips, const std::vector<int>& which, MatchingOptions o) : o_(o) {
   std::vector<MatrixF> poses, fed;
   for (int mirrored = 0; mirrored < 2; ++mirrored)
     for (int id : which) {
@@ -104,6 +103,9 @@ Features MotionMatcher::synthesize(const MatrixF& control, const Contacts& conta
   out.values.assign(size_t(n) * kFeatures, 0.0);
   std::vector<float> query(kQueryDims), offset(63, 0.f);
   int cur = -1, age = o_.blend, count = 0;
+  // How much of a jump's offset is left `since` frames after it; blend 0 is
+  // hard cuts (it was 0 / 0 = NaN in every joint).
+  auto fade = [&](int since) { return o_.blend > 0 ? 1 - smoothstep(double(since) / o_.blend) : 0.0; };
   // The query saturates at the database's control range: a request beyond
   // it matches the fastest frames there are, and overflows nothing.
   float lo[3], hi[3];
@@ -138,7 +140,7 @@ Features MotionMatcher::synthesize(const MatrixF& control, const Contacts& conta
         next = best;
       } else if (!continuation) {
         // Offset blending: where the old stream would have been, minus the new one.
-        double keep = 1 - smoothstep(double(age) / o_.blend);
+        double keep = fade(age);
         const int from = next_ok_[size_t(cur)] > 0 ? next : cur;
         for (int k = 0; k < 63; ++k) offset[size_t(k)] = db_(from, 3 + k) + float(keep) * offset[size_t(k)] - db_(best, 3 + k);
         age = 0;
@@ -146,7 +148,7 @@ Features MotionMatcher::synthesize(const MatrixF& control, const Contacts& conta
       }
     }
     cur = next;
-    double keep = 1 - smoothstep(double(age) / o_.blend);
+    double keep = fade(age);
     double* row = out.row(t);
     for (int k = 0; k < 63; ++k) row[3 + k] = db_(cur, 3 + k) + keep * offset[size_t(k)];
     for (int k = 0; k < 3; ++k) row[kFeatVelX + k] = control(t, k);

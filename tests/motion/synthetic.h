@@ -8,16 +8,17 @@
 namespace strider::test {
 
 inline std::array<Vec3, kJoints> standing_pose() {
-  return {Vec3(0, 0.95, 0),      Vec3(0.09, 0.90, 0),    Vec3(0.09, 0.50, 0.02), Vec3(0.09, 0.08, 0),
-          Vec3(0.09, 0.02, 0.13), Vec3(-0.09, 0.90, 0),  Vec3(-0.09, 0.50, 0.02), Vec3(-0.09, 0.08, 0),
-          Vec3(-0.09, 0.02, 0.13), Vec3(0, 1.05, -0.01), Vec3(0, 1.25, 0),       Vec3(0, 1.50, 0),
-          Vec3(0, 1.60, 0.02),   Vec3(0.18, 1.42, 0),    Vec3(0.22, 1.15, 0),    Vec3(0.24, 0.90, 0.03),
-          Vec3(0.25, 0.80, 0.04), Vec3(-0.18, 1.42, 0),  Vec3(-0.22, 1.15, 0),   Vec3(-0.24, 0.90, 0.03),
+  return {Vec3(0, 0.95, 0),       Vec3(0.09, 0.90, 0),     Vec3(0.09, 0.50, 0.02), Vec3(0.09, 0.08, 0),     Vec3(0.09, 0.02, 0.13),
+          Vec3(-0.09, 0.90, 0),   Vec3(-0.09, 0.50, 0.02), Vec3(-0.09, 0.08, 0),   Vec3(-0.09, 0.02, 0.13), Vec3(0, 1.05, -0.01),
+          Vec3(0, 1.25, 0),       Vec3(0, 1.50, 0),        Vec3(0, 1.60, 0.02),    Vec3(0.18, 1.42, 0),     Vec3(0.22, 1.15, 0),
+          Vec3(0.24, 0.90, 0.03), Vec3(0.25, 0.80, 0.04),  Vec3(-0.18, 1.42, 0),   Vec3(-0.22, 1.15, 0),    Vec3(-0.24, 0.90, 0.03),
           Vec3(-0.25, 0.80, 0.04)};
 }
 
-inline JointMotion walking_motion(int frames, double speed = 1.2, double turn = 0.0,
-                                  double heading0 = 0.3, Vec3 start = Vec3(1.0, 0, -2.0)) {
+// stride_follows_speed: legs reach in proportion to speed (at 1.2 m/s as
+// before), so walks at different speeds differ in pose, not only in pace.
+inline JointMotion walking_motion(int frames, double speed = 1.2, double turn = 0.0, double heading0 = 0.3, Vec3 start = Vec3(1.0, 0, -2.0),
+                                  bool stride_follows_speed = false) {
   JointMotion m;
   m.name = "synthetic_walk";
   m.fps = 60;
@@ -33,7 +34,7 @@ inline JointMotion walking_motion(int frames, double speed = 1.2, double turn = 
       bool left_leg = j >= kLHip && j <= kLToe, right_leg = j >= kRHip && j <= kRToe;
       if (j == kLKnee || j == kLAnkle || j == kLToe || j == kRKnee || j == kRAnkle || j == kRToe) {
         double s = left_leg ? std::sin(phase) : std::sin(phase + 3.14159265358979);
-        double reach = (j == kLKnee || j == kRKnee) ? 0.12 : 0.25;
+        double reach = ((j == kLKnee || j == kRKnee) ? 0.12 : 0.25) * (stride_follows_speed ? speed / 1.2 : 1.0);
         p.z += reach * s;
         if (j != kLKnee && j != kRKnee) p.y += 0.08 * std::max(0.0, std::cos(phase + (left_leg ? 0 : 3.14159)));
       }

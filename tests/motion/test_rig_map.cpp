@@ -50,15 +50,25 @@ TEST(RigMap, JointMapFilePlacesACustomRig) {
   o.joint_map = dir.write("rig.toml", map).string();
   JointMotion got = load_motion(bvh, o);
   ASSERT_EQ(got.frames(), m.frames());
-  // Same shape as the source (the loader puts the lowest foot joint on y = 0).
-  JointMotion want = m;
-  place_on_ground(want);
+  // The joints the custom rig's own skeleton encodes: the same BVH written
+  // with strider's names, read by its built-in rig detection. (Not the source
+  // motion itself: the rig's fixed bone lengths move joints up to 8 cm off it.)
   Clip fitted = joints_to_clip(m);
   JointMotion fitted_joints = extract_joints(fitted, detect_rig(fitted.skeleton, "fitted"));
   place_on_ground(fitted_joints);
-  double worst = 0;
-  for (size_t i = 0; i < got.positions.size(); ++i) worst = std::max(worst, glm::length(got.positions[i] - fitted_joints.positions[i]));
-  EXPECT_LT(worst, 1e-6);
+  auto worst_from_fitted = [&](const JointMotion& j) {
+    double worst = 0;
+    for (size_t i = 0; i < j.positions.size(); ++i) worst = std::max(worst, glm::length(j.positions[i] - fitted_joints.positions[i]));
+    return worst;
+  };
+  EXPECT_LT(worst_from_fitted(got), 1e-6);
+  // The comparison sees a map that puts a joint on the wrong bone: knees swapped.
+  std::string swapped = map;
+  swapped.replace(swapped.find("rig_LeftLeg"), 11, "rig_RIGHTLEG");
+  swapped.replace(swapped.find("rig_RightLeg"), 12, "rig_LeftLeg");
+  swapped.replace(swapped.find("rig_RIGHTLEG"), 12, "rig_RightLeg");
+  o.joint_map = dir.write("swapped.toml", swapped).string();
+  EXPECT_GT(worst_from_fitted(load_motion(bvh, o)), 0.05);
   // A map naming a joint the clip lacks points at its own line (issue 17: it had none).
   std::string wrong = map;
   wrong.replace(wrong.find("rig_LeftLeg"), 11, "rig_LeftShin");

@@ -10,11 +10,11 @@
 
 namespace strider::test {
 
-inline DatasetClip walking_clip(const std::string& name, int frames, double speed, double turn) {
+inline DatasetClip walking_clip(const std::string& name, int frames, double speed, double turn, bool stride_follows_speed = false) {
   DatasetClip c;
   c.name = name;
   c.subject = subject_of(name + ".npz");
-  c.features = compute_features(walking_motion(frames, speed, turn));
+  c.features = compute_features(walking_motion(frames, speed, turn, 0.3, Vec3(1.0, 0, -2.0), stride_follows_speed));
   return c;
 }
 

@@ -104,11 +104,22 @@ TEST(Synthesis, RootFollowsTheControlExactlyAtAnyLength) {
       for (int t = 0; t < frames; ++t) {
         for (int k = 0; k < 3; ++k) ASSERT_EQ(s.features.row(t)[kFeatVelX + k], double(c(t, k)));
         for (int j = 0; j < 4; ++j) ASSERT_EQ(s.features.row(t)[kFeatContacts + j], s.contacts[size_t(t)][size_t(j)]);
-        ASSERT_TRUE(std::isfinite(s.features.row(t)[10]));
+        for (int k = 0; k < kFeatures; ++k) ASSERT_TRUE(std::isfinite(s.features.row(t)[k])) << kind << " frame " << t << " column " << k;
       }
-      // Integrated, the root travels the requested distance.
-      JointMotion m = integrate_features(s.features);
-      ASSERT_EQ(m.frames(), frames);
+      // Integrated, the root travels the requested distance and turns the
+      // requested angle: each step moves it by |(sideways, forward)| whatever
+      // the heading, and the heading is the sum of the turns.
+      std::vector<RootFrame> root = integrate_root(s.features);
+      ASSERT_EQ(int(root.size()), frames);
+      double travelled = 0, requested = 0, turned = 0;
+      for (int t = 0; t + 1 < frames; ++t) {
+        travelled += glm::length(root[size_t(t) + 1].position - root[size_t(t)].position);
+        requested += std::hypot(double(c(t, 0)), double(c(t, 1)));
+        turned += double(c(t, 2));
+      }
+      EXPECT_NEAR(travelled, requested, 1e-6 * (1 + requested)) << kind << " " << frames;
+      EXPECT_NEAR(root.back().heading - root.front().heading, turned, 1e-6) << kind << " " << frames;
+      ASSERT_EQ(integrate_features(s.features).frames(), frames);
     }
   }
 }
