@@ -44,7 +44,7 @@ namespace strider {
 using MatrixF = nn::Matrix<float>;
 
 struct ConstraintWeights {
-  double skate = 100, ground = 1, lift = 2, clearance = 2, hips = 1, hips_velocity = 200, facing = 100, root = 1, bones = 1;
+  double skate = 100, ground = 1, lift = 2, clearance = 2, hips = 1, hips_velocity = 200, facing = 10000, root = 1, bones = 1;
 };
 
 // The terms by name, for options and reports: one table, in the order above.

@@ -47,9 +47,11 @@ TEST(CliSynth, DemoWalksTurnsAndStopsAsTheScriptSays) {
   for (const char* model : {"tae", "convae"}) {
     std::string out;
     auto npz = dir / (std::string(model) + ".npz");
-    ASSERT_EQ(test::run_strider("synth " + (kRoot / "scenes" / "demo.toml").string() + " --model " + model +
-                                    models_arg() + " -o " + npz.string(), &out), 0) << out;
-    EXPECT_NE(out.find("600 frames"), std::string::npos) << out;
+    ASSERT_EQ(test::run_strider(
+                  "synth " + (kRoot / "scenes" / "demo.toml").string() + " --model " + model + models_arg() + " -o " + npz.string(), &out),
+              0)
+        << out;
+    EXPECT_NE(out.find("600 frames (10.0 s at 60 fps), 3 decoder windows,"), std::string::npos) << out;
     Features f = features_of(npz);
     ASSERT_EQ(f.frames(), 600);
     // Walking (0.5-2 s) and jogging (4.5-6.5 s) the feet take turns; standing (9.3-10 s) they do not.
@@ -93,12 +95,16 @@ TEST(CliSynth, WritesBvhAndMotionMatchingWorks) {
   test::ScratchDir dir;
   std::string out;
   auto script = dir.write("walk.toml", "[[segment]]\nduration = 3\nforward = 1.3\n");
-  ASSERT_EQ(test::run_strider("synth -q " + script.string() + models_arg() + " -o " + (dir / "w.bvh").string(), &out), 0) << out;
+  ASSERT_EQ(test::run_strider("synth " + script.string() + models_arg() + " -o " + (dir / "w.bvh").string(), &out), 0) << out;
+  EXPECT_NE(out.find("180 frames (3.0 s at 60 fps), 1 decoder window,"), std::string::npos) << "one window, singular: " << out;
   Clip clip = read_bvh(dir / "w.bvh");
   EXPECT_EQ(clip.frames(), 180);
   if (test::cmu_dir().empty()) GTEST_SKIP() << "motion matching reads the training clips in ../shared";
-  ASSERT_EQ(test::run_strider("synth " + script.string() + " --model nn" + models_arg() + " --data " + test::cmu_dir().string() +
-                                  " -o " + (dir / "nn.npz").string(), &out), 0) << out;
+  ASSERT_EQ(test::run_strider("synth " + script.string() + " --model nn" + models_arg() + " --data " + test::cmu_dir().string() + " -o " +
+                                  (dir / "nn.npz").string(),
+                              &out),
+            0)
+      << out;
   EXPECT_NE(out.find("motion matching"), std::string::npos) << out;
   EXPECT_EQ(features_of(dir / "nn.npz").frames(), 180);
 }
@@ -109,14 +115,16 @@ TEST(CliSynth, BadInputIsAClearErrorAndLeavesNoOutput) {
   auto script = dir.write("walk.toml", "[[segment]]\nduration = 1\nforward = 1\n");
   EXPECT_EQ(test::run_strider("synth " + script.string() + models_arg() + " -o " + (dir / "w.txt").string(), &out), 2);
   EXPECT_NE(out.find("w.txt: --out: expected a .npz or .bvh"), std::string::npos) << out;
-  EXPECT_EQ(test::run_strider("synth " + script.string() + " --models " + (dir / "none").string() + " -o " + (dir / "w.npz").string(), &out), 2);
+  EXPECT_EQ(
+      test::run_strider("synth " + script.string() + " --models " + (dir / "none").string() + " -o " + (dir / "w.npz").string(), &out), 2);
   EXPECT_NE(out.find("tae_mapper.safetensors"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "w.npz"));
   auto bad = dir.write("bad.toml", "[[segment]]\nduration = -1\n");
   EXPECT_EQ(test::run_strider("synth " + bad.string() + models_arg() + " -o " + (dir / "b.npz").string(), &out), 2);
   EXPECT_NE(out.find("bad.toml:2"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "b.npz"));
-  EXPECT_EQ(test::run_strider("synth " + script.string() + models_arg() + " --constrain-weight lfit=1 -o " + (dir / "c.npz").string(), &out), 2);
+  EXPECT_EQ(
+      test::run_strider("synth " + script.string() + models_arg() + " --constrain-weight lfit=1 -o " + (dir / "c.npz").string(), &out), 2);
   EXPECT_NE(out.find("--constrain-weight"), std::string::npos) << out;
   EXPECT_NE(out.find("'lfit=1'"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "c.npz"));
@@ -126,12 +134,14 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
   test::ScratchDir dir;
   std::string out;
-  ASSERT_EQ(test::run_strider("eval --synthesis only" + models_arg() + " --cmu " + test::cmu_dir().string() + " -o " +
-                                  dir.path().string(), &out), 0) << out;
+  ASSERT_EQ(
+      test::run_strider("eval --synthesis only" + models_arg() + " --cmu " + test::cmu_dir().string() + " -o " + dir.path().string(), &out),
+      0)
+      << out;
   std::string md = read_file(dir / "synthesis.md");
-  for (const char* row : {"| ground truth |", "| TransformerAE |", "| TransformerAE unconstrained |", "| ConvAE |",
-                          "| ConvAE unconstrained |", "| motion matching |", "| TransformerAE + foot locking |",
-                          "Worst clips by MPJPE", "- TransformerAE:"})
+  for (const char* row :
+       {"| ground truth |", "| TransformerAE |", "| TransformerAE unconstrained |", "| ConvAE |", "| ConvAE unconstrained |",
+        "| motion matching |", "| TransformerAE + foot locking |", "Worst clips by MPJPE", "- TransformerAE:"})
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
   std::string csv = read_file(dir / "synthesis.csv");
   EXPECT_EQ(csv.rfind("synthesizer,mpjpe_cm,", 0), 0u);
@@ -140,8 +150,8 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   EXPECT_NE(csv.find("\ntae+lock,"), std::string::npos) << csv;
   // The refinement makes the body follow its root: the constrained rows'
   // sideways and forward RMSE are well below the raw rows' (measured on the
-  // test subjects: TransformerAE 23.0 → 12.4 and 22.9 → 9.2 cm/s, ConvAE
-  // 39.3 → 9.0 and 33.1 → 5.6).
+  // test subjects: TransformerAE 19.6 → 9.6 and 19.1 → 3.1 cm/s, ConvAE
+  // 31.3 → 6.3 and 27.9 → 3.1).
   const std::string header = csv.substr(0, csv.find('\n'));
   auto index_of = [&](const std::string& name) {
     int k = 0;
@@ -161,8 +171,8 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
       EXPECT_LT(column(kind, name), 0.7 * column(std::string(kind) + "-raw", name)) << kind << " " << name;
   // The refinement does not keep planted feet still by lifting them out of
   // the skating measure: the share of foot frames below 5 cm stays within
-  // 0.05 of the raw pipeline's or above it (measured 0.329 → 0.315 and
-  // 0.246 → 0.275; ground truth 0.316).
+  // 0.05 of the raw pipeline's or above it (measured 0.329 → 0.365 and
+  // 0.246 → 0.291; ground truth 0.316).
   for (const char* kind : {"tae", "convae"})
     EXPECT_GT(column(kind, "feet_down"), column(std::string(kind) + "-raw", "feet_down") - 0.05) << kind;
   EXPECT_TRUE(std::filesystem::exists(dir / "synthesis_control.png"));

@@ -151,8 +151,8 @@ TEST(Constraints, RefinementMakesTheShippedBodyFollowItsRoot) {
   ControlFollowing fa = control_following(a.features, control), fb = control_following(b.features, control);
   // The hips-derived root follows the request: sideways and forward RMSE at
   // most half the raw pipeline's, and within issue 12's 8 cm/s (measured
-  // 21.9 → 3.9 and 20.0 → 1.9 with the hips jitter filter; 10.7 and 9.2
-  // without it).
+  // 21.9 → 4.3 and 20.0 → 1.9 with the hips jitter filter and facing at
+  // 10,000; 10.7 and 9.2 before either).
   EXPECT_LT(fb.sideways_cm_s, 0.5 * fa.sideways_cm_s + 1e-9) << fa.sideways_cm_s << " → " << fb.sideways_cm_s;
   EXPECT_LT(fb.forward_cm_s, 0.5 * fa.forward_cm_s + 1e-9) << fa.forward_cm_s << " → " << fb.forward_cm_s;
   EXPECT_LT(fb.sideways_cm_s, 8.0);
@@ -162,7 +162,7 @@ TEST(Constraints, RefinementMakesTheShippedBodyFollowItsRoot) {
   // comparable before and after, as lowered feet join its below-5-cm set),
   // and the feet are not lifted far out of the measure to get there
   // (measured with the shipped weights, lift and clearance at 2: 0.76 →
-  // 0.30 m/s, 32 % → 38 % of foot frames below 5 cm).
+  // 0.29 m/s, 32 % → 38 % of foot frames below 5 cm).
   auto planted_speed = [&](const Synthesis& s, double* down) {
     JointMotion w = integrate_features(s.features);
     double sum = 0;

@@ -77,13 +77,13 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
   // Control → motion (models/README.md, the synthesizer table).
   const auto synth = read_table(dir / "eval" / "synthesis.csv");
   for (const Floor& f :
-       {Floor{"tae", "mpjpe_cm", 15.34, 16.0}, Floor{"tae-raw", "skate_ratio", 0.815, 0.86}, Floor{"tae", "skate_ratio", 0.529, 0.57},
-        Floor{"tae", "feet_down", 0.365, 0.33, true}, Floor{"tae+lock", "skate_ratio", 0.024, 0.03},
-        Floor{"tae", "sideways_rmse_cm_s", 9.6, 10.5}, Floor{"tae", "forward_rmse_cm_s", 3.1, 3.6},
-        Floor{"tae", "seam_accel_ratio", 0.945, 1.1}, Floor{"convae", "mpjpe_cm", 14.66, 15.4}, Floor{"convae", "skate_ratio", 0.674, 0.72},
-        Floor{"convae", "feet_down", 0.291, 0.26, true}, Floor{"convae+lock", "skate_ratio", 0.044, 0.05},
-        Floor{"convae", "sideways_rmse_cm_s", 6.3, 7.0}, Floor{"convae", "seam_accel_ratio", 1.00, 1.1},
-        Floor{"nn+lock", "skate_ratio", 0.025, 0.03}})
+       {Floor{"tae", "mpjpe_cm", 15.32, 16.0}, Floor{"tae-raw", "skate_ratio", 0.815, 0.86}, Floor{"tae", "skate_ratio", 0.550, 0.59},
+        Floor{"tae", "feet_down", 0.382, 0.35, true}, Floor{"tae+lock", "skate_ratio", 0.029, 0.035},
+        Floor{"tae", "sideways_rmse_cm_s", 4.7, 5.5}, Floor{"tae", "forward_rmse_cm_s", 3.4, 4.0},
+        Floor{"tae", "turn_rmse_deg_s", 4.8, 5.5}, Floor{"tae", "seam_accel_ratio", 0.942, 1.1}, Floor{"convae", "mpjpe_cm", 14.64, 15.4},
+        Floor{"convae", "skate_ratio", 0.676, 0.72}, Floor{"convae", "feet_down", 0.286, 0.26, true},
+        Floor{"convae+lock", "skate_ratio", 0.044, 0.05}, Floor{"convae", "sideways_rmse_cm_s", 4.1, 4.8},
+        Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn+lock", "skate_ratio", 0.025, 0.03}})
     check(synth, f);
 }
 
