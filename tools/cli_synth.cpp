@@ -119,7 +119,8 @@ std::function<bool()> add_synth_command(CLI::App& app) {
     }
     char buf[512];
     // Motion matching has no decoder: its windows are not worth a word.
-    const std::string windows = s.window_starts.empty() ? "" : ", " + std::to_string(s.window_starts.size()) + " decoder windows";
+    const size_t count = s.window_starts.size();
+    const std::string windows = count == 0 ? "" : ", " + std::to_string(count) + (count == 1 ? " decoder window" : " decoder windows");
     std::snprintf(buf, sizeof buf, "wrote %s: %s, %d frames (%.1f s at 60 fps)%s, synthesized in %.1f ms", out.string().c_str(),
                   synth.label().c_str(), s.features.frames(), s.features.frames() / 60.0, windows.c_str(), ms);
     log_info(buf);

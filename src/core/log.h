@@ -16,7 +16,8 @@ bool is_quiet();
 
 class Progress {
  public:
-  Progress(std::string label, int64_t total, std::string unit = "");
+  // `line_seconds`: how often a line is printed when stderr is not a terminal.
+  Progress(std::string label, int64_t total, std::string unit = "", double line_seconds = 5.0);
   ~Progress();
   void advance(int64_t n = 1);  // thread-safe
   // Text shown after the counts (e.g. "loss 0.0421"); thread-safe.
@@ -28,6 +29,8 @@ class Progress {
   std::string label_, unit_, status_;
   int64_t total_;
   int64_t done_ = 0;
+  int64_t drawn_ = -1;  // done_ when the last line was printed (not a terminal)
+  double line_seconds_;
   bool finished_ = false;
   bool tty_;
   std::chrono::steady_clock::time_point start_, last_draw_;

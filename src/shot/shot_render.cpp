@@ -37,7 +37,7 @@ struct Panel {
 };
 
 std::string slug_of(int index, const std::string& label) {
-  char prefix[8];
+  char prefix[16];  // room for any int
   std::snprintf(prefix, sizeof prefix, "%02d_", index + 1);
   std::string s = prefix;
   for (char c : label) s += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '_';

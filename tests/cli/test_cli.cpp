@@ -119,7 +119,9 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
     EXPECT_NE(output.find(c.expect), std::string::npos) << output;
     EXPECT_NE(output.find("strider: error:"), std::string::npos) << output;
     EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
-    if (std::filesystem::exists(dir / "out")) EXPECT_EQ(count_files(dir / "out"), 0);
+    if (std::filesystem::exists(dir / "out")) {
+      EXPECT_EQ(count_files(dir / "out"), 0);
+    }
   }
   std::string output;
   EXPECT_EQ(test::run_strider("view " + good.string() + " --frames 5:900 -o " + (dir / "v").string(), &output), 2);

@@ -2,6 +2,10 @@
 // writes itself: weights, logs, tables, figures, resume, and clear errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+#include <sstream>
+
 #include "core/files.h"
 #include "motion/features.h"
 #include "motion/motion_npz.h"
@@ -81,10 +85,50 @@ TEST(CliModels, EvalPrintsTheTableAndWritesCsvAndFigures) {
   std::string csv = read_file(dir / "eval" / "eval.csv");
   EXPECT_EQ(csv.rfind("model,kind,mpjpe_cm,", 0), 0u) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header, ground truth, two models
+  // The figures are figures: every model's errors finite and positive, an
+  // RMSE never below its MAE, ground truth's skate ratio a share, and its
+  // motion the same whichever model is scored beside it.
+  std::istringstream rows(csv);
+  std::string line, cell;
+  std::getline(rows, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, cell, ',');) header.push_back(cell);
+  std::map<std::string, std::map<std::string, double>> table;
+  while (std::getline(rows, line)) {
+    std::istringstream r(line);
+    std::string model;
+    std::getline(r, model, ',');
+    for (size_t c = 1; c < header.size() && std::getline(r, cell, ','); ++c)
+      if (!cell.empty() && c >= 2) table[model][header[c]] = std::stod(cell);
+  }
+  for (const char* model : {"convae", "tae"}) {
+    auto& m = table[model];
+    for (const char* k : {"mpjpe_cm", "mae_cm", "rmse_cm", "mae_norm", "rmse_norm", "msd_cm2", "accel_cm"})
+      EXPECT_TRUE(m.count(k) && std::isfinite(m[k]) && m[k] > 0) << model << " " << k << "\n" << csv;
+    EXPECT_GE(m["rmse_cm"], m["mae_cm"]) << model;
+    EXPECT_GE(m["rmse_norm"], m["mae_norm"]) << model;
+    EXPECT_LT(m["mpjpe_cm"], 200) << model << ": a human-sized error";
+  }
+  EXPECT_GE(table["ground_truth"]["skate_ratio"], 0);
+  EXPECT_LE(table["ground_truth"]["skate_ratio"], 1);
+  EXPECT_GT(table["ground_truth"]["msd_cm2"], 0) << "the synthetic walks move";
+  std::string only_tae;
+  ASSERT_EQ(test::run_strider("eval -q --synthesis off --data " + (dir / "clips").string() + " --weights " +
+                                  (dir / "m" / "tae.safetensors").string() + " -o " + (dir / "eval_tae").string(),
+                              &only_tae),
+            0)
+      << only_tae;
+  std::string tae_csv = read_file(dir / "eval_tae" / "eval.csv");
+  auto truth_row = [](const std::string& text) {
+    const size_t at = text.find("\nground_truth,");
+    return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at + 1) - at);
+  };
+  EXPECT_FALSE(truth_row(csv).empty());
+  EXPECT_EQ(truth_row(tae_csv), truth_row(csv)) << "ground truth's row does not depend on the models\n" << tae_csv << "\n" << csv;
+  EXPECT_NE(tae_csv.find("\ntae,"), std::string::npos) << tae_csv;
   EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "mpjpe_heatmap.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "spine_height.png"));
-  EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "training_curves.png")) << "both models have their training logs";
-  EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "training_curves.png")) << "from the CSV logs beside the weights";
+  EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "training_curves.png")) << "from the CSV logs beside both models' weights";
 }
 
 TEST(CliModels, BadInputsExitTwoWithAClearMessage) {

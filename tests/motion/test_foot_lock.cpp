@@ -5,9 +5,9 @@
 
 #include <cmath>
 
+#include "core/error.h"
 #include "motion/contacts.h"
 #include "motion/foot_lock.h"
-#include "core/error.h"
 #include "motion/synthetic.h"
 
 using namespace strider;
@@ -58,7 +58,9 @@ TEST(FootLock, FreeFramesAreUnchangedAndFarTargetsStayFinite) {
   for (int t = 0; t < m.frames(); ++t)
     for (int j = 0; j < kJoints; ++j) {
       ASSERT_TRUE(std::isfinite(locked.at(t, j).x) && std::isfinite(locked.at(t, j).z));
-      if (t < 14 || t >= 156 || (j >= 5 && j <= 8)) ASSERT_EQ(locked.at(t, j), m.at(t, j)) << t << " " << j;
+      if (t < 14 || t >= 156 || (j >= 5 && j <= 8)) {
+        ASSERT_EQ(locked.at(t, j), m.at(t, j)) << t << " " << j;
+      }
     }
   // Out of reach the leg is straight: hip-to-heel distance is thigh + shin.
   const int t = 140;

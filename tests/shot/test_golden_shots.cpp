@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 
+#include "compose/exr_aovs.h"
 #include "core/files.h"
 #include "shot/golden.h"
 #include "test_support.h"
@@ -39,9 +40,8 @@ TEST(GoldenShots, MatchTheStoredImages) {
   // Two shots: strip, still and three frames each, plus three AOV EXRs of the world shot.
   EXPECT_EQ(r.files.size(), 13u);
   for (const GoldenFile& f : r.files)
-    EXPECT_TRUE(f.passed) << f.shot << "/" << f.file << (f.missing ? ": no golden (STRIDER_UPDATE_GOLDENS=1 makes it)" : "")
-                          << ": " << f.failing_share * 100 << " % failing, max difference " << f.max_difference
-                          << "; see " << r.index;
+    EXPECT_TRUE(f.passed) << f.shot << "/" << f.file << (f.missing ? ": no golden (STRIDER_UPDATE_GOLDENS=1 makes it)" : "") << ": "
+                          << f.failing_share * 100 << " % failing, max difference " << f.max_difference << "; see " << r.index;
 }
 
 TEST(GoldenShots, AChangedImageFailsWithADiffReport) {
@@ -68,4 +68,43 @@ TEST(GoldenShots, AovMosaicShowsEveryChannel) {
   Picture m = aov_mosaic(kGoldens / "golden_world_aov" / "exr" / "00_world" / "frame_00000.exr");
   EXPECT_EQ(m.width, 5 * 96);
   EXPECT_EQ(m.height, 54);
+  // Each tile shows its own channel, pixel for pixel, mapped as golden.h
+  // says: an EXR whose left and right halves hold known values.
+  test::ScratchDir dir;
+  const int w = 4, h = 2;
+  Image beauty(w, h);
+  AovImage a;
+  a.width = w, a.height = h;
+  a.depth.assign(size_t(w * h), 0.f), a.normal.assign(size_t(w * h) * 3, 0.f), a.albedo.assign(size_t(w * h) * 3, 0.f);
+  a.id.assign(size_t(w * h), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool right = x >= w / 2;
+      const size_t i = size_t(y * w + x);
+      for (int c = 0; c < 3; ++c) beauty.at(x, y)[c] = right ? 0.8f : 0.05f;
+      a.depth[i] = right ? AovImage::kSkyDepth : 5.f;
+      const float n[3] = {1, 0, -1}, albedo[3] = {0.1f, 0.5f, 0.9f};
+      for (int c = 0; c < 3; ++c) a.normal[i * 3 + c] = right ? -n[c] : n[c], a.albedo[i * 3 + c] = right ? 0 : albedo[c];
+      a.id[i] = right ? 0 : 3;
+    }
+  write_exr_aovs(dir / "known.exr", beauty, a);
+  Picture k = aov_mosaic(dir / "known.exr");
+  ASSERT_EQ(k.width, 5 * w);
+  ASSERT_EQ(k.height, h);
+  auto px = [&](int tile, int x, int y, int c) { return int(k.at(tile * w + x, y)[c]); };
+  const int normal_left[3] = {255, 128, 0}, normal_right[3] = {0, 128, 255}, albedo_left[3] = {26, 128, 230},
+            id_left[3] = {(3 * 97) & 255, (3 * 57) & 255, (3 * 151) & 255};
+  for (int y = 0; y < h; ++y) {
+    EXPECT_LT(px(0, 0, y, 0), px(0, 3, y, 0)) << "beauty: the brighter half is brighter";
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(px(1, 0, y, c), 94) << "depth 5 m: exp(-5/5) of white";
+      EXPECT_EQ(px(1, 3, y, c), 0) << "sky: black";
+      EXPECT_EQ(px(2, 0, y, c), normal_left[c]) << "normal (1, 0, -1) as 0.5 + 0.5 n";
+      EXPECT_EQ(px(2, 3, y, c), normal_right[c]);
+      EXPECT_EQ(px(3, 0, y, c), albedo_left[c]) << "albedo (0.1, 0.5, 0.9)";
+      EXPECT_EQ(px(3, 3, y, c), 0);
+      EXPECT_EQ(px(4, 0, y, c), id_left[c]) << "id 3's colour";
+      EXPECT_EQ(px(4, 3, y, c), 0) << "background id 0";
+    }
+  }
 }

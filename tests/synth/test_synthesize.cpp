@@ -254,8 +254,10 @@ TEST(Synthesis, HipsJitterFilterSmoothsOnlyTheHipsOffset) {
     EXPECT_LT(after, 0.5 * before) << "column " << column;
   }
   for (int t = 0; t < raw.features.frames(); ++t)
-    for (int k = 0; k < kFeatures; ++k)
-      if (k != 3 + 3 * kHips && k != 5 + 3 * kHips) ASSERT_EQ(raw.features.row(t)[k], filtered.features.row(t)[k]) << t << " " << k;
+    for (int k = 0; k < kFeatures; ++k) {
+      if (k == 3 + 3 * kHips || k == 5 + 3 * kHips) continue;
+      ASSERT_EQ(raw.features.row(t)[k], filtered.features.row(t)[k]) << t << " " << k;
+    }
   // Root velocity from the hips' ground projection follows the request
   // better once the offset's noise is gone.
   EXPECT_LT(control_following(filtered.features, c).forward_cm_s, control_following(raw.features, c).forward_cm_s);
