@@ -1,5 +1,7 @@
 #include "core/files.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -25,8 +27,8 @@ std::string read_file(const fs::path& path) {
 fs::path temp_path_for(const fs::path& target) {
   static std::atomic<int> counter{0};
   fs::path dir = target.parent_path();
-  std::string name = "." + target.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
-                     std::to_string(counter++) + target.extension().string();
+  std::string name =
+      "." + target.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + target.extension().string();
   return dir / name;
 }
 
@@ -47,6 +49,21 @@ void AtomicOutput::commit() {
   fs::rename(temp_, target_, ec);
   if (ec) fail({target_.string()}, "cannot move the finished file into place: " + ec.message());
   committed_ = true;
+}
+
+FileLock::FileLock(const fs::path& path) {
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail(Where{path.string()}, std::string("cannot open the lock file: ") + std::strerror(errno));
+  while (::flock(fd_, LOCK_EX) != 0) {
+    if (errno == EINTR) continue;
+    const int e = errno;
+    ::close(fd_);
+    fail(Where{path.string()}, std::string("cannot lock: ") + std::strerror(e));
+  }
+}
+
+FileLock::~FileLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
 }
 
 void write_file_atomic(const fs::path& path, std::string_view bytes) {

@@ -34,6 +34,21 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
+// An exclusive advisory lock (flock) on `path`, created if missing, held for
+// the object's life: another process locking the same path waits. For a
+// read-then-write that must see every other process's finished work (the
+// batch index that several shards rewrite). Fails naming the path.
+class FileLock {
+ public:
+  explicit FileLock(const fs::path& path);
+  ~FileLock();
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // Creates parent folders, writes `bytes` atomically.
 void write_file_atomic(const fs::path& path, std::string_view bytes);
 

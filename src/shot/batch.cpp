@@ -177,6 +177,12 @@ BatchReport run_batch(const std::filesystem::path& manifest, const BatchOptions&
 }
 
 std::filesystem::path write_batch_index(const std::filesystem::path& root) {
+  // Shards started at once each rewrite the index when their shots are done.
+  // The scan and the write happen under one lock, so whichever process writes
+  // last has seen every shot.json the others finished before it: the index
+  // ends whole (without it, an earlier scan could be renamed into place last).
+  ensure_directory(root);
+  FileLock lock(root / ".index.lock");
   std::vector<std::filesystem::path> dirs;
   std::error_code ec;
   for (auto& e : std::filesystem::directory_iterator(root, ec))

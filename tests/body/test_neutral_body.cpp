@@ -42,8 +42,8 @@ TEST(NeutralBody, WeightsAreConvexSparseAndStayOnTheirSide) {
     ASSERT_NEAR(b.weights.row(v).sum(), 1.0, 1e-12);
     ASSERT_GE(b.weights.row(v).minCoeff(), 0.0);
     ASSERT_LE((b.weights.row(v).array() > 0).count(), 4);
-    if (b.v_template(v, 0) > 0.06)
-      for (int j : right) ASSERT_EQ(b.weights(v, j), 0.0) << "vertex " << v << " (left side) on " << kSmplJointNames[size_t(j)];
+    if (b.v_template(v, 0) <= 0.06) continue;
+    for (int j : right) ASSERT_EQ(b.weights(v, j), 0.0) << "vertex " << v << " (left side) on " << kSmplJointNames[size_t(j)];
   }
 }
 

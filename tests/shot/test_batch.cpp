@@ -2,13 +2,17 @@
 // unsharded batch, skipping up-to-date shots, the index, and its errors.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <future>
 #include <map>
+#include <thread>
 
 #include "core/error.h"
 #include "core/files.h"
 #include "shot/batch.h"
 #include "shot/shot_sidecar.h"
 #include "shot_fixtures.h"
+#include "test_support.h"
 
 using namespace strider;
 
@@ -82,6 +86,62 @@ TEST(Batch, ShardsTogetherEqualTheUnshardedBatch) {
   std::string csv = read_file(dir / "sharded" / "index.csv");
   for (const char* shot : {"\na,", "\nb,", "\nc,"}) EXPECT_NE(csv.find(shot), std::string::npos) << csv;
   EXPECT_NE(read_file(dir / "sharded" / "index.html").find("b/strip.png"), std::string::npos);
+}
+
+// Issue 16: two `strider batch --shard` processes started at once on one
+// output root, as a Slurm array runs them, give the unsharded bytes and an
+// index that lists every shot, whichever finishes last.
+TEST(Batch, ShardProcessesRunningAtOnceGiveTheWholeBatch) {
+  test::ScratchDir dir;
+  write_batch(dir);
+  BatchOptions whole;
+  whole.out_root = dir / "whole";
+  ASSERT_EQ(run_batch(dir / "batch.toml", whole).rendered, 3);
+  for (int round = 0; round < 2; ++round) {
+    const std::filesystem::path root = dir / ("sharded" + std::to_string(round));
+    auto shard = [&](int i) {
+      std::string out;
+      int rc =
+          test::run_strider("batch -q " + (dir / "batch.toml").string() + " --shard " + std::to_string(i) + "/2 -o " + root.string(), &out);
+      return std::make_pair(rc, out);
+    };
+    auto one = std::async(std::launch::async, shard, 1), two = std::async(std::launch::async, shard, 2);
+    auto [rc1, out1] = one.get();
+    auto [rc2, out2] = two.get();
+    ASSERT_EQ(rc1, 0) << out1;
+    ASSERT_EQ(rc2, 0) << out2;
+    auto a = outputs_of(dir / "whole"), b = outputs_of(root);
+    ASSERT_EQ(a.size(), b.size()) << "round " << round;
+    for (auto& [path, bytes] : a) EXPECT_TRUE(b.count(path) && b[path] == bytes) << path;
+    std::string csv = read_file(root / "index.csv");
+    for (const char* shot : {"\na,", "\nb,", "\nc,"}) EXPECT_NE(csv.find(shot), std::string::npos) << "round " << round << ":\n" << csv;
+  }
+}
+
+// The index is written under a lock on OUT_ROOT/.index.lock: while another
+// process holds it, the writer waits, and then sees what that process wrote.
+TEST(Batch, IndexWaitsForTheLockAndThenSeesEveryShot) {
+  test::ScratchDir dir;
+  write_batch(dir);
+  BatchOptions o;
+  o.out_root = dir / "out";
+  o.shard = {1, 2};  // b and c
+  run_batch(dir / "batch.toml", o);
+  BatchOptions other = o;
+  other.out_root = dir / "staging";
+  other.shard = {2, 2};  // a
+  run_batch(dir / "batch.toml", other);
+  std::future<std::filesystem::path> index;
+  {
+    FileLock held(dir / "out" / ".index.lock");
+    index = std::async(std::launch::async, [&] { return write_batch_index(dir / "out"); });
+    EXPECT_EQ(index.wait_for(std::chrono::milliseconds(300)), std::future_status::timeout) << "the index did not wait for the lock";
+    // Meanwhile the other shard's shot lands.
+    std::filesystem::copy(dir / "staging" / "a", dir / "out" / "a", std::filesystem::copy_options::recursive);
+  }
+  index.get();
+  std::string csv = read_file(dir / "out" / "index.csv");
+  for (const char* shot : {"\na,", "\nb,", "\nc,"}) EXPECT_NE(csv.find(shot), std::string::npos) << csv;
 }
 
 TEST(Batch, ShippedScenesShardedEqualUnsharded) {
