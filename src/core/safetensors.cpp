@@ -1,5 +1,6 @@
 #include "core/safetensors.h"
 
+#include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
 
@@ -26,8 +27,7 @@ int64_t StTensor::count() const {
   return n;
 }
 
-std::vector<float> SafeTensors::floats(const std::string& name, const std::string& context,
-                                       const std::vector<int64_t>& expect) const {
+std::vector<float> SafeTensors::floats(const std::string& name, const std::string& context, const std::vector<int64_t>& expect) const {
   auto it = tensors.find(name);
   if (it == tensors.end()) fail(Where{context, 0, name}, "tensor missing");
   const StTensor& t = it->second;
@@ -49,6 +49,13 @@ std::vector<float> SafeTensors::floats(const std::string& name, const std::strin
   } else {
     fail(Where{context, 0, name}, "expected dtype F32 or F64, found " + t.dtype);
   }
+  // A NaN or infinite weight turns every output it touches into NaN; the
+  // place to say so is here, naming the tensor, not a NaN body frames later.
+  for (size_t i = 0; i < out.size(); ++i)
+    if (!std::isfinite(out[i]))
+      fail(Where{context, 0, name}, "value " + std::to_string(i) + " of " + std::to_string(out.size()) + " is " +
+                                        (std::isnan(out[i]) ? "NaN" : "infinite") +
+                                        ": the weights are damaged (retrain, or restore the file)");
   return out;
 }
 
@@ -131,8 +138,7 @@ SafeTensors read_safetensors(const std::filesystem::path& path) {
       if (dtype_size(t.dtype) == 0) fail(Where{ctx, 0, name}, "unknown dtype " + t.dtype);
       for (int64_t s : t.shape)
         if (s < 0) fail(Where{ctx, 0, name}, "negative dimension");
-      if (off.size() != 2 || off[0] > off[1] || off[1] > data_size)
-        fail(Where{ctx, 0, name}, "data_offsets outside the data section");
+      if (off.size() != 2 || off[0] > off[1] || off[1] > data_size) fail(Where{ctx, 0, name}, "data_offsets outside the data section");
       if (int64_t(off[1] - off[0]) != t.count() * dtype_size(t.dtype))
         fail(Where{ctx, 0, name}, "byte range does not match dtype and shape");
       t.bytes.assign(data + off[0], data + off[1]);

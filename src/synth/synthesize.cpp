@@ -179,6 +179,7 @@ Pipeline load_pipeline(const std::filesystem::path& mapper, const std::filesyste
                                                                     std::to_string(c.stride) + " frames) does not fit " +
                                                                     p.mapper.autoencoder.string());
   p.footsteps = load_footstep_net(footsteps);
+  p.source = mapper;
   return p;
 }
 
@@ -291,6 +292,14 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
   }
 
   filter_hips_jitter(seq, o.hips_sigma);
+  // Finite weights (load checks them) can still overflow; a NaN body must
+  // not reach foot locking, the renderer or a file.
+  for (int t = 0; t < n; ++t)
+    for (int k = 3; k < kFeatVelX; ++k)
+      if (!std::isfinite(seq(t + lead, k)))
+        fail(Where{p.source.string(), 0, "synthesis"}, "the " + p.name + " decoder produced a non-finite value at frame " +
+                                                           std::to_string(t) + " (feature " + std::to_string(k) +
+                                                           "): its weights overflow on this request; retrain or use another model");
 
   Features& f = out.features;
   f.fps = 60;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "core/error.h"
@@ -57,4 +58,20 @@ TEST(Safetensors, BadFilesNameTheProblem) {
   ok.tensors["w"] = st_float32(std::vector<float>{1, 2}, {2});
   EXPECT_THROW(ok.floats("w", "ctx", {3}), InputError);
   EXPECT_THROW(ok.floats("missing", "ctx"), InputError);
+  // Damaged weights (NaN, infinity) are an error naming the file and tensor.
+  for (float bad : {std::nanf(""), INFINITY}) {
+    SafeTensors st;
+    st.tensors["mlp.0.weight"] = st_float32(std::vector<float>{1, bad, 3}, {3});
+    write_safetensors(dir / "nan.safetensors", st);
+    SafeTensors back = read_safetensors(dir / "nan.safetensors");
+    try {
+      back.floats("mlp.0.weight", (dir / "nan.safetensors").string());
+      ADD_FAILURE() << "accepted a non-finite weight";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("nan.safetensors: mlp.0.weight: value 1 of 3 is " + std::string(std::isnan(bad) ? "NaN" : "infinite")),
+                std::string::npos)
+          << msg;
+    }
+  }
 }

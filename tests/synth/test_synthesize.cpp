@@ -277,3 +277,19 @@ TEST(Synthesis, RefinementReturnsTheBestLatentItVisits) {
     EXPECT_LE(s.after.total(o.constrain.weights), s.before.total(o.constrain.weights)) << "step " << step;
   }
 }
+
+// Finite weights can still overflow (load rejects NaN and infinite ones,
+// core/safetensors): a decoder that writes a non-finite value is a located
+// error, never a NaN body handed to foot locking, the renderer or a file.
+TEST(Synthesis, ADecoderThatOverflowsIsALocatedError) {
+  Pipeline p = tiny_pipeline("tae");
+  p.source = "models/broken_mapper.safetensors";
+  for (nn::Param<float>* w : p.autoencoder.model->params()) w->value.setConstant(3e37f);
+  try {
+    synthesize(p, walk_control(100));
+    ADD_FAILURE() << "a non-finite body was returned";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("models/broken_mapper.safetensors: synthesis: the tae decoder produced a non-finite value at frame", 0), 0u) << msg;
+  }
+}
