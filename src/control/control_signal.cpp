@@ -13,36 +13,54 @@ std::array<double, 3> to_feature_units(const ControlFrame& c, double fps) {
   return {c.sideways / fps, c.forward / fps, c.turn * kDegToRad / fps};
 }
 
-ControlFrame from_feature_units(double vx, double vz, double yaw, double fps) {
-  return {vx * fps, vz * fps, yaw * fps / kDegToRad};
-}
+ControlFrame from_feature_units(double vx, double vz, double yaw, double fps) { return {vx * fps, vz * fps, yaw * fps / kDegToRad}; }
 
-std::vector<std::string> range_warnings(const ControlSignal& s, const ControlRange& r, const std::string& file,
-                                        const std::string& source) {
+std::vector<std::string> range_warnings(const ControlSignal& s, const ControlRange& r, const std::string& file, const std::string& source) {
   struct Channel {
     const char* key;
     const char* unit;
     double ControlFrame::*field;
+    int ControlPart::*line;
   };
-  const Channel channels[3] = {{"forward", "m/s", &ControlFrame::forward},
-                               {"sideways", "m/s", &ControlFrame::sideways},
-                               {"turn", "deg/s", &ControlFrame::turn}};
-  std::vector<std::string> out;
-  for (const ControlPart& p : s.parts)
-    for (const Channel& c : channels) {
-      double lo = r.lo.*c.field, hi = r.hi.*c.field, worst = 0;
-      bool outside = false;
-      for (int i = p.first; i < p.first + p.count && i < s.size(); ++i) {
-        double v = s.frames[size_t(i)].*c.field;
-        if (v < lo || v > hi) {
-          if (!outside || std::abs(v) > std::abs(worst)) worst = v;
-          outside = true;
-        }
+  const Channel channels[3] = {{"forward", "m/s", &ControlFrame::forward, &ControlPart::forward_line},
+                               {"sideways", "m/s", &ControlFrame::sideways, &ControlPart::sideways_line},
+                               {"turn", "deg/s", &ControlFrame::turn, &ControlPart::turn_line}};
+  auto part_of = [&](int frame) {
+    for (size_t k = 0; k < s.parts.size(); ++k)
+      if (frame >= s.parts[k].first && frame < s.parts[k].first + s.parts[k].count) return int(k);
+    return -1;
+  };
+  // worst[part][channel]: the most extreme value of the runs blamed on it.
+  std::vector<std::array<double, 3>> worst(s.parts.size(), {0, 0, 0});
+  std::vector<std::array<bool, 3>> blamed(s.parts.size(), {false, false, false});
+  for (int c = 0; c < 3; ++c) {
+    const double lo = r.lo.*channels[c].field, hi = r.hi.*channels[c].field;
+    auto beyond = [&](double v) { return v > hi ? v - hi : v < lo ? lo - v : 0.0; };
+    for (int i = 0; i < s.size();) {
+      if (beyond(s.frames[size_t(i)].*channels[c].field) <= 0) {
+        ++i;
+        continue;
       }
-      if (!outside) continue;
+      int peak = i;
+      for (; i < s.size() && beyond(s.frames[size_t(i)].*channels[c].field) > 0; ++i)
+        if (beyond(s.frames[size_t(i)].*channels[c].field) > beyond(s.frames[size_t(peak)].*channels[c].field)) peak = i;
+      const int k = part_of(peak);
+      if (k < 0) continue;
+      const double v = s.frames[size_t(peak)].*channels[c].field;
+      if (!blamed[size_t(k)][size_t(c)] || beyond(v) > beyond(worst[size_t(k)][size_t(c)])) worst[size_t(k)][size_t(c)] = v;
+      blamed[size_t(k)][size_t(c)] = true;
+    }
+  }
+  std::vector<std::string> out;
+  for (size_t k = 0; k < s.parts.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      if (!blamed[k][size_t(c)]) continue;
+      const ControlPart& p = s.parts[k];
+      const Channel& ch = channels[c];
+      const int line = p.*ch.line > 0 ? p.*ch.line : p.line;
       char buf[384];
-      std::snprintf(buf, sizeof buf, "%s:%d: %s.%s: reaches %.2f %s, beyond the trained range %.2f..%.2f %s (%s)",
-                    file.c_str(), p.line, p.label.c_str(), c.key, worst, c.unit, lo, hi, c.unit, source.c_str());
+      std::snprintf(buf, sizeof buf, "%s:%d: %s.%s: reaches %.2f %s, beyond the trained range %.2f..%.2f %s (%s)", file.c_str(), line,
+                    p.label.c_str(), ch.key, worst[k][size_t(c)], ch.unit, r.lo.*ch.field, r.hi.*ch.field, ch.unit, source.c_str());
       out.push_back(buf);
     }
   return out;

@@ -17,8 +17,12 @@ struct ControlFrame {
 // Which part of a script made a run of frames, for messages that point at it.
 struct ControlPart {
   int first = 0, count = 0;  // frames
-  int line = 0;              // in the script
+  int line = 0;              // in the script: the part's table
   std::string label;         // "segment[2]", "replay"
+  // The script line of the key that sets each channel ("sideways",
+  // "forward", "turn") in this part, where one does; 0: none (paths, traces,
+  // replays), and messages point at `line`.
+  int sideways_line = 0, forward_line = 0, turn_line = 0;
 };
 
 struct ControlSignal {
@@ -45,8 +49,11 @@ struct ControlRange {
 
 // One line per part and channel that leaves `range`: "FILE:LINE: segment[2].forward:
 // reaches 4.50 m/s, beyond the trained range -0.95..3.80 m/s (SOURCE)".
-std::vector<std::string> range_warnings(const ControlSignal& signal, const ControlRange& range,
-                                        const std::string& file, const std::string& source);
+// Each run of frames outside the range is blamed on the part holding its
+// most extreme frame (easing out of a fast part into a slow one is the fast
+// part's doing), at the line of that part's key for the channel.
+std::vector<std::string> range_warnings(const ControlSignal& signal, const ControlRange& range, const std::string& file,
+                                        const std::string& source);
 
 // The ground path the signal drives: (x, z) per frame from the start pose,
 // integrating like DESIGN.md's root integration (rotate, then advance).

@@ -60,6 +60,28 @@ ControlFrame lerp(const ControlFrame& a, const ControlFrame& b, double w) {
   return {a.sideways + (b.sideways - a.sideways) * w, a.forward + (b.forward - a.forward) * w, a.turn + (b.turn - a.turn) * w};
 }
 
+// Where the part sets each channel: a segment's own key, or the keyframe
+// point with the most extreme value of it (warnings point there).
+void record_key_lines(const Ctx& c, const toml::table& t, ControlPart& part) {
+  struct Key {
+    const char* name;
+    int ControlPart::*line;
+  };
+  for (const Key k : {Key{"sideways", &ControlPart::sideways_line}, Key{"forward", &ControlPart::forward_line},
+                      Key{"turn", &ControlPart::turn_line}}) {
+    if (const toml::node* n = t.get(k.name)) part.*k.line = c.line(*n);
+    const toml::array* points = t["points"].as_array();
+    if (!points || !points->is_array_of_tables()) continue;
+    double most = -1;
+    for (const toml::node& point : *points)
+      if (const toml::node* n = point.as_table()->get(k.name))
+        if (auto v = n->value<double>(); v && std::abs(*v) > most) {
+          most = std::abs(*v);
+          part.*k.line = c.line(*n);
+        }
+  }
+}
+
 ControlFrame last_or_rest(const ControlSignal& s) { return s.frames.empty() ? ControlFrame{} : s.frames.back(); }
 
 void add_segment(const Ctx& c, const toml::table& t, const std::string& part, ControlSignal& s) {
@@ -270,6 +292,7 @@ ControlSignal parse_control_script(const std::string& text_in, const std::string
       continue;
     }
     const toml::table& tab = *p.node->as_table();
+    record_key_lines(c, tab, s.parts.back());
     if (p.kind == "segment") add_segment(c, tab, label, s);
     else if (p.kind == "keyframes") add_keyframes(c, tab, label, s);
     else if (p.kind == "path") add_path(c, tab, label, s);

@@ -54,7 +54,7 @@ TEST(CliModels, TrainWritesWeightsLogAndCheckpointThenResumes) {
   // `strider control` warns where a script leaves the control this model was trained on.
   auto fast = dir.write("fast.toml", "[[segment]]\nduration = 1\nforward = 9\n");
   ASSERT_EQ(test::run_strider("control " + fast.string() + " --model " + (dir / "m" / "tae.safetensors").string(), &out), 0) << out;
-  EXPECT_NE(out.find("fast.toml:1: segment[0].forward: reaches 9.00 m/s, beyond the trained range"), std::string::npos) << out;
+  EXPECT_NE(out.find("fast.toml:3: segment[0].forward: reaches 9.00 m/s, beyond the trained range"), std::string::npos) << out;
   ASSERT_EQ(test::run_strider(args.substr(0, args.size() - 1) + "3 --resume", &out), 0) << out;
   csv = read_file(dir / "m" / "tae.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << "resume continues the log at epoch 3";

@@ -40,8 +40,9 @@ TEST(ControlScript, SegmentsLastTheirDurationAndEaseSmoothly) {
 }
 
 TEST(ControlScript, KeyframesHitTheirValuesAndInterpolateBetween) {
-  ControlSignal s = parse("[[keyframes]]\npoints = [{time = 0, forward = 1.0}, {time = 1, forward = 2.0, turn = 30}, "
-                          "{time = 2, forward = 0.5}]\n");
+  ControlSignal s = parse(
+      "[[keyframes]]\npoints = [{time = 0, forward = 1.0}, {time = 1, forward = 2.0, turn = 30}, "
+      "{time = 2, forward = 0.5}]\n");
   ASSERT_EQ(s.size(), 120);
   EXPECT_DOUBLE_EQ(s.frames[0].forward, 1.0);
   EXPECT_NEAR(s.frames[60].forward, 2.0, 1e-12);
@@ -68,8 +69,9 @@ TEST(ControlScript, GamepadAndTouchTracesMapTheStick) {
   test::ScratchDir dir;
   dir.write("pad.csv", "time,stick_x,stick_y,turn\n0,0,1,0\n1,0,1,0\n1.5,1,0,0\n2,0.05,0,-1\n");
   dir.write("touch.csv", "0,0,50,0\n1,0,50,0\n");
-  std::string script = "[[trace]]\nfile = \"pad.csv\"\nmax_forward = 2.5\nmax_sideways = 0.8\nmax_turn = 60\n"
-                       "[[trace]]\nfile = \"touch.csv\"\nmode = \"touch\"\nradius = 100\nmax_forward = 2.0\ndeadzone = 0\n";
+  std::string script =
+      "[[trace]]\nfile = \"pad.csv\"\nmax_forward = 2.5\nmax_sideways = 0.8\nmax_turn = 60\n"
+      "[[trace]]\nfile = \"touch.csv\"\nmode = \"touch\"\nradius = 100\nmax_forward = 2.0\ndeadzone = 0\n";
   ControlSignal s = parse_control_script(script, "s.toml", dir.path(), nullptr);
   ASSERT_EQ(s.size(), 120 + 60);
   EXPECT_NEAR(s.frames[30].forward, 2.5, 1e-9) << "full stick forward = max_forward";
@@ -110,9 +112,10 @@ TEST(ControlScript, ReplayGivesTheClipsOwnControl) {
 }
 
 TEST(ControlScript, PartsOfDifferentKindsPlayInFileOrder) {
-  ControlSignal s = parse("[[keyframes]]\npoints = [{time = 1, forward = 2}]\n"
-                          "[[segment]]\nduration = 1\nforward = 0.5\nease = 0\n"
-                          "[[keyframes]]\npoints = [{time = 0.5, turn = 20}]\n");
+  ControlSignal s = parse(
+      "[[keyframes]]\npoints = [{time = 1, forward = 2}]\n"
+      "[[segment]]\nduration = 1\nforward = 0.5\nease = 0\n"
+      "[[keyframes]]\npoints = [{time = 0.5, turn = 20}]\n");
   ASSERT_EQ(s.size(), 60 + 60 + 30);
   EXPECT_NEAR(s.frames[59].forward, 2.0, 0.01);
   EXPECT_DOUBLE_EQ(s.frames[60].forward, 0.5);
@@ -148,7 +151,21 @@ TEST(ControlScript, RangeWarningsNameThePartAndTheRange) {
   r.hi = {0.5, 3.8, 180};
   auto w = range_warnings(s, r, "walk.toml", "models/tae.safetensors");
   ASSERT_EQ(w.size(), 1u);
-  EXPECT_NE(w[0].find("walk.toml:4: segment[1].forward: reaches 5.00 m/s, beyond the trained range -0.40..3.80 m/s"),
-            std::string::npos) << w[0];
+  // At the key's line (6: forward = 5), not the table's (4).
+  EXPECT_NE(w[0].find("walk.toml:6: segment[1].forward: reaches 5.00 m/s, beyond the trained range -0.40..3.80 m/s"), std::string::npos)
+      << w[0];
   EXPECT_TRUE(range_warnings(parse("[[segment]]\nduration = 1\nforward = 1\n"), r, "a", "b").empty());
+  // Issue 17: easing out of a fast segment into a standing one leaves the
+  // first frames of the standing one fast too; that is the fast one's doing.
+  ControlSignal eased = parse("[[segment]]\nduration = 1\nforward = 4.5\n[[segment]]\nduration = 1\nforward = 0\n");
+  ASSERT_GT(eased.frames[61].forward, 3.8) << "the second segment starts above the range";
+  auto e = range_warnings(eased, r, "walk.toml", "m");
+  ASSERT_EQ(e.size(), 1u) << (e.size() > 1 ? e[1] : "");
+  EXPECT_EQ(e[0].rfind("walk.toml:3: segment[0].forward: reaches 4.50 m/s", 0), 0u) << e[0];
+  // Keyframes: the point that sets the extreme value.
+  ControlSignal keys =
+      parse("[[keyframes]]\npoints = [\n  {time = 0, turn = 0},\n  {time = 1, turn = 300},\n  {time = 2, turn = 30},\n]\n");
+  auto k = range_warnings(keys, r, "k.toml", "m");
+  ASSERT_EQ(k.size(), 1u);
+  EXPECT_EQ(k[0].rfind("k.toml:4: keyframes[0].turn: reaches 300.00 deg/s", 0), 0u) << k[0];
 }
