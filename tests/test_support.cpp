@@ -4,15 +4,17 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <random>
+#include <sstream>
+#include <vector>
 
 namespace strider::test {
 
 ScratchDir::ScratchDir() {
   std::random_device rd;
-  path_ = std::filesystem::temp_directory_path() /
-          ("strider-test-" + std::to_string(getpid()) + "-" + std::to_string(rd()));
+  path_ = std::filesystem::temp_directory_path() / ("strider-test-" + std::to_string(getpid()) + "-" + std::to_string(rd()));
   std::filesystem::create_directories(path_);
 }
 
@@ -46,6 +48,27 @@ int run_strider(const std::string& args, std::string* output) {
   int status = pclose(pipe);
   if (output) *output = out;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::map<std::string, std::map<std::string, double>> read_csv_table(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, cell, ',');) header.push_back(cell);
+  std::map<std::string, std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::string key;
+    std::getline(r, key, ',');
+    for (size_t c = 1; c < header.size() && std::getline(r, cell, ','); ++c) {
+      char* end = nullptr;
+      if (cell.empty()) continue;
+      const double v = std::strtod(cell.c_str(), &end);
+      if (*end == 0) rows[key][header[c]] = v;
+    }
+  }
+  return rows;
 }
 
 }  // namespace strider::test

@@ -2,6 +2,7 @@
 // location of the shared CMU data (tests that need it skip, saying so).
 #pragma once
 #include <filesystem>
+#include <map>
 #include <string>
 
 namespace strider::test {
@@ -25,5 +26,9 @@ std::filesystem::path cmu_dir();
 // Runs the strider binary with `args` (no shell quoting needed for simple
 // args); returns the exit status and puts stderr+stdout into `output`.
 int run_strider(const std::string& args, std::string* output = nullptr);
+
+// A CSV strider wrote (no quoted fields) as rows[first column][header]: the
+// numeric cells only (text columns such as a model's kind are left out).
+std::map<std::string, std::map<std::string, double>> read_csv_table(const std::filesystem::path& path);
 
 }  // namespace strider::test

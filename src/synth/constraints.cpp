@@ -98,39 +98,36 @@ ConstraintTerms constraint_cost(const MatrixF& s, const ConstraintTargets& tg, c
         }
       }
   }
-  // lift: planted feet on the floor
-  auto lifts = [&](int t, int i) { return tg.contacts[size_t(t)][size_t(i)] && (tg.trusted.empty() || tg.trusted[size_t(t)]); };
-  long in_contact = 0;
-  for (int t = 0; t < n; ++t)
-    for (int i = 0; i < 4; ++i) in_contact += lifts(t, i);
-  if (in_contact)
+  // lift and clearance: mean e² over the trusted foot frames whose square
+  // wave is `contact`, where e = sign · (y − target_i) > 0 is how far the
+  // foot's height misses (d e/d y = sign). Past `cap` the cost stops growing
+  // and stops pulling.
+  auto height_term = [&](bool contact, double sign, const std::array<double, 4>& target, double cap, double weight, double& term) {
+    auto counts = [&](int t, int i) {
+      return bool(tg.contacts[size_t(t)][size_t(i)]) == contact && (tg.trusted.empty() || tg.trusted[size_t(t)]);
+    };
+    long count = 0;
+    for (int t = 0; t < n; ++t)
+      for (int i = 0; i < 4; ++i) count += counts(t, i);
+    if (!count) return;
     for (int t = 0; t < n; ++t)
       for (int i = 0; i < 4; ++i) {
-        if (!lifts(t, i)) continue;
-        double e = local_cm(s, t, kFeet[i]).y - kPlantedFootCm[size_t(i)];
+        if (!counts(t, i)) continue;
+        double e = sign * (local_cm(s, t, kFeet[i]).y - target[size_t(i)]);
         if (e <= 0) continue;
-        // A foot far above its planted height is in the air whatever the
-        // square waves say (FootstepNet's contacts are wrong there, and under
-        // absurd requests often): the cost stops growing, and stops pulling.
-        const bool airborne = e > kHoverCm;
-        e = std::min(e, kHoverCm);
-        c.lift += e * e / double(in_contact);
-        if (grad && !airborne) add_grad(*grad, t, kFeet[i], Vec3(0, 2 * w.lift * e / double(in_contact), 0));
+        const bool capped = e > cap;
+        e = std::min(e, cap);
+        term += e * e / double(count);
+        if (grad && !capped) add_grad(*grad, t, kFeet[i], Vec3(0, 2 * weight * e * sign / double(count), 0));
       }
+  };
+  // lift: planted feet on the floor. A foot far above its planted height is
+  // in the air whatever the square waves say (FootstepNet's contacts are
+  // wrong there, and under absurd requests often).
+  height_term(true, 1, kPlantedFootCm, kHoverCm, w.lift, c.lift);
   // clearance: a foot the square waves have in the air clears the floor
-  auto swings = [&](int t, int i) { return !tg.contacts[size_t(t)][size_t(i)] && (tg.trusted.empty() || tg.trusted[size_t(t)]); };
-  long in_air = 0;
-  for (int t = 0; t < n; ++t)
-    for (int i = 0; i < 4; ++i) in_air += swings(t, i);
-  if (in_air)
-    for (int t = 0; t < n; ++t)
-      for (int i = 0; i < 4; ++i) {
-        if (!swings(t, i)) continue;
-        const double e = kSwingClearanceCm - local_cm(s, t, kFeet[i]).y;
-        if (e <= 0) continue;
-        c.clearance += e * e / double(in_air);
-        if (grad) add_grad(*grad, t, kFeet[i], Vec3(0, -2 * w.clearance * e / double(in_air), 0));
-      }
+  const double clear = kSwingClearanceCm;
+  height_term(false, -1, {clear, clear, clear, clear}, 1e30, w.clearance, c.clearance);
   // ground, hips, root, bones: per frame
   const double per_foot = 1.0 / (4.0 * n), per_frame = 1.0 / n, per_bone = 1.0 / (double(kJoints - 1) * n);
   for (int t = 0; t < n; ++t) {

@@ -88,19 +88,7 @@ TEST(CliModels, EvalPrintsTheTableAndWritesCsvAndFigures) {
   // The figures are figures: every model's errors finite and positive, an
   // RMSE never below its MAE, ground truth's skate ratio a share, and its
   // motion the same whichever model is scored beside it.
-  std::istringstream rows(csv);
-  std::string line, cell;
-  std::getline(rows, line);
-  std::vector<std::string> header;
-  for (std::istringstream h(line); std::getline(h, cell, ',');) header.push_back(cell);
-  std::map<std::string, std::map<std::string, double>> table;
-  while (std::getline(rows, line)) {
-    std::istringstream r(line);
-    std::string model;
-    std::getline(r, model, ',');
-    for (size_t c = 1; c < header.size() && std::getline(r, cell, ','); ++c)
-      if (!cell.empty() && c >= 2) table[model][header[c]] = std::stod(cell);
-  }
+  auto table = test::read_csv_table(dir / "eval" / "eval.csv");
   for (const char* model : {"convae", "tae"}) {
     auto& m = table[model];
     for (const char* k : {"mpjpe_cm", "mae_cm", "rmse_cm", "mae_norm", "rmse_norm", "msd_cm2", "accel_cm"})

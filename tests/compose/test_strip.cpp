@@ -35,6 +35,6 @@ TEST(Picture, PngRoundTripIsAtomic) {
   Picture q = read_picture(dir / "p.png");
   EXPECT_EQ(q.rgb, p.rgb);
   int files = 0;
-  for (auto& e : std::filesystem::directory_iterator(dir.path())) files += 1;
+  for ([[maybe_unused]] auto& e : std::filesystem::directory_iterator(dir.path())) files += 1;
   EXPECT_EQ(files, 1) << "no temporary file may remain";
 }

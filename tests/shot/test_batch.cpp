@@ -32,6 +32,15 @@ std::map<std::string, std::string> outputs_of(const std::filesystem::path& root)
   return out;
 }
 
+// The same output files with the same bytes under both roots; returns how
+// many there are.
+size_t expect_same_outputs(const std::filesystem::path& want_root, const std::filesystem::path& got_root) {
+  auto want = outputs_of(want_root), got = outputs_of(got_root);
+  EXPECT_EQ(want.size(), got.size()) << got_root;
+  for (auto& [path, bytes] : want) EXPECT_TRUE(got.count(path) && got[path] == bytes) << path << " under " << got_root;
+  return want.size();
+}
+
 void write_batch(const test::ScratchDir& dir) {
   test::write_walks(dir);
   for (const char* name : {"a", "b", "c"}) {
@@ -76,10 +85,7 @@ TEST(Batch, ShardsTogetherEqualTheUnshardedBatch) {
   BatchReport r2 = run_batch(dir / "batch.toml", s2);
   EXPECT_EQ(r1.rendered + r2.rendered, 3);
   EXPECT_EQ(r1.in_other_shards, 1);
-  auto a = outputs_of(dir / "whole"), b = outputs_of(dir / "sharded");
-  EXPECT_GT(a.size(), 30u);
-  ASSERT_EQ(a.size(), b.size());
-  for (auto& [path, bytes] : a) EXPECT_TRUE(b.count(path) && b[path] == bytes) << path;
+  EXPECT_GT(expect_same_outputs(dir / "whole", dir / "sharded"), 30u);
   for (const char* shot : {"a", "b", "c"})
     EXPECT_EQ(recorded_input_hash(dir / "whole" / shot / "shot.json"), recorded_input_hash(dir / "sharded" / shot / "shot.json"));
   // The last shard's index lists every shot.
@@ -110,9 +116,7 @@ TEST(Batch, ShardProcessesRunningAtOnceGiveTheWholeBatch) {
     auto [rc2, out2] = two.get();
     ASSERT_EQ(rc1, 0) << out1;
     ASSERT_EQ(rc2, 0) << out2;
-    auto a = outputs_of(dir / "whole"), b = outputs_of(root);
-    ASSERT_EQ(a.size(), b.size()) << "round " << round;
-    for (auto& [path, bytes] : a) EXPECT_TRUE(b.count(path) && b[path] == bytes) << path;
+    expect_same_outputs(dir / "whole", root);
     std::string csv = read_file(root / "index.csv");
     for (const char* shot : {"\na,", "\nb,", "\nc,"}) EXPECT_NE(csv.find(shot), std::string::npos) << "round " << round << ":\n" << csv;
   }
@@ -161,9 +165,7 @@ TEST(Batch, ShippedScenesShardedEqualUnsharded) {
   o.shard = {2, 2};
   BatchReport two = run_batch(manifest, o);
   EXPECT_EQ(one.rendered + two.rendered, whole.rendered);
-  auto a = outputs_of(dir / "whole"), b = outputs_of(dir / "sharded");
-  ASSERT_EQ(a.size(), b.size());
-  for (auto& [path, bytes] : a) EXPECT_TRUE(b.count(path) && b[path] == bytes) << path;
+  expect_same_outputs(dir / "whole", dir / "sharded");
 }
 
 TEST(Batch, SkipsUpToDateShotsAndRedoesChangedOnes) {

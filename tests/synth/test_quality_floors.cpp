@@ -18,27 +18,6 @@
 namespace strider {
 namespace {
 
-// rows[first column][header] of a CSV strider wrote (no quoted fields).
-std::map<std::string, std::map<std::string, double>> read_table(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  for (std::istringstream h(line); std::getline(h, cell, ',');) header.push_back(cell);
-  std::map<std::string, std::map<std::string, double>> rows;
-  while (std::getline(in, line)) {
-    std::istringstream r(line);
-    std::string key;
-    std::getline(r, key, ',');
-    for (size_t c = 1; c < header.size() && std::getline(r, cell, ','); ++c)
-      if (char* end = nullptr; !cell.empty()) {
-        const double v = std::strtod(cell.c_str(), &end);
-        if (*end == 0) rows[key][header[c]] = v;  // text columns (the model's kind) are not figures
-      }
-  }
-  return rows;
-}
-
 struct Floor {
   const char* row;
   const char* column;
@@ -70,12 +49,12 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
             0)
       << out;
   // Reconstruction (models/README.md "Evaluation").
-  const auto recon = read_table(dir / "eval" / "eval.csv");
+  const auto recon = test::read_csv_table(dir / "eval" / "eval.csv");
   for (const Floor& f : {Floor{"tae", "mpjpe_cm", 1.370, 1.45}, Floor{"convae", "mpjpe_cm", 2.446, 2.60},
                          Floor{"tae", "skate_ratio", 0.138, 0.15}, Floor{"convae", "skate_ratio", 0.236, 0.26}})
     check(recon, f);
   // Control → motion (models/README.md, the synthesizer table).
-  const auto synth = read_table(dir / "eval" / "synthesis.csv");
+  const auto synth = test::read_csv_table(dir / "eval" / "synthesis.csv");
   for (const Floor& f :
        {Floor{"tae", "mpjpe_cm", 15.32, 16.0}, Floor{"tae-raw", "skate_ratio", 0.815, 0.86}, Floor{"tae", "skate_ratio", 0.550, 0.59},
         Floor{"tae", "feet_down", 0.382, 0.35, true}, Floor{"tae+lock", "skate_ratio", 0.029, 0.035},
