@@ -77,6 +77,7 @@ void run_train_footsteps(const TrainArgs& a, const std::string& command) {
   t.out = a.out;
   if (t.out.extension() != ".safetensors") t.out += ".safetensors";
   t.info = {{"data", a.data}, {"command", command}, {"seed", a.seed}};
+  t.info.update(describe_split(clips, split, a.data));
   FootstepTrainResult r = train_footstep_net(clips, split, t);
   FootstepNet net = load_footstep_net(t.out);
   nlohmann::json info = t.info;
@@ -131,8 +132,8 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
             {"l2", t.weight_decay},
             {"constraint_loss", t.constraint_loss},
             {"constraint_weights", a.constraint_weights},
-            {"threads", thread_count()},
-            {"subjects", {{"validation", a.validation}, {"test", a.test}}}};
+            {"threads", thread_count()}};
+  t.info.update(describe_split(clips, split, a.data));
   MapperTrainResult r = train_control_mapper(clips, split, t);
   MapperFile f = load_control_mapper(t.out);
   f.info["training_seconds"] = r.seconds;

@@ -16,6 +16,22 @@ std::vector<int> clips_with_role(const std::vector<DatasetClip>& clips, const Sp
   return out;
 }
 
+nlohmann::json describe_split(const std::vector<DatasetClip>& clips, const Split& split, const std::filesystem::path& data) {
+  nlohmann::json counts, subjects, lists;
+  for (const char* role : {"train", "validation", "test"}) {
+    std::set<std::string> people;
+    std::vector<std::string> paths;
+    for (int i : clips_with_role(clips, split, role)) {
+      people.insert(clips[size_t(i)].subject);
+      paths.push_back(std::filesystem::path(clips[size_t(i)].path).lexically_relative(data).generic_string());
+    }
+    counts[role] = paths.size();
+    subjects[role] = std::vector<std::string>(people.begin(), people.end());
+    lists[role] = paths;
+  }
+  return {{"clips", counts}, {"subjects", subjects}, {"clip_list", lists}};
+}
+
 TrainResult run_training(const TrainingRun& run) {
   std::vector<DatasetClip> clips = load_clips(run.data, run.data_options);
   std::vector<int> train_ids = clips_with_role(clips, run.split, "train");
@@ -38,29 +54,14 @@ TrainResult run_training(const TrainingRun& run) {
   norm.apply(train.data);
   norm.apply(val.data);
 
-  auto subjects = [&](const std::vector<int>& ids) {
-    std::set<std::string> s;
-    for (int i : ids) s.insert(clips[size_t(i)].subject);
-    return std::vector<std::string>(s.begin(), s.end());
-  };
-  std::vector<int> test_ids = clips_with_role(clips, run.split, "test");
-  // Each clip by its path under the data folder, so a later reader knows the exact set
-  // (the shared folder grows; `strider model info FILE` prints it).
-  auto clip_list = [&](const std::vector<int>& ids) {
-    std::vector<std::string> out;
-    for (int i : ids) out.push_back(std::filesystem::path(clips[size_t(i)].path).lexically_relative(run.data).generic_string());
-    return out;
-  };
   TrainOptions o = run.train;
   o.info = {{"data", run.data.string()},
             {"command", run.command},
-            {"clips", {{"train", train_ids.size()}, {"validation", val_ids.size()}, {"test", test_ids.size()}}},
             {"windows", {{"train", train.count()}, {"validation", val.count()}, {"length", 240}, {"stride", 120}}},
-            {"subjects", {{"train", subjects(train_ids)}, {"validation", subjects(val_ids)}, {"test", subjects(test_ids)}}},
-            {"clip_list", {{"train", clip_list(train_ids)}, {"validation", clip_list(val_ids)}, {"test", clip_list(test_ids)}}},
             {"mirror", o.mirror},
             {"seed", o.seed},
             {"threads", thread_count()}};
+  o.info.update(describe_split(clips, run.split, run.data));
   TrainResult r = train_autoencoder(o, train, val, norm);
   // Record the whole run in the best weights file.
   ModelFile best = load_model(o.out);

@@ -2,6 +2,7 @@
 // window, normalize, train, and write the self-describing weights file.
 #pragma once
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "synth/dataset.h"
@@ -21,5 +22,12 @@ TrainResult run_training(const TrainingRun& run);
 
 // The clip indices of `clips` whose subject has the given role.
 std::vector<int> clips_with_role(const std::vector<DatasetClip>& clips, const Split& split, const std::string& role);
+
+// What a weights file records of its data, for every network kind: per role
+// (train, validation, test) the clip count ("clips"), the subjects
+// ("subjects") and each clip's path under `data` ("clip_list"), so a later
+// reader knows the exact set though the shared folder grows
+// (`strider model info FILE` prints it).
+nlohmann::json describe_split(const std::vector<DatasetClip>& clips, const Split& split, const std::filesystem::path& data);
 
 }  // namespace strider

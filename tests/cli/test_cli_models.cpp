@@ -60,6 +60,31 @@ TEST(CliModels, TrainWritesWeightsLogAndCheckpointThenResumes) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << "resume continues the log at epoch 3";
 }
 
+// Issue 17: every weights file, not only the autoencoders', records the
+// exact clips it was trained, validated and tested on.
+TEST(CliModels, FootstepAndMapperWeightsRecordTheirClipLists) {
+  test::ScratchDir dir;
+  write_clips(dir);
+  std::string out;
+  const std::string data = " --data " + (dir / "clips").string();
+  ASSERT_EQ(test::run_strider("train tae -q --epochs 1" + data + " --out " + (dir / "m" / "tae").string() + kTinyTae, &out), 0) << out;
+  ASSERT_EQ(test::run_strider("train footsteps -q --epochs 1 --hidden 8" + data + " --out " + (dir / "m" / "footsteps").string(), &out), 0)
+      << out;
+  ASSERT_EQ(test::run_strider("train mapper -q --epochs 1 --batch 2" + data + " --autoencoder " + (dir / "m" / "tae.safetensors").string() +
+                                  " --out " + (dir / "m" / "tae_mapper").string(),
+                              &out),
+            0)
+      << out;
+  for (const char* file : {"footsteps.safetensors", "tae_mapper.safetensors"}) {
+    ASSERT_EQ(test::run_strider("model info " + (dir / "m" / file).string(), &out), 0) << out;
+    // write_clips: 01_01 01_02 02_01 train, 13_01 validates, 09_01 tests.
+    EXPECT_NE(out.find("train clips (3): 01_01.npz 01_02.npz 02_01.npz"), std::string::npos) << file << "\n" << out;
+    EXPECT_NE(out.find("validation clips (1): 13_01.npz"), std::string::npos) << file << "\n" << out;
+    EXPECT_NE(out.find("test clips (1): 09_01.npz"), std::string::npos) << file << "\n" << out;
+    EXPECT_EQ(out.find("no clip list"), std::string::npos) << file;
+  }
+}
+
 TEST(CliModels, EvalPrintsTheTableAndWritesCsvAndFigures) {
   test::ScratchDir dir;
   write_clips(dir);
