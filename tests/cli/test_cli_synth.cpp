@@ -76,9 +76,13 @@ TEST(CliSynth, DemoWalksTurnsAndStopsAsTheScriptSays) {
 TEST(CliSynth, EveryControlFormSynthesizes) {
   test::ScratchDir dir;
   int done = 0;
+  std::string left_out;
   for (auto& e : std::filesystem::directory_iterator(kRoot / "scenes")) {
     if (e.path().extension() != ".toml") continue;
-    if (read_file(e.path()).find("replay") != std::string::npos && test::cmu_dir().empty()) continue;  // needs ../shared
+    if (read_file(e.path()).find("replay") != std::string::npos && test::cmu_dir().empty()) {
+      left_out += " " + e.path().filename().string();
+      continue;
+    }
     std::string out;
     auto npz = dir / (e.path().stem().string() + ".npz");
     ASSERT_EQ(test::run_strider("synth -q " + e.path().string() + models_arg() + " -o " + npz.string(), &out), 0)
@@ -89,6 +93,7 @@ TEST(CliSynth, EveryControlFormSynthesizes) {
     ++done;
   }
   EXPECT_GE(done, 5) << "demo, keyframes, path, trace (and replay with ../shared)";
+  if (!left_out.empty()) GTEST_SKIP() << "the others synthesized; these replay ../shared/mocap/cmu, which is not here:" << left_out;
 }
 
 TEST(CliSynth, WritesBvhAndMotionMatchingWorks) {

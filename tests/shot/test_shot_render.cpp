@@ -118,14 +118,15 @@ TEST(ShotRender, VideoThroughFfmpeg) {
   EXPECT_EQ(nlohmann::json::parse(sidecar)["versions"]["ffmpeg"].get<std::string>().rfind("ffmpeg version", 0), 0u);
   for (auto& e : std::filesystem::directory_iterator(v.dir))
     EXPECT_EQ(e.path().filename().string().rfind(".frames-tmp", 0), std::string::npos) << e.path();
-  // ffprobe, when present, reads the MP4 back as H.264 with 10 frames.
+  // ffprobe (Debian ships it with ffmpeg) reads the MP4 back as H.264 with 10
+  // frames; without it the test ends as a skip that says why.
   std::filesystem::path log = dir / "probe.txt";
   int rc = run_program({"ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames", "-show_entries",
-                        "stream=codec_name,nb_read_frames", "-of", "csv=p=0", (v.dir / "v.mp4").string()}, log);
-  if (rc != 127) {
-    EXPECT_EQ(rc, 0);
-    EXPECT_EQ(read_file(log), "h264,10\n");
-  }
+                        "stream=codec_name,nb_read_frames", "-of", "csv=p=0", (v.dir / "v.mp4").string()},
+                       log);
+  if (rc == 127) GTEST_SKIP() << "the MP4 and GIF were written, but ffprobe is not on PATH to read the MP4 back";
+  EXPECT_EQ(rc, 0);
+  EXPECT_EQ(read_file(log), "h264,10\n");
 }
 
 TEST(ShotRender, BadInputWritesNothing) {
