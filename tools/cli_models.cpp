@@ -386,7 +386,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
       ->default_val(a->mapper_sigma)
       ->check(CLI::NonNegativeNumber);
   map->add_option("--constraint-loss", a->constraint_loss,
-                  "weight of the refinement's costs (skate, ground, hips, facing, root, bones) in the loss; 0: off")
+                  "weight of the refinement's costs (the terms of --constraint-weight, docs/synthesis.md) in the loss; 0: off")
       ->default_val(a->constraint_loss)
       ->check(CLI::NonNegativeNumber);
   map->add_option("--constraint-weight", a->constraint_weights,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "core/math.h"
 #include "synth/control_mapper.h"
@@ -127,7 +128,7 @@ ConstraintTerms constraint_cost(const MatrixF& s, const ConstraintTargets& tg, c
   height_term(true, 1, kPlantedFootCm, kHoverCm, w.lift, c.lift);
   // clearance: a foot the square waves have in the air clears the floor
   const double clear = kSwingClearanceCm;
-  height_term(false, -1, {clear, clear, clear, clear}, 1e30, w.clearance, c.clearance);
+  height_term(false, -1, {clear, clear, clear, clear}, std::numeric_limits<double>::infinity(), w.clearance, c.clearance);
   // ground, hips, root, bones: per frame
   const double per_foot = 1.0 / (4.0 * n), per_frame = 1.0 / n, per_bone = 1.0 / (double(kJoints - 1) * n);
   for (int t = 0; t < n; ++t) {

@@ -85,7 +85,7 @@ struct WindowDecoder {
   }
 };
 
-// The low-pass of step 4b on the hips' root-local x and z (columns 3, 5).
+// The low-pass of step 6 (synthesize.h) on the hips' root-local x and z (columns 3, 5).
 void filter_hips_jitter(MatrixF& seq, double sigma) {
   if (sigma <= 0) return;
   MatrixF h(seq.rows(), 2), smooth;
