@@ -1,14 +1,14 @@
 #include "tools/bench_shot.h"
 
 #include <tbb/parallel_for.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <unistd.h>
 
 #include "core/files.h"
 #include "render/embree_scene.h"
@@ -17,6 +17,7 @@
 #include "shot/shot_cameras.h"
 #include "shot/shot_render.h"
 #include "shot/shot_scene.h"
+#include "synth/model_registry.h"
 
 namespace strider::bench {
 namespace {
@@ -44,8 +45,10 @@ FrameTimes time_frames(const PreparedSubjects& prepared, const ShotGeometry& geo
     SceneDesc desc = panel_scene(prepared, geometry, subjects, offsets, f, &skin);
     auto tu = Clock::now();
     t.describe += std::chrono::duration<double>(tu - t0).count() - skin;
-    if (persistent) persistent->update(std::move(desc));  // refit, as shots do
-    else persistent = std::make_unique<EmbreeScene>(desc);
+    if (persistent)
+      persistent->update(std::move(desc));  // refit, as shots do
+    else
+      persistent = std::make_unique<EmbreeScene>(desc);
     const EmbreeScene& scene = *persistent;
     t.skin += skin;
     t.scene += since(t0) - skin;
@@ -86,8 +89,7 @@ double raw_trace_streams(const EmbreeScene& scene, const std::vector<RayRecord>&
       hits.clear(), sun.clear(), ao.clear();
       for (size_t i = c * chunk; i < std::min(rays.size(), (c + 1) * chunk); ++i) {
         const RayRecord& rr = rays[i];
-        RTCRay ray{rr.origin.x, rr.origin.y, rr.origin.z, 0, rr.direction.x, rr.direction.y, rr.direction.z, 0,
-                   rr.tfar, 0xffffffffu, 0, 0};
+        RTCRay ray{rr.origin.x, rr.origin.y, rr.origin.z, 0, rr.direction.x, rr.direction.y, rr.direction.z, 0, rr.tfar, 0xffffffffu, 0, 0};
         if (!rr.shadow) {
           RTCRayHit rh;
           rh.ray = ray;
@@ -117,13 +119,12 @@ double raw_trace(const EmbreeScene& scene, const std::vector<RayRecord>& rays) {
     for (size_t i = r.begin(); i < r.end(); ++i) {
       const RayRecord& rr = rays[i];
       if (rr.shadow) {
-        RTCRay ray{rr.origin.x, rr.origin.y, rr.origin.z, 0, rr.direction.x, rr.direction.y, rr.direction.z, 0,
-                   rr.tfar, 0xffffffffu, 0, 0};
+        RTCRay ray{rr.origin.x, rr.origin.y, rr.origin.z, 0, rr.direction.x, rr.direction.y, rr.direction.z, 0, rr.tfar, 0xffffffffu, 0, 0};
         rtcOccluded1(scene.handle(), &ctx, &ray);
       } else {
         RTCRayHit rh;
-        rh.ray = RTCRay{rr.origin.x, rr.origin.y, rr.origin.z, 0, rr.direction.x, rr.direction.y, rr.direction.z, 0,
-                        rr.tfar, 0xffffffffu, 0, 0};
+        rh.ray =
+            RTCRay{rr.origin.x, rr.origin.y, rr.origin.z, 0, rr.direction.x, rr.direction.y, rr.direction.z, 0, rr.tfar, 0xffffffffu, 0, 0};
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
         rtcIntersect1(scene.handle(), &ctx, &rh);
@@ -135,8 +136,8 @@ double raw_trace(const EmbreeScene& scene, const std::vector<RayRecord>& rays) {
 
 int bench_shot(const std::string& shot_file, int n, bool demo) {
   ShotSpec shot = read_shot(shot_file);
-  auto synthesized = std::find_if(shot.subjects.begin(), shot.subjects.end(),
-                                  [](const SubjectSpec& s) { return s.kind == SubjectKind::Tae || s.kind == SubjectKind::ConvAE; });
+  auto synthesized =
+      std::find_if(shot.subjects.begin(), shot.subjects.end(), [](const SubjectSpec& s) { return find_model_kind(s.kind) != nullptr; });
   if (synthesized == shot.subjects.end()) synthesized = shot.subjects.begin();
   SubjectSpec subject = *synthesized;
   subject.show = ShowMode::Mesh;
@@ -160,7 +161,7 @@ int bench_shot(const std::string& shot_file, int n, bool demo) {
   FrameTimes f = time_frames(prepared, geometry, few, final_settings, false);
   const double frame = p.skin + p.scene + p.trace;
   std::printf("shot benchmark: %s, %s subject (%s, %d vertices), Embree ISA %s; means over %d preview and %zu final frames\n",
-              shot_file.c_str(), subject_kind_name(subject.kind), subject.body.filename().string().c_str(),
+              shot_file.c_str(), subject.kind.c_str(), subject.body.filename().string().c_str(),
               int(prepared.subjects[0].body->v_template.rows()), embree_isa().c_str(), n, few.size());
   std::printf("  preview %dx%d, %d spp, %d AO\n", preview.width, preview.height, preview.spp, preview.ao_rays);
   std::printf("    skinning + normals     %8.2f ms\n", p.skin * 1e3);
@@ -168,18 +169,15 @@ int bench_shot(const std::string& shot_file, int n, bool demo) {
               p.describe * 1e3, (p.scene - p.describe) * 1e3);
   std::printf("    ray tracing            %8.2f ms   %6.2f Mrays/s (%llu rays)\n", p.trace * 1e3, p.rays / p.trace * 1e-6,
               (unsigned long long)p.rays);
-  std::printf("    raw Embree, one by one %8.2f ms   %6.2f Mrays/s (rtcIntersect1/rtcOccluded1)\n", p.raw * 1e3,
-              p.rays / p.raw * 1e-6);
-  std::printf("    raw Embree, streams    %8.2f ms   %6.2f Mrays/s (rtcIntersect1M/rtcOccluded1M, 256 rays)\n",
-              p.raw_streams * 1e3, p.rays / p.raw_streams * 1e-6);
+  std::printf("    raw Embree, one by one %8.2f ms   %6.2f Mrays/s (rtcIntersect1/rtcOccluded1)\n", p.raw * 1e3, p.rays / p.raw * 1e-6);
+  std::printf("    raw Embree, streams    %8.2f ms   %6.2f Mrays/s (rtcIntersect1M/rtcOccluded1M, 256 rays)\n", p.raw_streams * 1e3,
+              p.rays / p.raw_streams * 1e-6);
   std::printf("    renderer / raw rays/s  %8.2f      (vs streams; target >= 0.70)\n", p.raw_streams / p.trace);
   std::printf("    renderer / one by one  %8.2f\n", p.raw / p.trace);
   std::printf("    skin + scene share     %8.1f %%    (target <= 5 %%)\n", 100 * (p.skin + p.scene) / frame);
   std::printf("    frames per second      %8.1f      (target >= 20)\n", 1 / frame);
-  std::printf("    white-noise sampling   %8.2f ms tracing: low-discrepancy / white noise %.2f\n", wn.trace * 1e3,
-              p.trace / wn.trace);
-  std::printf("  final %dx%d, %d spp, %d AO\n", final_settings.width, final_settings.height, final_settings.spp,
-              final_settings.ao_rays);
+  std::printf("    white-noise sampling   %8.2f ms tracing: low-discrepancy / white noise %.2f\n", wn.trace * 1e3, p.trace / wn.trace);
+  std::printf("  final %dx%d, %d spp, %d AO\n", final_settings.width, final_settings.height, final_settings.spp, final_settings.ao_rays);
   std::printf("    seconds per frame      %8.2f      (target <= 2)\n", f.skin + f.scene + f.trace);
   if (demo) {
     std::filesystem::path dir = std::filesystem::temp_directory_path() / ("strider-bench-demo-" + std::to_string(::getpid()));
@@ -189,11 +187,10 @@ int bench_shot(const std::string& shot_file, int n, bool demo) {
     ShotResult r = render_shot(read_shot("scenes/demo.toml"), o);
     double total = since(t0);
     std::filesystem::remove_all(dir);
-    std::printf("  demo shot scenes/demo.toml: %d frames x %d panels, video: %.1f s end to end (target <= 180 s)\n", r.frames,
-                r.panels, total);
-    std::printf("    prepare %.1f, skin %.1f, scene %.1f, trace %.1f, write %.1f, stills %.1f, video %.1f s\n",
-                r.timings.prepare, r.timings.skin, r.timings.scene, r.timings.trace, r.timings.write, r.timings.stills,
-                r.timings.video);
+    std::printf("  demo shot scenes/demo.toml: %d frames x %d panels, video: %.1f s end to end (target <= 180 s)\n", r.frames, r.panels,
+                total);
+    std::printf("    prepare %.1f, skin %.1f, scene %.1f, trace %.1f, write %.1f, stills %.1f, video %.1f s\n", r.timings.prepare,
+                r.timings.skin, r.timings.scene, r.timings.trace, r.timings.write, r.timings.stills, r.timings.video);
   }
   return 0;
 }

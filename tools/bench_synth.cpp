@@ -15,6 +15,7 @@
 #include "core/parallel.h"
 #include "motion/foot_lock.h"
 #include "motion/replay_control.h"
+#include "synth/model_registry.h"
 #include "synth/synthesizer.h"
 
 namespace strider::bench {
@@ -112,9 +113,10 @@ int bench_synth(const std::string& script, const std::string& models, const std:
               thread_count(), repeat);
   std::printf("%-16s %10s %12s %10s  stages (ms): footsteps / mapper / decoder / blend+root\n", "synthesizer", "ms", "ms per 10 s",
               "target");
-  for (const char* kind : {"tae", "convae"}) {
-    Pipeline p = load_pipeline(std::filesystem::path(models) / (std::string(kind) + "_mapper.safetensors"),
-                               std::filesystem::path(models) / "footsteps.safetensors");
+  for (const ModelKind& kind : model_kinds()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(mapper_path(models, kind.name), ec)) continue;
+    Pipeline p = load_pipeline(mapper_path(models, kind.name), std::filesystem::path(models) / "footsteps.safetensors");
     SynthesisOptions raw;
     raw.constrain.enabled = false;
     double total = median_ms(repeat, [&] { synthesize(p, control, raw); });
@@ -150,9 +152,8 @@ int bench_synth(const std::string& script, const std::string& models, const std:
       Features f = s.features;
       set_local_joints(f, world);
     });
-    std::printf("%-16s %10.2f %12.2f %9.2fx  %.2f / %.2f / %.2f (%d windows) / %.2f; + foot locking %.2f\n",
-                p.name == "tae" ? "TransformerAE" : "ConvAE", total, total * scale, total * scale / kTargetMs, steps, mapper, decoder,
-                windows, rest, lock);
+    std::printf("%-16s %10.2f %12.2f %9.2fx  %.2f / %.2f / %.2f (%d windows) / %.2f; + foot locking %.2f\n", kind.label.c_str(), total,
+                total * scale, total * scale / kTargetMs, steps, mapper, decoder, windows, rest, lock);
     const int iterations = SynthesisOptions{}.constrain.iterations;
     std::printf("%-16s %10.2f %12.2f %9.2fx  constrained (%d iterations); per window: decode %.2f ms, decode + backward %.2f ms\n",
                 "  + refinement", constrained, constrained * scale, constrained * scale / kConstrainedTargetMs, iterations,

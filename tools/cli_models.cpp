@@ -1,6 +1,8 @@
 #include "tools/cli_models.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -9,6 +11,7 @@
 #include "core/log.h"
 #include "core/parallel.h"
 #include "core/safetensors.h"
+#include "core/text.h"
 #include "motion/features.h"
 #include "shot/any_motion.h"
 #include "shot/eval_report.h"
@@ -17,6 +20,7 @@
 #include "synth/footstep_net.h"
 #include "synth/mapper_training.h"
 #include "synth/model_file.h"
+#include "synth/model_registry.h"
 #include "synth/synthesizer.h"
 #include "synth/training_run.h"
 #include "tools/cli_synth.h"
@@ -28,19 +32,22 @@ namespace {
 const Split kDefaultSplit;  // one object: its sets' iterators must come from the same set
 
 struct TrainArgs {
-  std::string kind, data = "../shared/mocap/cmu", out, checkpoint, positions = "learned";
+  std::string kind, data = "../shared/mocap/cmu", out, checkpoint;
   std::vector<std::string> skeleton_for{"35=09.asf"};
   std::vector<std::string> validation{kDefaultSplit.validation.begin(), kDefaultSplit.validation.end()};
   std::vector<std::string> test{kDefaultSplit.test.begin(), kDefaultSplit.test.end()};
   int epochs = 300, batch = 32, patience = 25, seed = 1;
-  double lr = 0, alpha = 0.0006, dropout = 0.2, weight_decay = 0, clip = 1.0;
+  double lr = 0, weight_decay = 0, clip = 1.0;
   int hidden = 64, width1 = 5, width2 = 3;
   std::string autoencoder;
   int context = 12;
   double l2 = 1e-4, mapper_sigma = 4, constraint_loss = 0;
   std::vector<std::string> constraint_weights;
-  int channels = 256, kernel = 25, dim = 128, heads = 4, ff = 256, enc_layers = 2, dec_layers = 2, latent = 64;
-  bool no_mirror = false, resume = false, no_encoder_attention = false;
+  bool no_mirror = false, resume = false;
+  // The model kinds' config fields as given on the command line (model_registry.h):
+  // key → text, and the option each came from.
+  std::map<std::string, std::string> field_text;
+  std::map<std::string, CLI::Option*> field_option;
 };
 
 // --skeleton-for SUBJECT=FILE.asf pairs.
@@ -54,6 +61,43 @@ DatasetOptions dataset_options(const std::vector<std::string>& skeleton_for) {
     o.skeleton_for_subject[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
   return o;
+}
+
+// One option per config field of the registered kinds (model_registry.h), in
+// a group per kind; a field two kinds share is one option, in the first's group.
+void add_model_field_options(CLI::App& train, TrainArgs& a) {
+  for (const ModelKind& kind : model_kinds()) {
+    CLI::Option_group* group = nullptr;
+    for (const ConfigField& f : kind.fields) {
+      if (a.field_option.count(f.key)) continue;
+      if (!group) group = train.add_option_group(kind.label + " (" + kind.name + ")");
+      std::string defaults;
+      for (const ModelKind& k : model_kinds())
+        for (const ConfigField& g : k.fields)
+          if (g.key == f.key)
+            defaults += (defaults.empty() ? "" : ", ") + k.name + " " +
+                        (g.fallback.is_string() ? g.fallback.get<std::string>() : g.fallback.dump());
+      std::string flag = f.key;
+      std::replace(flag.begin(), flag.end(), '_', '-');
+      std::string& text = a.field_text[f.key];
+      CLI::Option* o;
+      if (f.type == ConfigField::Type::Flag) {
+        const bool on = f.fallback.get<bool>();
+        o = group->add_flag_callback((on ? "--no-" : "--") + flag, [&text, on] { text = on ? "false" : "true"; },
+                                     (on ? "off: " : "on: ") + f.help);
+      } else {
+        std::string help = f.help + " (default: " + defaults + ")";
+        if (f.type == ConfigField::Type::Choice) {
+          std::string list;
+          for (const std::string& c : f.choices) list += (list.empty() ? "" : ", ") + c;
+          help = f.help + ": " + list + " (default: " + defaults + ")";
+        }
+        const char* type = f.type == ConfigField::Type::Count ? "INT" : f.type == ConfigField::Type::Number ? "NUMBER" : "NAME";
+        o = group->add_option("--" + flag, text, help)->type_name(type);
+      }
+      a.field_option[f.key] = o;
+    }
+  }
 }
 
 std::string join_args(int argc, char** argv) {
@@ -154,21 +198,19 @@ void run_train(const TrainArgs& a, const std::string& command) {
   run.data_options = dataset_options(a.skeleton_for);
   run.split.validation = {a.validation.begin(), a.validation.end()};
   run.split.test = {a.test.begin(), a.test.end()};
-  nlohmann::json model;
-  if (a.kind == "convae") {
-    model = {{"kind", "convae"}, {"channels", a.channels}, {"kernel", a.kernel}, {"dropout", a.dropout}, {"alpha", a.alpha}};
-  } else {
-    model = {{"kind", "tae"},
-             {"dim", a.dim},
-             {"heads", a.heads},
-             {"ff", a.ff},
-             {"encoder_layers", a.enc_layers},
-             {"decoder_layers", a.dec_layers},
-             {"latent", a.latent},
-             {"max_time", 240},
-             {"positions", a.positions},
-             {"encoder_attention", !a.no_encoder_attention}};
+  const ModelKind& kind = *find_model_kind(a.kind);
+  nlohmann::json given = nlohmann::json::object();
+  for (const auto& [key, option] : a.field_option) {
+    if (option->count() == 0) continue;
+    const ConfigField* field = nullptr;
+    for (const ConfigField& f : kind.fields) field = f.key == key ? &f : field;
+    if (!field) fail(Where{"", 0, option->get_name()}, "not an option of " + kind.name + " (" + kind.label + ")");
+    given[key] = field_value_from_text(*field, a.field_text.at(key), Where{"", 0, option->get_name()});
   }
+  const nlohmann::json model = complete_config(kind, given, [&](const std::string& key) {
+    auto it = a.field_option.find(key);
+    return Where{"", 0, it == a.field_option.end() ? key : it->second->get_name()};
+  });
   run.train.model = model;
   run.train.out = a.out;
   if (run.train.out.extension() != ".safetensors") run.train.out += ".safetensors";
@@ -176,7 +218,7 @@ void run_train(const TrainArgs& a, const std::string& command) {
   run.train.epochs = a.epochs;
   run.train.batch = a.batch;
   run.train.patience = a.patience;
-  run.train.lr = a.lr > 0 ? a.lr : (a.kind == "convae" ? 1e-3 : 5e-4);
+  run.train.lr = a.lr > 0 ? a.lr : kind.learning_rate;
   run.train.weight_decay = a.weight_decay;
   run.train.clip_norm = a.clip;
   run.train.seed = uint64_t(a.seed);
@@ -224,9 +266,8 @@ std::string run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
   std::vector<SynthesisEval> evals;
   // Normalized-unit errors are not in this table: unit statistics will do.
   Normalization norm{std::vector<float>(kFeatures, 0.f), std::vector<float>(kFeatures, 1.f)};
-  for (const char* kind : {"tae", "convae", "nn"}) {
-    std::string k = kind;
-    if (k != "nn" && !std::filesystem::exists(paths.models / (k + "_mapper.safetensors"), ec)) continue;
+  for (const std::string& k : synthesizer_kinds()) {
+    if (k != "nn" && !std::filesystem::exists(mapper_path(paths.models, k), ec)) continue;
     Synthesizer s(k, paths);
     log_info("synthesizing " + std::to_string(clips.size()) + " clips with " + s.label());
     SynthesisOptions so;
@@ -264,11 +305,13 @@ void run_eval(const EvalArgs& a) {
       if (e.path().extension() == ".safetensors" && n.find(".ckpt.") == std::string::npos && is_autoencoder_file(e.path()))
         files.push_back(e.path());
     }
-    // ConvAE first, then the TransformerAE, as in the thesis's table.
-    std::sort(files.begin(), files.end(), [](auto& x, auto& y) {
-      bool xc = x.stem().string().rfind("convae", 0) == 0, yc = y.stem().string().rfind("convae", 0) == 0;
-      return xc != yc ? xc : x < y;
-    });
+    // Baselines first (the ConvAE), then the others, as in the thesis's table.
+    auto baseline = [](const std::filesystem::path& p) {
+      for (const ModelKind& k : model_kinds())
+        if (k.baseline && p.stem().string().rfind(k.name, 0) == 0) return true;
+      return false;
+    };
+    std::sort(files.begin(), files.end(), [&](auto& x, auto& y) { return baseline(x) != baseline(y) ? baseline(x) : x < y; });
     if (files.empty() && a.synthesis != "only")
       fail(Where{a.models, 0, "--models"}, "no autoencoder weights (.safetensors) in this folder");
   }
@@ -344,16 +387,22 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   auto a = std::make_shared<TrainArgs>();
   auto* t = app.add_subcommand("train",
                                "train a motion autoencoder (ConvAE, TransformerAE), FootstepNet or a ControlMapper on a folder of clips");
-  t->add_option("MODEL", a->kind, "convae, tae, footsteps (FootstepNet) or mapper (ControlMapper for --autoencoder)")
+  std::vector<std::string> trainable = model_kind_names();
+  std::string kinds;
+  for (const ModelKind& k : model_kinds()) kinds += k.name + " (" + k.label + "), ";
+  trainable.insert(trainable.end(), {"footsteps", "mapper"});
+  t->add_option("MODEL", a->kind, kinds + "footsteps (FootstepNet) or mapper (ControlMapper for --autoencoder)")
       ->required()
-      ->check(CLI::IsMember({"convae", "tae", "footsteps", "mapper"}));
+      ->check(CLI::IsMember(trainable));
   t->add_option("--data", a->data, "folder of clips (.amc/.bvh/.npz, recursive)")->default_val(a->data);
   t->add_option("--out", a->out, "weights file (.safetensors is added); the CSV log goes beside it")->required();
   t->add_option("--checkpoint", a->checkpoint, "checkpoint file (default OUT.ckpt.safetensors)");
   t->add_flag("--resume", a->resume, "continue from the checkpoint");
   t->add_option("--epochs", a->epochs, "maximum epochs")->default_val(a->epochs)->check(CLI::PositiveNumber);
   t->add_option("--batch", a->batch, "windows per batch")->default_val(a->batch)->check(CLI::PositiveNumber);
-  t->add_option("--lr", a->lr, "Adam learning rate (default 1e-3 ConvAE, 5e-4 TAE)")->check(CLI::PositiveNumber);
+  std::string rates;
+  for (const ModelKind& k : model_kinds()) rates += (rates.empty() ? "" : ", ") + format_number(k.learning_rate, "%g") + " " + k.name;
+  t->add_option("--lr", a->lr, "Adam learning rate (default " + rates + ", 1e-3 footsteps, 1e-4 mapper)")->check(CLI::PositiveNumber);
   t->add_option("--patience", a->patience, "early stop after this many epochs without a better validation loss")
       ->default_val(a->patience)
       ->check(CLI::PositiveNumber);
@@ -364,11 +413,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   t->add_option("--skeleton-for", a->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")->default_str("35=09.asf");
   t->add_option("--validation-subjects", a->validation, "subjects held out for early stopping")->default_str("13 49");
   t->add_option("--test-subjects", a->test, "subjects never trained on (strider eval)")->default_str("09 35");
-  auto* conv = t->add_option_group("ConvAE");
-  conv->add_option("--alpha", a->alpha, "L1 weight penalty α (per weight, mean)")->default_val(a->alpha)->check(CLI::NonNegativeNumber);
-  conv->add_option("--channels", a->channels, "hidden channels")->default_val(a->channels)->check(CLI::PositiveNumber);
-  conv->add_option("--kernel", a->kernel, "temporal filter width")->default_val(a->kernel)->check(CLI::PositiveNumber);
-  conv->add_option("--dropout", a->dropout, "input dropout")->default_val(a->dropout)->check(CLI::Range(0.0, 0.95));
+  add_model_field_options(*t, *a);
   auto* steps = t->add_option_group("FootstepNet");
   steps->add_option("--hidden", a->hidden, "hidden channels")->default_val(a->hidden)->check(CLI::PositiveNumber);
   steps->add_option("--width1", a->width1, "first convolution's width (thesis 5, Holden 65)")
@@ -394,17 +439,6 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")
       ->default_val(a->l2)
       ->check(CLI::NonNegativeNumber);
-  auto* tae = t->add_option_group("TransformerAE");
-  tae->add_option("--dim", a->dim, "model width d")->default_val(a->dim)->check(CLI::PositiveNumber);
-  tae->add_option("--heads", a->heads, "attention heads")->default_val(a->heads)->check(CLI::PositiveNumber);
-  tae->add_option("--ff", a->ff, "feed-forward hidden width")->default_val(a->ff)->check(CLI::PositiveNumber);
-  tae->add_option("--encoder-layers", a->enc_layers, "encoder layers")->default_val(a->enc_layers)->check(CLI::PositiveNumber);
-  tae->add_option("--decoder-layers", a->dec_layers, "decoder layers")->default_val(a->dec_layers)->check(CLI::PositiveNumber);
-  tae->add_option("--latent", a->latent, "per-frame latent size")->default_val(a->latent)->check(CLI::PositiveNumber);
-  tae->add_option("--positions", a->positions, "positional encoding: learned or sinusoidal")
-      ->default_val(a->positions)
-      ->check(CLI::IsMember({"learned", "sinusoidal"}));
-  tae->add_flag("--no-encoder-attention", a->no_encoder_attention, "ablation: per-frame feed-forward encoder");
   auto e = std::make_shared<EvalArgs>();
   auto* ev = app.add_subcommand("eval", "score the autoencoders (Table 4.2) and control → motion on held-out clips: tables, CSV, figures");
   ev->add_option("--data", e->data,

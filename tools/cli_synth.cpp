@@ -59,9 +59,9 @@ std::function<bool()> add_synth_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   auto* c = app.add_subcommand("synth", "synthesize motion from a control script (docs/synthesis.md)");
   c->add_option("SCRIPT", a->script, "control script (.toml, docs/control.md)")->required();
-  c->add_option("--model", a->model, "tae (TransformerAE pipeline), convae (ConvAE pipeline) or nn (motion matching)")
-      ->default_val(a->model)
-      ->check(CLI::IsMember({"tae", "convae", "nn"}));
+  std::string kinds;
+  for (const std::string& k : synthesizer_kinds()) kinds += (kinds.empty() ? "" : ", ") + k + " (" + synthesizer_label(k) + ")";
+  c->add_option("--model", a->model, "synthesizer: " + kinds)->default_val(a->model)->check(CLI::IsMember(synthesizer_kinds()));
   c->add_option("--models", a->models, "folder with footsteps.safetensors and the *_mapper.safetensors")->default_val(a->models);
   c->add_option("-o,--out", a->out,
                 "output .npz (numpy: features, joints, contacts) or .bvh (Blender); "

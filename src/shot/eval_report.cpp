@@ -10,6 +10,7 @@
 #include "core/files.h"
 #include "core/text.h"
 #include "motion/features.h"
+#include "synth/model_registry.h"
 
 namespace strider {
 
@@ -18,7 +19,8 @@ namespace {
 std::string fmt(double v, const char* f = "%.3f") { return format_number(v, f); }
 
 std::string model_label(const ModelEval& m) {
-  std::string kind = m.kind == "tae" ? "TransformerAE" : "ConvAE";
+  const ModelKind* k = find_model_kind(m.kind);
+  const std::string kind = k ? k->label : m.kind;
   return m.name == m.kind ? kind : kind + " (" + m.name + ")";
 }
 
@@ -27,9 +29,9 @@ const char* kCsvHeader =
 
 std::string csv_row(const std::string& name, const std::string& kind, const MotionMetrics& m, double ms) {
   auto err = [&](double v) { return m.has_reference ? fmt(v, "%.5g") : std::string(); };
-  return name + "," + kind + "," + err(m.mpjpe_cm) + "," + err(m.mae_cm) + "," + err(m.rmse_cm) + "," + err(m.mae_norm) +
-         "," + err(m.rmse_norm) + "," + fmt(m.msd_cm2, "%.5g") + "," + err(m.mac_cm) + "," + fmt(m.accel_cm, "%.5g") +
-         "," + fmt(m.skate_cm_s, "%.5g") + "," + fmt(m.skate_ratio, "%.5g") + "," + (ms > 0 ? fmt(ms, "%.3f") : "") + "\n";
+  return name + "," + kind + "," + err(m.mpjpe_cm) + "," + err(m.mae_cm) + "," + err(m.rmse_cm) + "," + err(m.mae_norm) + "," +
+         err(m.rmse_norm) + "," + fmt(m.msd_cm2, "%.5g") + "," + err(m.mac_cm) + "," + fmt(m.accel_cm, "%.5g") + "," +
+         fmt(m.skate_cm_s, "%.5g") + "," + fmt(m.skate_ratio, "%.5g") + "," + (ms > 0 ? fmt(ms, "%.3f") : "") + "\n";
 }
 
 std::vector<float> transpose_errors(const MatrixF& e) {  // (T × 21) → rows = joints
@@ -74,17 +76,17 @@ std::string metrics_markdown(const EvalData& data, const std::vector<ModelEval>&
   md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto row = [&](const std::string& label, const MotionMetrics& m) {
     auto err = [&](double v) { return m.has_reference ? fmt(v) : std::string("–"); };
-    md += "| " + label + " | " + err(m.mpjpe_cm) + " | " + err(m.mae_cm) + " | " + err(m.rmse_cm) + " | " +
-          err(m.mae_norm) + " | " + err(m.rmse_norm) + " | " + fmt(m.msd_cm2) + " | " + err(m.mac_cm) + " | " +
-          fmt(m.accel_cm) + " | " + fmt(m.skate_cm_s, "%.2f") + " | " + fmt(m.skate_ratio) + " |\n";
+    md += "| " + label + " | " + err(m.mpjpe_cm) + " | " + err(m.mae_cm) + " | " + err(m.rmse_cm) + " | " + err(m.mae_norm) + " | " +
+          err(m.rmse_norm) + " | " + fmt(m.msd_cm2) + " | " + err(m.mac_cm) + " | " + fmt(m.accel_cm) + " | " + fmt(m.skate_cm_s, "%.2f") +
+          " | " + fmt(m.skate_ratio) + " |\n";
   };
   row("ground truth", truth);
   for (auto& m : models) row(model_label(m), m.metrics);
   return md;
 }
 
-EvalReport write_eval_report(const EvalData& data, const std::vector<ModelEval>& models,
-                             const std::filesystem::path& out_dir, int figure_window) {
+EvalReport write_eval_report(const EvalData& data, const std::vector<ModelEval>& models, const std::filesystem::path& out_dir,
+                             int figure_window) {
   ensure_directory(out_dir);
   EvalReport r;
   r.markdown = metrics_markdown(data, models);
@@ -124,7 +126,8 @@ EvalReport write_eval_report(const EvalData& data, const std::vector<ModelEval>&
     maps.push_back(heatmap(transpose_errors(errors[i]), kJoints, length, spec));
   }
   for (size_t i = 0; i < models.size(); ++i) {
-    if (models[i].kind != "tae") continue;
+    const ModelKind* k = find_model_kind(models[i].kind);
+    if (!k || k->baseline) continue;  // the proposed models again, each on its own scale
     spec.title = model_label(models[i]) + ": its own scale";
     spec.vmax = std::max(1e-3f, errors[i].maxCoeff());
     maps.push_back(heatmap(transpose_errors(errors[i]), kJoints, length, spec));
@@ -142,8 +145,8 @@ EvalReport write_eval_report(const EvalData& data, const std::vector<ModelEval>&
   series.push_back({"ground truth", spine_height(truth), {palette[0][0], palette[0][1], palette[0][2]}});
   for (size_t i = 0; i < models.size(); ++i) {
     const uint8_t* c = palette[1 + i % 3];
-    series.push_back({model_label(models[i]), spine_height(models[i].reconstruction.middleRows(Eigen::Index(w) * length, length)),
-                      {c[0], c[1], c[2]}});
+    series.push_back(
+        {model_label(models[i]), spine_height(models[i].reconstruction.middleRows(Eigen::Index(w) * length, length)), {c[0], c[1], c[2]}});
   }
   LinePlotSpec ls;
   ls.title = "Spine joint height above the ground, " + where;

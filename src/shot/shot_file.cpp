@@ -10,6 +10,8 @@
 #include "motion/features.h"
 #include "motion/replay_control.h"
 #include "shot/any_motion.h"
+#include "synth/model_registry.h"
+#include "synth/synthesizer.h"
 
 namespace strider {
 namespace {
@@ -54,46 +56,52 @@ Colour colour_of(const Ctx& c, const toml::node& n, const std::string& key) {
   return out;
 }
 
-struct KindDefaults {
-  SubjectKind kind;
-  const char* name;
-  const char* label;
-  Colour colour;
-};
-const std::vector<KindDefaults> kKinds = {
-    {SubjectKind::Truth, "truth", "ground truth", {0.55f, 0.58f, 0.62f}},
-    {SubjectKind::Tae, "tae", "TransformerAE", {0.80f, 0.45f, 0.22f}},
-    {SubjectKind::ConvAE, "convae", "ConvAE", {0.25f, 0.58f, 0.35f}},
-    {SubjectKind::Nn, "nn", "motion matching", {0.50f, 0.36f, 0.70f}},
-    {SubjectKind::Motion, "motion", "motion", {0.22f, 0.50f, 0.70f}},
-};
-const KindDefaults& defaults_of(SubjectKind k) {
-  for (auto& d : kKinds)
-    if (d.kind == k) return d;
-  return kKinds[0];
+}  // namespace
+
+bool shows_clip(const std::string& kind) { return kind == "truth" || kind == "motion"; }
+
+std::vector<std::string> subject_kinds() {
+  std::vector<std::string> kinds = {"truth"};
+  for (const std::string& k : synthesizer_kinds()) kinds.push_back(k);
+  kinds.push_back("motion");
+  return kinds;
 }
 
-SubjectSpec default_subject(SubjectKind k) {
+namespace {
+
+// A subject's default label and colour: its synthesizer's, or the clip's.
+SubjectSpec default_subject(const std::string& kind) {
   SubjectSpec s;
-  s.kind = k;
-  s.label = defaults_of(k).label;
-  s.colour = defaults_of(k).colour;
+  s.kind = kind;
+  if (kind == "truth") {
+    s.label = "ground truth", s.colour = {0.55f, 0.58f, 0.62f};
+  } else if (kind == "motion") {
+    s.label = "motion", s.colour = {0.22f, 0.50f, 0.70f};
+  } else if (kind == "nn") {
+    s.label = synthesizer_label(kind), s.colour = {0.50f, 0.36f, 0.70f};
+  } else {
+    const ModelKind& m = *find_model_kind(kind);
+    s.label = m.label, s.colour = {m.colour[0], m.colour[1], m.colour[2]};
+  }
   s.body = default_body_path();
   return s;
 }
 
 SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& part) {
   c.check_keys(t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "lock_feet", "constrain", "camera"});
-  if (!t.get("kind")) c.error(t, part + ".kind", "missing (required): one of truth, tae, convae, nn, motion");
-  std::vector<std::pair<const char*, SubjectKind>> kinds;
-  for (auto& d : kKinds) kinds.push_back({d.name, d.kind});
-  SubjectSpec s = default_subject(choice(c, t, part, "kind", SubjectKind::Tae, kinds));
+  const std::vector<std::string> names = subject_kinds();
+  std::string list;
+  for (const std::string& k : names) list += (list.empty() ? "" : ", ") + k;
+  if (!t.get("kind")) c.error(t, part + ".kind", "missing (required): one of " + list);
+  std::vector<std::pair<const char*, std::string>> kinds;
+  for (const std::string& k : names) kinds.push_back({k.c_str(), k});
+  SubjectSpec s = default_subject(choice(c, t, part, "kind", std::string("tae"), kinds));
   s.line = c.line(t);
   s.label = c.text(t, part, "label", s.label);
   for (const char* key : {"colour", "color"})
     if (const toml::node* n = t.get(key)) s.colour = colour_of(c, *n, part + "." + key);
-  s.show = choice(c, t, part, "show", ShowMode::Mesh,
-                  {{"mesh", ShowMode::Mesh}, {"skeleton", ShowMode::Skeleton}, {"both", ShowMode::Both}});
+  s.show =
+      choice(c, t, part, "show", ShowMode::Mesh, {{"mesh", ShowMode::Mesh}, {"skeleton", ShowMode::Skeleton}, {"both", ShowMode::Both}});
   if (t.get("body")) s.body = c.resolve(c.text(t, part, "body", ""));
   if (const toml::node* n = t.get("betas")) {
     const toml::array* a = n->as_array();
@@ -111,7 +119,7 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
     std::error_code ec;
     if (!std::filesystem::is_regular_file(s.file, ec)) c.error(*t.get("file"), part + ".file", "no such motion file: " + s.file.string());
   }
-  if (s.kind == SubjectKind::Motion && s.file.empty()) c.error(t, part + ".file", "missing: a motion subject needs a file");
+  if (s.kind == "motion" && s.file.empty()) c.error(t, part + ".file", "missing: a motion subject needs a file");
   s.lock_feet = c.boolean(t, part, "lock_feet", true);
   s.constrain = c.boolean(t, part, "constrain", true);
   if (t.get("camera"))
@@ -121,8 +129,6 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
 }
 
 }  // namespace
-
-const char* subject_kind_name(SubjectKind k) { return defaults_of(k).name; }
 
 QualitySettings quality_preset(const std::string& name, const std::string& where) {
   QualitySettings q;
@@ -174,7 +180,8 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
     c.error(st, "shot.name", "expected a plain folder name");
   std::string preset = ov.quality.empty() ? c.text(st, "shot", "quality", "preview") : ov.quality;
   if (preset != "preview" && preset != "final") {
-    if (ov.quality.empty() && st.get("quality")) c.error(*st.get("quality"), "shot.quality", "expected preview or final, found '" + preset + "'");
+    if (ov.quality.empty() && st.get("quality"))
+      c.error(*st.get("quality"), "shot.quality", "expected preview or final, found '" + preset + "'");
     fail(Where{"", 0, "render.quality"}, "expected preview or final, found '" + preset + "'");
   }
   shot.quality = quality_preset(preset);
@@ -205,20 +212,22 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
       shot.subjects.push_back(read_subject(c, *(*a)[i].as_table(), "subject[" + std::to_string(i) + "]"));
     if (shot.subjects.empty() || shot.subjects.size() > 16) c.error(*n, "subject", "expected 1 to 16 subjects");
   } else {
-    // Every control script is a shot: ground truth when it replays a clip, then the three synthesizers.
-    if (!shot.replay_clip.empty()) shot.subjects.push_back(default_subject(SubjectKind::Truth));
-    for (SubjectKind k : {SubjectKind::Tae, SubjectKind::ConvAE, SubjectKind::Nn}) shot.subjects.push_back(default_subject(k));
+    // Every control script is a shot: ground truth when it replays a clip, then the
+    // registry's default model kinds and motion matching.
+    if (!shot.replay_clip.empty()) shot.subjects.push_back(default_subject("truth"));
+    for (const ModelKind& k : model_kinds())
+      if (k.in_default_shot) shot.subjects.push_back(default_subject(k.name));
+    shot.subjects.push_back(default_subject("nn"));
   }
   for (size_t i = 0; i < shot.subjects.size(); ++i) {
     SubjectSpec& s = shot.subjects[i];
-    if (s.kind == SubjectKind::Truth && s.file.empty()) {
+    if (s.kind == "truth" && s.file.empty()) {
       if (shot.replay_clip.empty())
         fail(Where{path.string(), s.line, "subject[" + std::to_string(i) + "].file"},
              "ground truth needs a clip: give `file`, or make the control one `replay = \"clip\"`");
       s.file = shot.replay_clip;
     }
-    if (!s.file.empty() && std::find(shot.inputs.begin(), shot.inputs.end(), s.file) == shot.inputs.end())
-      shot.inputs.push_back(s.file);
+    if (!s.file.empty() && std::find(shot.inputs.begin(), shot.inputs.end(), s.file) == shot.inputs.end()) shot.inputs.push_back(s.file);
   }
 
   const toml::table& lt = table("layout");
@@ -241,9 +250,12 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
   if (const toml::node* n = ot.get("video")) {
     shot.output.video.clear();
     std::vector<const toml::node*> items;
-    if (n->is_string()) items.push_back(n);
-    else if (const toml::array* a = n->as_array()) for (auto& v : *a) items.push_back(&v);
-    else c.error(*n, "output.video", "expected \"mp4\", \"gif\", a list of them, or []");
+    if (n->is_string())
+      items.push_back(n);
+    else if (const toml::array* a = n->as_array())
+      for (auto& v : *a) items.push_back(&v);
+    else
+      c.error(*n, "output.video", "expected \"mp4\", \"gif\", a list of them, or []");
     for (const toml::node* v : items) {
       auto s = v->value_exact<std::string>();
       if (!s || (*s != "mp4" && *s != "gif")) c.error(*n, "output.video", "expected \"mp4\" or \"gif\"");

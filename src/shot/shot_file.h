@@ -21,25 +21,28 @@
 
 namespace strider {
 
-enum class SubjectKind { Truth, Tae, ConvAE, Nn, Motion };
 enum class ShowMode { Mesh, Skeleton, Both };
 enum class PanelCamera { Follow, Fixed, Orbit };
 enum class LayoutMode { Columns, Rows, World };
 
-const char* subject_kind_name(SubjectKind kind);  // "truth", "tae", "convae", "nn", "motion"
+// A subject's kind: "truth" (a captured clip, by default the replayed one),
+// "motion" (any motion file), or a synthesizer (synth/synthesizer.h: a
+// registered model kind such as "tae", or "nn").
+bool shows_clip(const std::string& kind);  // "truth" or "motion": read from a file, not synthesized
+std::vector<std::string> subject_kinds();  // truth, the synthesizers, motion
 
 struct SubjectSpec {
-  SubjectKind kind = SubjectKind::Tae;
-  std::string label;              // panel and strip label
+  std::string kind = "tae";
+  std::string label;                // panel and strip label
   Colour colour{0.7f, 0.5f, 0.4f};  // linear albedo
   ShowMode show = ShowMode::Mesh;
-  std::filesystem::path body;     // body .npz (default: smpl/strider_neutral.npz)
+  std::filesystem::path body;                // body .npz (default: smpl/strider_neutral.npz)
   std::optional<std::vector<double>> betas;  // fixed shape; default: fitted to the motion's bone lengths
-  std::filesystem::path file;     // truth: the clip (default: the replayed clip); motion: required
+  std::filesystem::path file;                // truth: the clip (default: the replayed clip); motion: required
   bool lock_feet = true;
-  bool constrain = true;  // tae/convae: constrained latent refinement (synth/synthesize.h)
+  bool constrain = true;              // model kinds: constrained latent refinement (synth/synthesize.h)
   std::optional<PanelCamera> camera;  // this panel's camera (default: the layout's)
-  int line = 0;                   // where it was declared, for errors
+  int line = 0;                       // where it was declared, for errors
 };
 
 struct QualitySettings {
@@ -52,11 +55,11 @@ struct QualitySettings {
 QualitySettings quality_preset(const std::string& name, const std::string& where = "");
 
 struct OutputSettings {
-  bool frames = true;             // frames/frame_NNNNN.png (all panels side by side)
-  bool exr = false;               // exr/PANEL/frame_NNNNN.exr with AOVs
-  int strip = 8;                  // columns of strip.png (0: none)
-  int sequence = 8;               // poses in sequence.png (0: none)
-  int sequence_subject = 0;       // which subject (index into subjects)
+  bool frames = true;                        // frames/frame_NNNNN.png (all panels side by side)
+  bool exr = false;                          // exr/PANEL/frame_NNNNN.exr with AOVs
+  int strip = 8;                             // columns of strip.png (0: none)
+  int sequence = 8;                          // poses in sequence.png (0: none)
+  int sequence_subject = 0;                  // which subject (index into subjects)
   std::vector<std::string> video = {"mp4"};  // any of "mp4", "gif"
   int gif_width = 480;
 };
@@ -64,20 +67,20 @@ struct OutputSettings {
 struct LayoutSettings {
   LayoutMode mode = LayoutMode::Columns;
   PanelCamera camera = PanelCamera::Follow;
-  double spacing = 1.5;           // world mode: metres between subjects, to the side of the first one's path
-  double orbit_speed = 20;        // orbit camera, degrees per second
+  double spacing = 1.5;     // world mode: metres between subjects, to the side of the first one's path
+  double orbit_speed = 20;  // orbit camera, degrees per second
 };
 
 struct ShotSpec {
-  std::filesystem::path file;     // the shot file
-  std::string name;               // output folder name (default: the file's stem)
+  std::filesystem::path file;  // the shot file
+  std::string name;            // output folder name (default: the file's stem)
   ControlSignal control;
   std::filesystem::path replay_clip;  // when the control is one replayed clip: the default ground truth
   std::vector<SubjectSpec> subjects;
   QualitySettings quality;
   LayoutSettings layout;
   OutputSettings output;
-  double start_s = 0, end_s = -1; // time range rendered (end -1: the whole motion)
+  double start_s = 0, end_s = -1;             // time range rendered (end -1: the whole motion)
   std::vector<std::filesystem::path> inputs;  // every file read: the shot, scripts, clips (for hashes)
 };
 

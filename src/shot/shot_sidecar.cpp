@@ -11,12 +11,15 @@
 #include "core/files.h"
 #include "core/hash.h"
 #include "render/embree_scene.h"
+#include "synth/control_mapper_file.h"
+#include "synth/model_registry.h"
+#include "synth/synthesizer.h"
 
 namespace strider {
 namespace {
 
 bool uses_nn(const ShotSpec& s) {
-  return std::any_of(s.subjects.begin(), s.subjects.end(), [](const SubjectSpec& x) { return x.kind == SubjectKind::Nn; });
+  return std::any_of(s.subjects.begin(), s.subjects.end(), [](const SubjectSpec& x) { return x.kind == "nn"; });
 }
 
 std::string listing_hash(const std::filesystem::path& dir) {
@@ -79,12 +82,13 @@ std::vector<std::filesystem::path> shot_model_files(const ShotSpec& shot, const 
     if (std::find(files.begin(), files.end(), p) == files.end()) files.push_back(p);
   };
   for (const SubjectSpec& s : shot.subjects) {
-    if (s.kind == SubjectKind::Tae || s.kind == SubjectKind::ConvAE || s.kind == SubjectKind::Nn)
-      add(paths.models / "footsteps.safetensors");
-    if (s.kind == SubjectKind::Tae || s.kind == SubjectKind::ConvAE) {
-      std::string k = subject_kind_name(s.kind);
-      add(paths.models / (k + "_mapper.safetensors"));
-      add(paths.models / (k + ".safetensors"));
+    if (!shows_clip(s.kind)) add(paths.models / "footsteps.safetensors");
+    if (find_model_kind(s.kind)) {
+      // The autoencoder the mapper names, which is the one synthesis loads.
+      const std::filesystem::path mapper = mapper_path(paths.models, s.kind);
+      add(mapper);
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(mapper, ec)) add(load_control_mapper(mapper).autoencoder);
     }
     if (s.show != ShowMode::Skeleton) add(s.body);
   }
@@ -110,14 +114,14 @@ void write_shot_json(const std::filesystem::path& path, const ShotSpec& shot, co
   for (const auto& p : shot_model_files(shot, paths)) inputs.push_back({{"path", p.string()}, {"sha256", sha256_file(p)}});
   if (uses_nn(shot)) inputs.push_back({{"path", paths.data.string()}, {"listing_sha256", listing_hash(paths.data)}});
   j["inputs"] = inputs;
-  j["versions"] = {{"strider", STRIDER_VERSION}, {"embree", RTC_VERSION_STRING}, {"embree_isa", embree_isa()},
-                   {"openimageio", OIIO_VERSION_STRING}};
+  j["versions"] = {
+      {"strider", STRIDER_VERSION}, {"embree", RTC_VERSION_STRING}, {"embree_isa", embree_isa()}, {"openimageio", OIIO_VERSION_STRING}};
   if (!shot.output.video.empty()) j["versions"]["ffmpeg"] = ffmpeg_version();
   j["settings"] = settings_json(shot);
   nlohmann::json subjects = nlohmann::json::array();
   for (const SubjectSpec& s : shot.subjects)
-    subjects.push_back({{"kind", subject_kind_name(s.kind)}, {"label", s.label}, {"file", s.file.string()},
-                        {"body", s.show == ShowMode::Skeleton ? "" : s.body.string()}});
+    subjects.push_back(
+        {{"kind", s.kind}, {"label", s.label}, {"file", s.file.string()}, {"body", s.show == ShowMode::Skeleton ? "" : s.body.string()}});
   j["subjects"] = subjects;
   j["frames"] = r.frames;
   j["panels"] = r.panels;
@@ -125,8 +129,8 @@ void write_shot_json(const std::filesystem::path& path, const ShotSpec& shot, co
   for (const auto& p : r.outputs) outputs.push_back(p.string());
   j["outputs"] = outputs;
   const ShotTimings& t = r.timings;
-  j["timings_s"] = {{"prepare", t.prepare}, {"skin", t.skin}, {"scene", t.scene}, {"trace", t.trace}, {"write", t.write},
-                    {"stills", t.stills}, {"video", t.video}, {"total", t.total}};
+  j["timings_s"] = {{"prepare", t.prepare}, {"skin", t.skin},     {"scene", t.scene}, {"trace", t.trace},
+                    {"write", t.write},     {"stills", t.stills}, {"video", t.video}, {"total", t.total}};
   write_file_atomic(path, j.dump(2) + "\n");
 }
 

@@ -36,7 +36,7 @@ struct CachedSynthesizer {
   std::shared_ptr<const Synthesizer> synth;
 };
 
-std::shared_ptr<const Synthesizer> cached_synthesizer(const std::string& kind, const ShotPaths& paths, SubjectKind subject) {
+std::shared_ptr<const Synthesizer> cached_synthesizer(const std::string& kind, const ShotPaths& paths) {
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<CachedSynthesizer>> cache;
   CachedSynthesizer* entry;
@@ -54,7 +54,7 @@ std::shared_ptr<const Synthesizer> cached_synthesizer(const std::string& kind, c
     sp.data_options.skeleton_for_subject["35"] = "09.asf";
     sp.data_options.read_clip = [](const std::filesystem::path& p, const LoadOptions& lo) { return load_any_motion(p, lo); };
     log_info("loading the " + kind + " synthesizer from " + paths.models.string() +
-             (subject == SubjectKind::Nn ? " and its clips from " + paths.data.string() : ""));
+             (kind == "nn" ? " and its clips from " + paths.data.string() : ""));
     entry->synth = std::make_shared<const Synthesizer>(kind, sp);
   }
   return entry->synth;
@@ -74,12 +74,12 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
     SubjectMotion s;
     s.spec = spec;
     auto t0 = std::chrono::steady_clock::now();
-    const std::string kind = subject_kind_name(spec.kind);
-    if (spec.kind == SubjectKind::Truth || spec.kind == SubjectKind::Motion) {
+    const std::string& kind = spec.kind;
+    if (shows_clip(kind)) {
       s.motion = load_any_motion(spec.file);
       if (std::abs(s.motion.fps - 60) > 1e-6) fail({spec.file.string()}, "expected a 60 fps motion");
     } else {
-      std::shared_ptr<const Synthesizer> synth = cached_synthesizer(kind, paths, spec.kind);
+      std::shared_ptr<const Synthesizer> synth = cached_synthesizer(kind, paths);
       SynthesisOptions o;
       o.lock_feet = spec.lock_feet;
       o.constrain.enabled = spec.constrain;
@@ -90,7 +90,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
       s.motion.source = shot.file.string();
     }
     s.contacts = detect_contacts(s.motion);
-    if (spec.lock_feet && (spec.kind == SubjectKind::Truth || spec.kind == SubjectKind::Motion)) lock_feet(s.motion, s.contacts);
+    if (spec.lock_feet && shows_clip(kind)) lock_feet(s.motion, s.contacts);
     s.synth_seconds = seconds_since(t0);
     if (spec.show != ShowMode::Skeleton) {
       auto t1 = std::chrono::steady_clock::now();

@@ -26,7 +26,7 @@ class Autoencoder {
   };
 
   virtual ~Autoencoder() = default;
-  virtual std::string kind() const = 0;       // "convae" | "tae"
+  virtual std::string kind() const = 0;       // its registry name (synth/model_registry.h)
   virtual nlohmann::json config() const = 0;  // enough to rebuild the architecture
   virtual void init(uint64_t seed) = 0;
   virtual std::vector<nn::Param<float>*> params() = 0;
@@ -64,9 +64,5 @@ class Autoencoder {
     decode(z, batch, y, *ws, nullptr);
   }
 };
-
-// Builds an untrained model from its config ({"kind": "convae"|"tae", ...});
-// errors name `context` and the bad field.
-std::unique_ptr<Autoencoder> make_autoencoder(const nlohmann::json& config, const std::string& context);
 
 }  // namespace strider

@@ -8,6 +8,7 @@
 #include "core/check.h"
 #include "core/error.h"
 #include "nn/activations.h"
+#include "synth/model_registry.h"
 
 namespace strider {
 
@@ -16,7 +17,8 @@ ControlMapperConfig mapper_config_for(const Autoencoder& model, int context) {
   c.latent = model.latent_channels();
   c.stride = model.latent_stride();
   c.context = context;
-  c.relu_output = model.kind() == "convae";
+  const ModelKind* kind = find_model_kind(model.kind());
+  c.relu_output = kind && kind->nonnegative_latent;
   return c;
 }
 

@@ -6,6 +6,33 @@
 
 namespace strider {
 
+ModelKind conv_ae_kind() {
+  using T = ConfigField::Type;
+  const ConvAEConfig d;
+  ModelKind k;
+  k.name = "convae";
+  k.label = "ConvAE";
+  k.summary = "the convolutional autoencoder of Holden et al. 2016 (thesis §3.2.1), the baseline";
+  k.colour = {0.25f, 0.58f, 0.35f};
+  k.baseline = true;
+  k.in_default_shot = true;
+  k.nonnegative_latent = true;
+  k.learning_rate = 1e-3;
+  k.fields = {{"channels", T::Count, d.channels, "hidden channels"},
+              {"kernel", T::Count, d.kernel, "temporal filter width"},
+              {"dropout", T::Number, d.dropout, "input dropout", 0, 0.951},
+              {"alpha", T::Number, d.alpha, "L1 weight penalty α (per weight, mean)", 0, 1e6}};
+  k.make = [](const nlohmann::json& c) -> std::unique_ptr<Autoencoder> {
+    ConvAEConfig cc;
+    cc.channels = c["channels"];
+    cc.kernel = c["kernel"];
+    cc.dropout = c["dropout"];
+    cc.alpha = c["alpha"];
+    return std::make_unique<ConvAE>(cc);
+  };
+  return k;
+}
+
 ConvAE::ConvAE(ConvAEConfig config) : c_(config), conv_("conv", kFeatures, config.channels, config.kernel) { dropout_.p = c_.dropout; }
 
 nlohmann::json ConvAE::config() const {

@@ -9,6 +9,7 @@
 #include "nn/dropout.h"
 #include "nn/pool.h"
 #include "synth/autoencoder.h"
+#include "synth/model_registry.h"
 
 namespace strider {
 
@@ -16,6 +17,8 @@ struct ConvAEConfig {
   int channels = 256, kernel = 25;
   double dropout = 0.2, alpha = 0.0006;
 };
+
+ModelKind conv_ae_kind();  // its registry descriptor (model_registry.h)
 
 class ConvAE : public Autoencoder {
  public:

@@ -3,8 +3,7 @@
 #include "core/error.h"
 #include "core/safetensors.h"
 #include "motion/features.h"
-#include "synth/conv_ae.h"
-#include "synth/transformer_ae.h"
+#include "synth/model_registry.h"
 
 namespace strider {
 
@@ -16,8 +15,7 @@ void put(SafeTensors& st, const std::string& name, const nn::Matrix<float>& m, c
   st.tensors[name] = st_float32(m.data(), shape);
 }
 
-void take(const SafeTensors& st, const std::string& name, nn::Matrix<float>& m, const std::vector<int64_t>& shape,
-          const std::string& ctx) {
+void take(const SafeTensors& st, const std::string& name, nn::Matrix<float>& m, const std::vector<int64_t>& shape, const std::string& ctx) {
   std::vector<float> v = st.floats(name, ctx, shape);
   std::copy(v.begin(), v.end(), m.data());
 }
@@ -46,13 +44,6 @@ nlohmann::json parse_meta(const SafeTensors& st, const std::string& key, const s
   }
 }
 
-int get_int(const nlohmann::json& c, const char* key, int fallback, const std::string& ctx) {
-  if (!c.contains(key)) return fallback;
-  if (!c[key].is_number_integer() || c[key].get<int>() <= 0)
-    fail(Where{ctx, 0, std::string("config.") + key}, "expected a positive integer");
-  return c[key].get<int>();
-}
-
 }  // namespace
 
 bool is_autoencoder_file(const std::filesystem::path& path) {
@@ -61,39 +52,7 @@ bool is_autoencoder_file(const std::filesystem::path& path) {
   return it != st.metadata.end() && it->second == kFormat && !st.metadata.count("state");
 }
 
-std::unique_ptr<Autoencoder> make_autoencoder(const nlohmann::json& c, const std::string& ctx) {
-  std::string kind = c.value("kind", "");
-  if (kind == "convae") {
-    ConvAEConfig cc;
-    cc.channels = get_int(c, "channels", cc.channels, ctx);
-    cc.kernel = get_int(c, "kernel", cc.kernel, ctx);
-    cc.dropout = c.value("dropout", cc.dropout);
-    cc.alpha = c.value("alpha", cc.alpha);
-    if (cc.dropout < 0 || cc.dropout >= 1) fail(Where{ctx, 0, "config.dropout"}, "expected a value in [0, 1)");
-    return std::make_unique<ConvAE>(cc);
-  }
-  if (kind == "tae") {
-    TransformerAEConfig tc;
-    tc.dim = get_int(c, "dim", tc.dim, ctx);
-    tc.heads = get_int(c, "heads", tc.heads, ctx);
-    tc.ff = get_int(c, "ff", tc.ff, ctx);
-    tc.encoder_layers = get_int(c, "encoder_layers", tc.encoder_layers, ctx);
-    tc.decoder_layers = get_int(c, "decoder_layers", tc.decoder_layers, ctx);
-    tc.latent = get_int(c, "latent", tc.latent, ctx);
-    tc.max_time = get_int(c, "max_time", tc.max_time, ctx);
-    std::string pos = c.value("positions", "learned");
-    if (pos != "learned" && pos != "sinusoidal")
-      fail(Where{ctx, 0, "config.positions"}, "expected \"learned\" or \"sinusoidal\", found \"" + pos + "\"");
-    tc.learned_positions = pos == "learned";
-    tc.encoder_attention = c.value("encoder_attention", true);
-    if (tc.dim % tc.heads != 0) fail(Where{ctx, 0, "config.heads"}, "dim must be a multiple of heads");
-    return std::make_unique<TransformerAE>(tc);
-  }
-  fail(Where{ctx, 0, "config.kind"}, "expected \"convae\" or \"tae\", found \"" + kind + "\"");
-}
-
-void save_model(const std::filesystem::path& path, Autoencoder& model, const Normalization& norm,
-                const nlohmann::json& info) {
+void save_model(const std::filesystem::path& path, Autoencoder& model, const Normalization& norm, const nlohmann::json& info) {
   SafeTensors st = pack(model, norm);
   st.metadata["info"] = info.dump();
   write_safetensors(path, st);
@@ -112,8 +71,7 @@ ModelFile load_model(const std::filesystem::path& path) {
   return mf;
 }
 
-void save_checkpoint(const std::filesystem::path& path, Autoencoder& model, const Normalization& norm,
-                     const nlohmann::json& state) {
+void save_checkpoint(const std::filesystem::path& path, Autoencoder& model, const Normalization& norm, const nlohmann::json& state) {
   SafeTensors st = pack(model, norm);
   for (auto* p : model.params()) {
     put(st, "adam.m." + p->name, p->m, p->shape());
@@ -128,8 +86,8 @@ nlohmann::json load_checkpoint(const std::filesystem::path& path, Autoencoder& m
   SafeTensors st = read_safetensors(path);
   nlohmann::json config = parse_meta(st, "config", ctx);
   if (config != model.config())
-    fail(Where{ctx, 0, "__metadata__.config"}, "checkpoint was trained with " + config.dump() +
-                                                  ", not the requested " + model.config().dump());
+    fail(Where{ctx, 0, "__metadata__.config"},
+         "checkpoint was trained with " + config.dump() + ", not the requested " + model.config().dump());
   unpack(st, model, norm, ctx);
   for (auto* p : model.params()) {
     take(st, "adam.m." + p->name, p->m, p->shape(), ctx);

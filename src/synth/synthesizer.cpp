@@ -5,18 +5,33 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "motion/foot_lock.h"
+#include "synth/model_registry.h"
 #include "synth/training_run.h"
 
 namespace strider {
 
+std::vector<std::string> synthesizer_kinds() {
+  std::vector<std::string> kinds = model_kind_names();
+  kinds.push_back("nn");
+  return kinds;
+}
+
+std::string synthesizer_label(const std::string& kind, const Where& where) {
+  if (kind == "nn") return "motion matching";
+  if (const ModelKind* k = find_model_kind(kind)) return k->label;
+  std::string names;
+  for (const std::string& k : synthesizer_kinds()) names += (names.empty() ? "" : ", ") + k;
+  fail(where, "expected one of " + names + ", found '" + kind + "'");
+}
+
+std::filesystem::path mapper_path(const std::filesystem::path& models, const std::string& kind) {
+  return models / (kind + "_mapper.safetensors");
+}
+
 Synthesizer::Synthesizer(const std::string& kind, const SynthesizerPaths& paths) : kind_(kind) {
+  synthesizer_label(kind);  // an unknown kind fails here, naming the kinds there are
   const std::filesystem::path steps = paths.models / "footsteps.safetensors";
-  if (kind == "tae" || kind == "convae") {
-    pipeline_ = std::make_unique<Pipeline>(load_pipeline(paths.models / (kind + "_mapper.safetensors"), steps));
-    if (pipeline_->name != kind)
-      fail(Where{(paths.models / (kind + "_mapper.safetensors")).string(), 0, "__metadata__.autoencoder"},
-           "names a " + pipeline_->name + " autoencoder, expected " + kind);
-  } else if (kind == "nn") {
+  if (kind == "nn") {
     footsteps_ = load_footstep_net(steps);
     std::vector<DatasetClip> clips = load_clips(paths.data, paths.data_options);
     std::vector<int> train = clips_with_role(clips, paths.split, "train");
@@ -24,12 +39,13 @@ Synthesizer::Synthesizer(const std::string& kind, const SynthesizerPaths& paths)
     matcher_ = std::make_unique<MotionMatcher>(clips, train);
     log_info("motion matching over " + std::to_string(matcher_->frames()) + " frames (" + std::to_string(train.size()) +
              " training clips and their mirrors)");
-  } else {
-    fail(Where{"", 0, "synthesizer.kind"}, "expected tae, convae or nn, found '" + kind + "'");
+    return;
   }
+  const std::filesystem::path mapper = mapper_path(paths.models, kind);
+  pipeline_ = std::make_unique<Pipeline>(load_pipeline(mapper, steps));
+  if (pipeline_->name != kind)
+    fail(Where{mapper.string(), 0, "__metadata__.autoencoder"}, "names a " + pipeline_->name + " autoencoder, expected " + kind);
 }
-
-std::string Synthesizer::label() const { return kind_ == "tae" ? "TransformerAE" : kind_ == "convae" ? "ConvAE" : "motion matching"; }
 
 Synthesis Synthesizer::synthesize(const MatrixF& requested, const SynthesisOptions& options, const Contacts* contacts) const {
   // A non-finite request cannot place a root: it becomes standing still, said once.

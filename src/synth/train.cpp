@@ -13,6 +13,7 @@
 #include "nn/adam.h"
 #include "nn/loss.h"
 #include "synth/model_file.h"
+#include "synth/model_registry.h"
 
 namespace strider {
 

@@ -19,6 +19,54 @@ void build_stack(const std::string& name, int in, int out, const TransformerAECo
 
 }  // namespace
 
+std::vector<ConfigField> transformer_ae_fields() {
+  using T = ConfigField::Type;
+  const TransformerAEConfig d;
+  return {{"dim", T::Count, d.dim, "model width d"},
+          {"heads", T::Count, d.heads, "attention heads, d a multiple of them"},
+          {"ff", T::Count, d.ff, "feed-forward hidden width"},
+          {"encoder_layers", T::Count, d.encoder_layers, "encoder layers"},
+          {"decoder_layers", T::Count, d.decoder_layers, "decoder layers"},
+          {"latent", T::Count, d.latent, "per-frame latent size"},
+          {"max_time", T::Count, d.max_time, "longest window, frames (positions are learned up to it)"},
+          {"positions", T::Choice, "learned", "positional encoding", 0, 0, {"learned", "sinusoidal"}},
+          {"encoder_attention", T::Flag, true, "self-attention in the encoder (off is the §4.3.3 ablation, also kind ffae)"}};
+}
+
+TransformerAEConfig transformer_ae_config(const nlohmann::json& c) {
+  TransformerAEConfig t;
+  t.dim = c["dim"];
+  t.heads = c["heads"];
+  t.ff = c["ff"];
+  t.encoder_layers = c["encoder_layers"];
+  t.decoder_layers = c["decoder_layers"];
+  t.latent = c["latent"];
+  t.max_time = c["max_time"];
+  t.learned_positions = c["positions"] == "learned";
+  t.encoder_attention = c.value("encoder_attention", false);
+  return t;
+}
+
+void check_transformer_ae_config(const nlohmann::json& c, const FieldWhere& where) {
+  if (c["dim"].get<int>() % c["heads"].get<int>() != 0) fail(where("heads"), "dim must be a multiple of heads");
+}
+
+ModelKind transformer_ae_kind() {
+  ModelKind k;
+  k.name = "tae";
+  k.label = "TransformerAE";
+  k.summary = "the thesis's transformer autoencoder (§3.2.2): pre-LN encoder and decoder, per-frame latent";
+  k.colour = {0.80f, 0.45f, 0.22f};
+  k.in_default_shot = true;
+  k.learning_rate = 5e-4;
+  k.fields = transformer_ae_fields();
+  k.check = check_transformer_ae_config;
+  k.make = [](const nlohmann::json& c) -> std::unique_ptr<Autoencoder> {
+    return std::make_unique<TransformerAE>(transformer_ae_config(c));
+  };
+  return k;
+}
+
 TransformerAE::TransformerAE(TransformerAEConfig config) : c_(config) {
   build_stack("encoder", kFeatures, c_.latent, c_, c_.encoder_layers, c_.encoder_attention, enc_.in, enc_.out, enc_.pos, enc_.layers,
               enc_.norm);
@@ -26,7 +74,7 @@ TransformerAE::TransformerAE(TransformerAEConfig config) : c_(config) {
 }
 
 nlohmann::json TransformerAE::config() const {
-  return {{"kind", "tae"},
+  return {{"kind", kind()},
           {"dim", c_.dim},
           {"heads", c_.heads},
           {"ff", c_.ff},

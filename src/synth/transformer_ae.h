@@ -11,6 +11,7 @@
 #include "nn/positional.h"
 #include "nn/transformer.h"
 #include "synth/autoencoder.h"
+#include "synth/model_registry.h"
 
 namespace strider {
 
@@ -18,6 +19,12 @@ struct TransformerAEConfig {
   int dim = 128, heads = 4, ff = 256, encoder_layers = 2, decoder_layers = 2, latent = 64, max_time = 240;
   bool learned_positions = true, encoder_attention = true;
 };
+
+// The fields of its config (model_registry.h) and the struct from a complete config.
+std::vector<ConfigField> transformer_ae_fields();
+TransformerAEConfig transformer_ae_config(const nlohmann::json& config);
+void check_transformer_ae_config(const nlohmann::json& config, const FieldWhere& where);
+ModelKind transformer_ae_kind();
 
 class TransformerAE : public Autoencoder {
  public:

@@ -29,9 +29,9 @@ TEST(ShotFile, ReadsTheDemo) {
   ShotSpec s = read_shot(kScenes / "demo.toml");
   EXPECT_EQ(s.name, "demo");
   ASSERT_EQ(s.subjects.size(), 3u);
-  EXPECT_EQ(s.subjects[0].kind, SubjectKind::Tae);
-  EXPECT_EQ(s.subjects[1].kind, SubjectKind::ConvAE);
-  EXPECT_EQ(s.subjects[2].kind, SubjectKind::Nn);
+  EXPECT_EQ(s.subjects[0].kind, "tae");
+  EXPECT_EQ(s.subjects[1].kind, "convae");
+  EXPECT_EQ(s.subjects[2].kind, "nn");
   EXPECT_EQ(s.subjects[2].label, "motion matching");
   EXPECT_EQ(s.quality.width, 640);
   EXPECT_EQ(s.quality.height, 360);
@@ -45,7 +45,7 @@ TEST(ShotFile, EveryControlScriptIsAShotWithTheThreeSynthesizers) {
   ShotSpec s = read_shot(dir.write("walk.toml", kWalk));
   EXPECT_EQ(s.name, "walk");
   ASSERT_EQ(s.subjects.size(), 3u);
-  EXPECT_EQ(s.subjects[0].kind, SubjectKind::Tae);
+  EXPECT_EQ(s.subjects[0].kind, "tae");
   EXPECT_TRUE(s.replay_clip.empty());
 }
 
@@ -53,12 +53,12 @@ TEST(ShotFile, AReplayedClipIsTheDefaultGroundTruth) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "no ../shared/mocap/cmu";
   ShotSpec s = read_shot(kScenes / "replay_16_15.toml");
   ASSERT_EQ(s.subjects.size(), 4u);
-  EXPECT_EQ(s.subjects[0].kind, SubjectKind::Truth);
+  EXPECT_EQ(s.subjects[0].kind, "truth");
   EXPECT_EQ(s.subjects[0].file.filename(), "16_15.amc");
   EXPECT_EQ(s.subjects[0].file, s.replay_clip);
   ShotSpec d = read_shot(kScenes / "control_replay.toml");  // a bare control script: truth comes first
   ASSERT_EQ(d.subjects.size(), 4u);
-  EXPECT_EQ(d.subjects[0].kind, SubjectKind::Truth);
+  EXPECT_EQ(d.subjects[0].kind, "truth");
 }
 
 TEST(ShotFile, OverridesWinOverTheFileAndPresets) {

@@ -9,6 +9,7 @@
 #include "nn/loss.h"
 #include "synth/conv_ae.h"
 #include "synth/model_file.h"
+#include "synth/model_registry.h"
 #include "synth/train.h"
 #include "synth/transformer_ae.h"
 #include "test_support.h"
