@@ -154,6 +154,14 @@ TEST(CliModels, BadInputsExitTwoWithAClearMessage) {
   EXPECT_EQ(test::run_strider("train tae --dim 30 --heads 4 --data " + (dir / "clips").string() + " --out " + (dir / "x").string(), &out),
             2);
   EXPECT_NE(out.find("heads"), std::string::npos) << out;
+  // The registry's fields: an option of another kind, a bad count, a bad choice.
+  EXPECT_EQ(test::run_strider("train ffae --kernel 5 --data " + (dir / "clips").string() + " --out " + (dir / "x").string(), &out), 2);
+  EXPECT_NE(out.find("--kernel: not an option of ffae"), std::string::npos) << out;
+  EXPECT_EQ(test::run_strider("train tae --dim 0 --data " + (dir / "clips").string() + " --out " + (dir / "x").string(), &out), 2);
+  EXPECT_NE(out.find("--dim: expected a positive integer"), std::string::npos) << out;
+  EXPECT_EQ(test::run_strider("train tae --positions rotary --data " + (dir / "clips").string() + " --out " + (dir / "x").string(), &out),
+            2);
+  EXPECT_NE(out.find("--positions: expected \"learned\" or \"sinusoidal\""), std::string::npos) << out;
   EXPECT_EQ(test::run_strider("train tae --resume --data " + (dir / "clips").string() + " --out " + (dir / "x").string(), &out), 2);
   EXPECT_NE(out.find("no checkpoint"), std::string::npos) << out;
   write_file_atomic(dir / "m" / "broken.safetensors", "not a weights file");

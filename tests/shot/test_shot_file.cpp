@@ -49,6 +49,19 @@ TEST(ShotFile, EveryControlScriptIsAShotWithTheThreeSynthesizers) {
   EXPECT_TRUE(s.replay_clip.empty());
 }
 
+// A kind added to the model registry is a subject kind with its label and
+// colour, and the error for an unknown kind lists the registered ones.
+TEST(ShotFile, EveryRegisteredModelKindIsASubjectKind) {
+  test::ScratchDir dir;
+  ShotSpec s = read_shot(dir.write("ff.toml", std::string(kWalk) + "[[subject]]\nkind = \"ffae\"\n"));
+  ASSERT_EQ(s.subjects.size(), 1u);
+  EXPECT_EQ(s.subjects[0].kind, "ffae");
+  EXPECT_EQ(s.subjects[0].label, "FF-encoder TAE");
+  const std::string e = error_of(dir.write("bad.toml", std::string(kWalk) + "[[subject]]\nkind = \"rnn\"\n"));
+  EXPECT_NE(e.find("bad.toml:5: subject[0].kind: expected one of: truth, tae, convae, ffae, nn, motion, found 'rnn'"), std::string::npos)
+      << e;
+}
+
 TEST(ShotFile, AReplayedClipIsTheDefaultGroundTruth) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "no ../shared/mocap/cmu";
   ShotSpec s = read_shot(kScenes / "replay_16_15.toml");
