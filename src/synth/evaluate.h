@@ -24,7 +24,7 @@ EvalData load_eval_data(const std::filesystem::path& dir, const DatasetOptions& 
                         bool all_clips);
 
 struct ModelEval {
-  std::string name, kind;       // file stem, "convae"/"tae"
+  std::string name, kind;       // file stem, its registry kind (synth/model_registry.h)
   std::filesystem::path path;
   MotionMetrics metrics;
   MatrixF reconstruction;       // raw features, like EvalData::windows.data

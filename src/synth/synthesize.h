@@ -60,7 +60,7 @@ class SynthesisWorkPool {
 };
 
 struct Pipeline {
-  std::string name;              // "tae" | "convae" (the autoencoder's kind)
+  std::string name;              // the autoencoder's registry kind ("tae", "convae", ...)
   std::filesystem::path source;  // the mapper file it was loaded from (errors name it); empty when built in memory
   ModelFile autoencoder;
   MapperFile mapper;
