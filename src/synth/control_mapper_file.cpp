@@ -2,34 +2,18 @@
 
 #include "core/error.h"
 #include "core/safetensors.h"
+#include "synth/weights_file.h"
 
 namespace strider {
 
 namespace {
 constexpr const char* kFormat = "strider-controlmapper-1";
 
-nlohmann::json parse_json(const SafeTensors& st, const std::string& key, const std::string& ctx) {
-  try {
-    return nlohmann::json::parse(st.meta(key, ctx));
-  } catch (const nlohmann::json::exception& e) {
-    fail(Where{ctx, 0, "__metadata__." + key}, std::string("invalid JSON: ") + e.what());
-  }
-}
-
-int positive(const nlohmann::json& c, const char* key, const std::string& ctx) {
-  if (!c.contains(key) || !c[key].is_number_integer() || c[key].get<int>() < 0)
-    fail(Where{ctx, 0, std::string("config.") + key}, "expected a non-negative integer");
-  return c[key].get<int>();
-}
 }  // namespace
 
-void save_control_mapper(const std::filesystem::path& path, ControlMapper& mapper,
-                         const std::filesystem::path& autoencoder, const nlohmann::json& info) {
-  SafeTensors st;
-  for (auto* p : mapper.params()) st.tensors[p->name] = st_float32(p->value.data(), p->shape());
-  st.metadata["format"] = kFormat;
-  st.metadata["config"] = mapper.config_json().dump();
-  st.metadata["info"] = info.dump();
+void save_control_mapper(const std::filesystem::path& path, ControlMapper& mapper, const std::filesystem::path& autoencoder,
+                         const nlohmann::json& info) {
+  SafeTensors st = weights_tensors(kFormat, mapper.params(), mapper.config_json(), info);
   std::filesystem::path base = std::filesystem::absolute(path).parent_path();
   st.metadata["autoencoder"] = std::filesystem::absolute(autoencoder).lexically_relative(base).generic_string();
   write_safetensors(path, st);
@@ -37,15 +21,15 @@ void save_control_mapper(const std::filesystem::path& path, ControlMapper& mappe
 
 MapperFile load_control_mapper(const std::filesystem::path& path) {
   const std::string ctx = path.string();
-  SafeTensors st = read_safetensors(path);
-  if (st.metadata["format"] != kFormat)
-    fail(Where{ctx, 0, "__metadata__.format"}, std::string("expected ") + kFormat + " (a ControlMapper weights file)");
-  nlohmann::json c = parse_json(st, "config", ctx);
+  SafeTensors st = read_weights_file(path, kFormat, "a ControlMapper weights file");
+  nlohmann::json c = metadata_json(st, "config", ctx);
+  if (!c.is_object()) fail(Where{ctx, 0, "__metadata__.config"}, "expected a JSON object");
   ControlMapperConfig mc;
-  mc.latent = positive(c, "latent", ctx);
-  mc.stride = positive(c, "stride", ctx);
-  mc.context = positive(c, "context", ctx);
-  if (mc.latent == 0 || mc.stride == 0) fail(Where{ctx, 0, "config.latent"}, "latent and stride must be positive");
+  for (const char* key : {"latent", "stride", "context"})
+    if (!c.contains(key)) fail(Where{ctx, 0, std::string("config.") + key}, "missing");
+  mc.latent = config_int(c, "latent", 0, 1, 100000, ctx);
+  mc.stride = config_int(c, "stride", 0, 1, 64, ctx);
+  mc.context = config_int(c, "context", 0, 0, 10000, ctx);
   if (!c.contains("hidden") || !c["hidden"].is_array()) fail(Where{ctx, 0, "config.hidden"}, "expected a list of layer widths");
   mc.hidden.clear();
   for (auto& h : c["hidden"]) {
@@ -55,11 +39,8 @@ MapperFile load_control_mapper(const std::filesystem::path& path) {
   mc.relu_output = c.value("relu_output", false);
   mc.latent_sigma = c.value("latent_sigma", 0.0);
   if (!(mc.latent_sigma >= 0 && mc.latent_sigma < 100)) fail(Where{ctx, 0, "config.latent_sigma"}, "expected frames in [0, 100)");
-  MapperFile f{ControlMapper(mc), {}, parse_json(st, "info", ctx)};
-  for (auto* p : f.mapper.params()) {
-    std::vector<float> v = st.floats(p->name, ctx, p->shape());
-    std::copy(v.begin(), v.end(), p->value.data());
-  }
+  MapperFile f{ControlMapper(mc), {}, metadata_json(st, "info", ctx, true)};
+  read_params(st, f.mapper.params(), ctx);
   // Stored relative to the mapper; a mapper copied away from where it was
   // trained finds its autoencoder by file name in its own folder.
   std::filesystem::path folder = std::filesystem::absolute(path).parent_path();

@@ -12,6 +12,8 @@
 #include "nn/activations.h"
 #include "nn/adam.h"
 #include "nn/loss.h"
+#include "synth/training_loop.h"
+#include "synth/weights_file.h"
 
 namespace strider {
 
@@ -108,33 +110,22 @@ double footstep_net_agreement(const FootstepNet& net, const std::vector<DatasetC
 }
 
 void save_footstep_net(const std::filesystem::path& path, FootstepNet& net, const nlohmann::json& info) {
-  SafeTensors st;
-  for (auto* p : net.params()) st.tensors[p->name] = st_float32(p->value.data(), p->shape());
+  SafeTensors st = weights_tensors(kFormat, net.params(), net.config(), info);
   st.tensors["norm.control.mean"] = st_float32(net.in_norm.mean, {3});
   st.tensors["norm.control.std"] = st_float32(net.in_norm.std, {3});
   st.tensors["norm.footsteps.mean"] = st_float32(net.out_norm.mean, {5});
   st.tensors["norm.footsteps.std"] = st_float32(net.out_norm.std, {5});
-  st.metadata["format"] = kFormat;
-  st.metadata["config"] = net.config().dump();
-  st.metadata["info"] = info.dump();
   write_safetensors(path, st);
 }
 
 FootstepNet load_footstep_net(const std::filesystem::path& path) {
   const std::string ctx = path.string();
-  SafeTensors st = read_safetensors(path);
-  if (st.metadata["format"] != kFormat) fail(Where{ctx, 0, "__metadata__.format"}, std::string("expected ") + kFormat);
-  nlohmann::json c;
-  try {
-    c = nlohmann::json::parse(st.meta("config", ctx));
-  } catch (const nlohmann::json::exception& e) {
-    fail(Where{ctx, 0, "__metadata__.config"}, e.what());
-  }
-  FootstepNet net({c.value("hidden", 64), c.value("width1", 5), c.value("width2", 3)});
-  for (auto* p : net.params()) {
-    std::vector<float> v = st.floats(p->name, ctx, p->shape());
-    std::copy(v.begin(), v.end(), p->value.data());
-  }
+  SafeTensors st = read_weights_file(path, kFormat, "a FootstepNet weights file");
+  const nlohmann::json c = metadata_json(st, "config", ctx);
+  const FootstepNetConfig d;
+  FootstepNet net({config_int(c, "hidden", d.hidden, 1, 4096, ctx), config_int(c, "width1", d.width1, 1, 1023, ctx),
+                   config_int(c, "width2", d.width2, 1, 1023, ctx)});
+  read_params(st, net.params(), ctx);
   net.in_norm = {st.floats("norm.control.mean", ctx, {3}), st.floats("norm.control.std", ctx, {3})};
   net.out_norm = {st.floats("norm.footsteps.mean", ctx, {5}), st.floats("norm.footsteps.std", ctx, {5})};
   return net;
@@ -167,60 +158,49 @@ FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, co
   }
   nn::Adam<float> adam({t.lr, 0.9, 0.999, 1e-8, 0, 1.0});
   std::mt19937_64 rng(t.seed + 17);
-  std::vector<int> order(static_cast<size_t>(n[0]));
-  auto start = std::chrono::steady_clock::now();
   FootstepTrainResult r;
-  double best = INFINITY;
-  int stale = 0;
-  std::string csv = "epoch,train_loss,validation_loss\n";
-  Progress progress("footstep epoch", t.epochs, "epochs");
-  MatrixF xb, yb, pred, dy;
-  FootstepNet::Work work;
-  for (int epoch = 0; epoch < t.epochs; ++epoch) {
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), rng);
-    double sum = 0;
-    int steps = 0;
-    for (size_t first = 0; first < order.size(); first += size_t(t.batch), ++steps) {
-      int count = int(std::min<size_t>(size_t(t.batch), order.size() - first));
-      gather_windows(x[0], kWindow, order, first, count, xb);
-      gather_windows(y[0], kWindow, order, first, count, yb);
-      for (auto* p : net.params()) p->zero_grad();
-      net.forward(xb, count, pred, work);
-      sum += nn::mse_loss(pred, yb, dy);
-      net.backward(dy, count, work);
-      adam.step(net.params());
-    }
-    double val = sum / steps;
-    if (n[1] > 0) {
-      net.forward(x[1], n[1], pred, work);
-      val = double((pred - y[1]).squaredNorm()) / double(pred.size());
-    }
-    csv += std::to_string(epoch + 1) + "," + std::to_string(sum / steps) + "," + std::to_string(val) + "\n";
-    r.epochs_run = epoch + 1;
-    if (val < best) {
-      best = val;
-      r.best_epoch = epoch + 1;
-      stale = 0;
-      nlohmann::json info = t.info;
-      info["epoch"] = r.best_epoch;
-      info["validation_loss"] = best;
-      info["windows"] = {{"train", n[0]}, {"validation", n[1]}};
-      save_footstep_net(t.out, net, info);
-    } else if (++stale >= t.patience) {
-      break;
-    }
-    char status[96];
-    std::snprintf(status, sizeof status, "train %.4f  val %.4f  best %.4f @%d", sum / steps, val, best, r.best_epoch);
-    progress.set_status(status);
-    progress.advance();
-  }
-  progress.finish();
   std::filesystem::path log = t.out;
   log.replace_extension(".csv");
-  write_file_atomic(log, csv);
-  r.best_validation = best;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string csv = "epoch,train_loss,validation_loss\n";
+  MatrixF xb, yb, pred, dy;
+  FootstepNet::Work work;
+  TrainingLoop loop;
+  loop.label = "footstep epoch";
+  loop.epochs = t.epochs;
+  loop.patience = t.patience;
+  loop.batch = t.batch;
+  loop.windows = n[0];
+  loop.step = [&](const std::vector<int>& order, size_t first, int count) {
+    gather_windows(x[0], kWindow, order, first, count, xb);
+    gather_windows(y[0], kWindow, order, first, count, yb);
+    for (auto* p : net.params()) p->zero_grad();
+    net.forward(xb, count, pred, work);
+    double loss = nn::mse_loss(pred, yb, dy);
+    net.backward(dy, count, work);
+    adam.step(net.params());
+    return loss;
+  };
+  loop.validate = [&](double train_loss) {
+    if (n[1] == 0) return train_loss;
+    net.forward(x[1], n[1], pred, work);
+    return double((pred - y[1]).squaredNorm()) / double(pred.size());
+  };
+  loop.save_best = [&](const EpochRecord& e) {
+    nlohmann::json info = t.info;
+    info["epoch"] = e.epoch;
+    info["validation_loss"] = e.validation;
+    info["windows"] = {{"train", n[0]}, {"validation", n[1]}};
+    save_footstep_net(t.out, net, info);
+  };
+  loop.end_epoch = [&](const EpochRecord& e) {
+    csv += std::to_string(e.epoch) + "," + std::to_string(e.train_loss) + "," + std::to_string(e.validation) + "\n";
+    write_file_atomic(log, csv);
+  };
+  LoopResult done = run_training_loop(loop, rng);
+  r.epochs_run = done.epochs_run;
+  r.best_epoch = done.state.best_epoch;
+  r.best_validation = done.state.best;
+  r.seconds = done.seconds;
   return r;
 }
 

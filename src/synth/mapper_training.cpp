@@ -14,6 +14,7 @@
 #include "synth/control_mapper_file.h"
 #include "synth/footsteps.h"
 #include "synth/model_file.h"
+#include "synth/training_loop.h"
 #include "synth/training_run.h"
 
 namespace strider {
@@ -141,84 +142,71 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
            std::to_string(val.windows) +
            (constrained ? ", with the refinement's costs as a loss (weight " + format_number(t.constraint_loss, "%g") + ")" : ""));
   MapperTrainResult r;
-  double best = INFINITY, train_seconds = 0;
-  int stale = 0;
-  int64_t trained = 0;
-  auto start = Clock::now();
-  Progress progress("mapper epoch", t.epochs, "epochs");
-  std::vector<int> order(size_t(train.windows));
   MatrixF x, target, z, y, dy, dz;
   ControlMapper::Work mapper_work;
   std::unique_ptr<Autoencoder::Workspace> decoder_work = ae.model->make_workspace();
-  for (int epoch = 0; epoch < t.epochs; ++epoch) {
-    auto epoch_start = Clock::now();
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), rng);
-    double sum = 0, sum_constraint = 0;
-    int steps = 0;
-    for (size_t first = 0; first < order.size(); first += size_t(t.batch), ++steps) {
-      int n = int(std::min<size_t>(size_t(t.batch), order.size() - first));
-      gather_windows(train.inputs, train.length, order, first, n, x);
-      gather_windows(train.targets, train.length, order, first, n, target);
-      mapper.forward(x, n, z, mapper_work);
-      ae.model->decode(z, n, y, *decoder_work, nullptr);  // frozen: inference mode
-      double loss = nn::mse_loss(y, target, dy);
-      if (constrained) {
-        double c = constraint_loss(y, order, first, n, train, ae.norm, t.constraint_weights, t.constraint_loss / n, &dy) / n;
-        sum_constraint += c;
-        loss += t.constraint_loss * c;
-      }
-      if (!std::isfinite(loss)) fail(Where{t.out.string(), 0, "train.lr"}, "training diverged (loss is not finite); lower the learning rate");
-      ae.model->decode_input_gradient(dy, n, dz, *decoder_work);  // frozen: no gradients of its own
-      for (auto* p : params) p->zero_grad();
-      mapper.backward(dz, mapper_work);
-      adam.step(params);
-      sum += loss;
-      trained += n;
+  double sum_constraint = 0;  // this epoch's constraint costs
+  LossParts vp;               // this epoch's validation parts
+  TrainingLoop loop;
+  loop.label = "mapper epoch";
+  loop.epochs = t.epochs;
+  loop.patience = t.patience;
+  loop.batch = t.batch;
+  loop.windows = train.windows;
+  loop.begin_epoch = [&] { sum_constraint = 0; };
+  loop.step = [&](const std::vector<int>& order, size_t first, int n) {
+    gather_windows(train.inputs, train.length, order, first, n, x);
+    gather_windows(train.targets, train.length, order, first, n, target);
+    mapper.forward(x, n, z, mapper_work);
+    ae.model->decode(z, n, y, *decoder_work, nullptr);  // frozen: inference mode
+    double loss = nn::mse_loss(y, target, dy);
+    if (constrained) {
+      double c = constraint_loss(y, order, first, n, train, ae.norm, t.constraint_weights, t.constraint_loss / n, &dy) / n;
+      sum_constraint += c;
+      loss += t.constraint_loss * c;
     }
-    double secs = std::chrono::duration<double>(Clock::now() - epoch_start).count();
-    train_seconds += secs;
-    LossParts vp = val.windows ? validation_loss(mapper, *ae.model, val, ae.norm, t) : LossParts{sum / steps, 0};
-    const double v = vp.total(t.constraint_loss);
-    r.epochs_run = epoch + 1;
-    if (v < best) {
-      best = v;
-      r.best_epoch = epoch + 1;
-      r.best_validation_mse = vp.mse;
-      r.best_validation_constraint = vp.constraint;
-      stale = 0;
-      nlohmann::json info = t.info;
-      info["epoch"] = r.best_epoch;
-      info["validation_loss"] = best;
-      if (constrained) info["validation_parts"] = {{"mse", vp.mse}, {"constraint", vp.constraint}};
-      info["windows"] = {{"train", train.windows}, {"validation", val.windows}};
-      save_control_mapper(t.out, mapper, t.autoencoder, info);
-    } else {
-      ++stale;
-    }
+    if (!std::isfinite(loss)) fail(Where{t.out.string(), 0, "train.lr"}, "training diverged (loss is not finite); lower the learning rate");
+    ae.model->decode_input_gradient(dy, n, dz, *decoder_work);  // frozen: no gradients of its own
+    for (auto* p : params) p->zero_grad();
+    mapper.backward(dz, mapper_work);
+    adam.step(params);
+    return loss;
+  };
+  loop.validate = [&](double train_loss) {
+    vp = val.windows ? validation_loss(mapper, *ae.model, val, ae.norm, t) : LossParts{train_loss, 0};
+    return vp.total(t.constraint_loss);
+  };
+  loop.save_best = [&](const EpochRecord& e) {
+    r.best_validation_mse = vp.mse;
+    r.best_validation_constraint = vp.constraint;
+    nlohmann::json info = t.info;
+    info["epoch"] = e.epoch;
+    info["validation_loss"] = e.validation;
+    if (constrained) info["validation_parts"] = {{"mse", vp.mse}, {"constraint", vp.constraint}};
+    info["windows"] = {{"train", train.windows}, {"validation", val.windows}};
+    save_control_mapper(t.out, mapper, t.autoencoder, info);
+  };
+  const int steps = (train.windows + t.batch - 1) / t.batch;
+  loop.end_epoch = [&](const EpochRecord& e) {
     char row[200];
-    std::snprintf(row, sizeof row, "%d,%.6g,%.6g,%.1f,%.1f,%.6g,%.6g\n", epoch + 1, sum / steps, v,
-                  std::chrono::duration<double>(Clock::now() - start).count(), train.windows / secs, sum_constraint / steps, vp.constraint);
+    std::snprintf(row, sizeof row, "%d,%.6g,%.6g,%.1f,%.1f,%.6g,%.6g\n", e.epoch, e.train_loss, e.validation, e.seconds,
+                  e.windows_per_second, sum_constraint / steps, vp.constraint);
     csv += row;
     write_file_atomic(csv_path, csv);
-    if (constrained)
-      std::snprintf(row, sizeof row, "train %.4f (costs %.3f)  val %.4f (costs %.3f)  best %.4f @%d  %.0f win/s", sum / steps,
-                    sum_constraint / steps, v, vp.constraint, best, r.best_epoch, train.windows / secs);
-    else
-      std::snprintf(row, sizeof row, "train %.4f  val %.4f  best %.4f @%d  %.0f win/s", sum / steps, v, best, r.best_epoch,
-                    train.windows / secs);
-    progress.set_status(row);
-    progress.advance();
-    if (stale >= t.patience) {
-      progress.finish();
-      log_info("early stop: validation loss has not improved for " + std::to_string(t.patience) + " epochs");
-      break;
-    }
-  }
-  progress.finish();
-  r.best_validation = best;
-  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  r.windows_per_second = train_seconds > 0 ? double(trained) / train_seconds : 0;
+  };
+  loop.status = [&](const EpochRecord& e) -> std::string {
+    if (!constrained) return "";
+    char row[200];
+    std::snprintf(row, sizeof row, "train %.4f (costs %.3f)  val %.4f (costs %.3f)  best %.4f @%d  %.0f win/s", e.train_loss,
+                  sum_constraint / steps, e.validation, vp.constraint, e.state->best, e.state->best_epoch, e.windows_per_second);
+    return row;
+  };
+  LoopResult done = run_training_loop(loop, rng);
+  r.epochs_run = done.epochs_run;
+  r.best_epoch = done.state.best_epoch;
+  r.best_validation = done.state.best;
+  r.seconds = done.seconds;
+  r.windows_per_second = done.windows_per_second;
   return r;
 }
 

@@ -4,12 +4,26 @@
 #include "core/safetensors.h"
 #include "motion/features.h"
 #include "synth/model_registry.h"
+#include "synth/weights_file.h"
 
 namespace strider {
 
 namespace {
 
 constexpr const char* kFormat = "strider-model-1";
+
+SafeTensors pack(Autoencoder& model, const Normalization& norm, const nlohmann::json& info) {
+  SafeTensors st = weights_tensors(kFormat, model.params(), model.config(), info);
+  st.tensors["norm.mean"] = st_float32(norm.mean, {kFeatures});
+  st.tensors["norm.std"] = st_float32(norm.std, {kFeatures});
+  return st;
+}
+
+void unpack(const SafeTensors& st, Autoencoder& model, Normalization& norm, const std::string& ctx) {
+  read_params(st, model.params(), ctx);
+  norm.mean = st.floats("norm.mean", ctx, {kFeatures});
+  norm.std = st.floats("norm.std", ctx, {kFeatures});
+}
 
 void put(SafeTensors& st, const std::string& name, const nn::Matrix<float>& m, const std::vector<int64_t>& shape) {
   st.tensors[name] = st_float32(m.data(), shape);
@@ -18,30 +32,6 @@ void put(SafeTensors& st, const std::string& name, const nn::Matrix<float>& m, c
 void take(const SafeTensors& st, const std::string& name, nn::Matrix<float>& m, const std::vector<int64_t>& shape, const std::string& ctx) {
   std::vector<float> v = st.floats(name, ctx, shape);
   std::copy(v.begin(), v.end(), m.data());
-}
-
-SafeTensors pack(Autoencoder& model, const Normalization& norm) {
-  SafeTensors st;
-  for (auto* p : model.params()) put(st, p->name, p->value, p->shape());
-  st.tensors["norm.mean"] = st_float32(norm.mean, {kFeatures});
-  st.tensors["norm.std"] = st_float32(norm.std, {kFeatures});
-  st.metadata["format"] = kFormat;
-  st.metadata["config"] = model.config().dump();
-  return st;
-}
-
-void unpack(const SafeTensors& st, Autoencoder& model, Normalization& norm, const std::string& ctx) {
-  for (auto* p : model.params()) take(st, p->name, p->value, p->shape(), ctx);
-  norm.mean = st.floats("norm.mean", ctx, {kFeatures});
-  norm.std = st.floats("norm.std", ctx, {kFeatures});
-}
-
-nlohmann::json parse_meta(const SafeTensors& st, const std::string& key, const std::string& ctx) {
-  try {
-    return nlohmann::json::parse(st.meta(key, ctx));
-  } catch (const nlohmann::json::exception& e) {
-    fail(Where{ctx, 0, "__metadata__." + key}, std::string("invalid JSON: ") + e.what());
-  }
 }
 
 }  // namespace
@@ -53,26 +43,21 @@ bool is_autoencoder_file(const std::filesystem::path& path) {
 }
 
 void save_model(const std::filesystem::path& path, Autoencoder& model, const Normalization& norm, const nlohmann::json& info) {
-  SafeTensors st = pack(model, norm);
-  st.metadata["info"] = info.dump();
-  write_safetensors(path, st);
+  write_safetensors(path, pack(model, norm, info));
 }
 
 ModelFile load_model(const std::filesystem::path& path) {
   const std::string ctx = path.string();
-  SafeTensors st = read_safetensors(path);
-  auto it = st.metadata.find("format");
-  if (it == st.metadata.end() || it->second != kFormat)
-    fail(Where{ctx, 0, "__metadata__.format"}, std::string("expected \"") + kFormat + "\" (a strider weights file)");
+  SafeTensors st = read_weights_file(path, kFormat, "a strider autoencoder weights file");
   ModelFile mf;
-  mf.model = make_autoencoder(parse_meta(st, "config", ctx), ctx);
+  mf.model = make_autoencoder(metadata_json(st, "config", ctx), ctx);
   unpack(st, *mf.model, mf.norm, ctx);
-  mf.info = st.metadata.count("info") ? parse_meta(st, "info", ctx) : nlohmann::json::object();
+  mf.info = metadata_json(st, "info", ctx, true);
   return mf;
 }
 
 void save_checkpoint(const std::filesystem::path& path, Autoencoder& model, const Normalization& norm, const nlohmann::json& state) {
-  SafeTensors st = pack(model, norm);
+  SafeTensors st = pack(model, norm, nullptr);
   for (auto* p : model.params()) {
     put(st, "adam.m." + p->name, p->m, p->shape());
     put(st, "adam.v." + p->name, p->v, p->shape());
@@ -84,7 +69,7 @@ void save_checkpoint(const std::filesystem::path& path, Autoencoder& model, cons
 nlohmann::json load_checkpoint(const std::filesystem::path& path, Autoencoder& model, Normalization& norm) {
   const std::string ctx = path.string();
   SafeTensors st = read_safetensors(path);
-  nlohmann::json config = parse_meta(st, "config", ctx);
+  nlohmann::json config = metadata_json(st, "config", ctx);
   if (config != model.config())
     fail(Where{ctx, 0, "__metadata__.config"},
          "checkpoint was trained with " + config.dump() + ", not the requested " + model.config().dump());
@@ -93,7 +78,7 @@ nlohmann::json load_checkpoint(const std::filesystem::path& path, Autoencoder& m
     take(st, "adam.m." + p->name, p->m, p->shape(), ctx);
     take(st, "adam.v." + p->name, p->v, p->shape(), ctx);
   }
-  return parse_meta(st, "state", ctx);
+  return metadata_json(st, "state", ctx);
 }
 
 }  // namespace strider

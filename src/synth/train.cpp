@@ -14,14 +14,11 @@
 #include "nn/loss.h"
 #include "synth/model_file.h"
 #include "synth/model_registry.h"
+#include "synth/training_loop.h"
 
 namespace strider {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string rng_state(const std::mt19937_64& rng) {
   std::ostringstream s;
@@ -71,22 +68,21 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
   csv.replace_extension(".csv");
 
   std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 1);
-  int first_epoch = 0, best_epoch = 0, stale = 0;
-  double best = INFINITY;
+  LoopState resumed;
   nlohmann::json log_rows = nlohmann::json::array();
   if (o.resume) {
     std::error_code ec;
     if (!std::filesystem::exists(ckpt, ec)) fail(Where{ckpt.string(), 0, "train.resume"}, "no checkpoint to resume from");
     Normalization saved;
     nlohmann::json st = load_checkpoint(ckpt, *model, saved);
-    first_epoch = st.at("epoch").get<int>();
-    best = st.at("best").get<double>();
-    best_epoch = st.at("best_epoch").get<int>();
-    stale = st.at("stale").get<int>();
+    resumed.epoch = st.at("epoch").get<int>();
+    resumed.best = st.at("best").get<double>();
+    resumed.best_epoch = st.at("best_epoch").get<int>();
+    resumed.stale = st.at("stale").get<int>();
     adam.set_steps(st.at("steps").get<long>());
     std::istringstream(st.at("rng").get<std::string>()) >> rng;
     log_rows = st.at("log");
-    log_info("resuming " + ckpt.string() + " after epoch " + std::to_string(first_epoch));
+    log_info("resuming " + ckpt.string() + " after epoch " + std::to_string(resumed.epoch));
   }
 
   // Mirrored copies are made once; each window picks one of the two per epoch.
@@ -99,89 +95,66 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
   }
 
   const int n = train.count();
-  const int steps_per_epoch = (n + o.batch - 1) / o.batch;
   TrainResult result;
   result.parameters = model->parameter_count();
   log_info("training " + model->kind() + " (" + std::to_string(result.parameters) + " parameters) on " + std::to_string(n) + " windows" +
            (o.mirror ? " + mirrors" : "") + ", validating on " + std::to_string(validation.count()) + "; epochs " +
-           std::to_string(first_epoch + 1) + ".." + std::to_string(o.epochs));
-  auto start = Clock::now();
-  double train_seconds = 0;
-  int64_t trained_windows = 0;
-  Progress progress("epoch", o.epochs - first_epoch, "epochs");
-  MatrixF x, target, z, y, dy, dz;
-  std::vector<int> order(static_cast<size_t>(n));
+           std::to_string(resumed.epoch + 1) + ".." + std::to_string(o.epochs));
+  MatrixF x, z, y, dy, dz;
   std::vector<uint8_t> flip(static_cast<size_t>(n));
-  for (int epoch = first_epoch; epoch < o.epochs; ++epoch) {
-    auto epoch_start = Clock::now();
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), rng);
+  TrainingLoop loop;
+  loop.epochs = o.epochs;
+  loop.patience = o.patience;
+  loop.batch = o.batch;
+  loop.windows = n;
+  loop.begin_epoch = [&] {
     for (auto& f : flip) f = o.mirror ? uint8_t(rng() & 1u) : 0;
-    double loss_sum = 0;
-    for (int s = 0; s < steps_per_epoch; ++s) {
-      size_t first = size_t(s) * size_t(o.batch);
-      int count = int(std::min<size_t>(size_t(o.batch), size_t(n) - first));
-      x.resize(Eigen::Index(count) * train.length, kFeatures);
-      for (int i = 0; i < count; ++i) {
-        int w = order[first + size_t(i)];
-        const MatrixF& src = flip[size_t(w)] ? mirrored : train.data;
-        x.middleRows(Eigen::Index(i) * train.length, train.length) = src.middleRows(Eigen::Index(w) * train.length, train.length);
-      }
-      model->zero_grad();
-      model->encode(x, count, z, *work, &rng);
-      model->decode(z, count, y, *work, &rng);
-      float loss = nn::mse_loss(y, x, dy);
-      model->decode_backward(dy, count, dz, *work);
-      model->encode_backward(dz, count, *work);
-      loss += model->regularize();
-      if (!std::isfinite(loss)) fail(Where{ctx, 0, "train.lr"}, "training diverged (loss is not finite); lower the learning rate");
-      adam.step(params);
-      loss_sum += loss;
-      trained_windows += count;
+  };
+  loop.step = [&](const std::vector<int>& order, size_t first, int count) {
+    x.resize(Eigen::Index(count) * train.length, kFeatures);
+    for (int i = 0; i < count; ++i) {
+      int w = order[first + size_t(i)];
+      const MatrixF& src = flip[size_t(w)] ? mirrored : train.data;
+      x.middleRows(Eigen::Index(i) * train.length, train.length) = src.middleRows(Eigen::Index(w) * train.length, train.length);
     }
-    double epoch_train_seconds = seconds_since(epoch_start);
-    train_seconds += epoch_train_seconds;
-    double train_loss = loss_sum / steps_per_epoch;
-    double val = validation.count() ? reconstruction_loss(*model, validation) : train_loss;
-    bool improved = val < best;
-    if (improved) {
-      best = val;
-      best_epoch = epoch + 1;
-      stale = 0;
-      nlohmann::json info = o.info;
-      info["epoch"] = best_epoch;
-      info["validation_loss"] = best;
-      save_model(o.out, *model, norm, info);
-    } else {
-      ++stale;
-    }
-    log_rows.push_back({{"epoch", epoch + 1},
-                        {"train", train_loss},
-                        {"validation", val},
+    model->zero_grad();
+    model->encode(x, count, z, *work, &rng);
+    model->decode(z, count, y, *work, &rng);
+    float loss = nn::mse_loss(y, x, dy);
+    model->decode_backward(dy, count, dz, *work);
+    model->encode_backward(dz, count, *work);
+    loss += model->regularize();
+    if (!std::isfinite(loss)) fail(Where{ctx, 0, "train.lr"}, "training diverged (loss is not finite); lower the learning rate");
+    adam.step(params);
+    return double(loss);
+  };
+  loop.validate = [&](double train_loss) { return validation.count() ? reconstruction_loss(*model, validation) : train_loss; };
+  loop.save_best = [&](const EpochRecord& r) {
+    nlohmann::json info = o.info;
+    info["epoch"] = r.epoch;
+    info["validation_loss"] = r.validation;
+    save_model(o.out, *model, norm, info);
+  };
+  loop.end_epoch = [&](const EpochRecord& r) {
+    log_rows.push_back({{"epoch", r.epoch},
+                        {"train", r.train_loss},
+                        {"validation", r.validation},
                         {"lr", o.lr},
-                        {"seconds", seconds_since(start)},
-                        {"wps", double(n) / epoch_train_seconds}});
+                        {"seconds", r.seconds},
+                        {"wps", r.windows_per_second}});
     write_log(csv, log_rows);
-    nlohmann::json state = {{"epoch", epoch + 1},    {"best", best},          {"best_epoch", best_epoch}, {"stale", stale},
-                            {"steps", adam.steps()}, {"rng", rng_state(rng)}, {"log", log_rows}};
+    const LoopState& s = *r.state;
+    nlohmann::json state = {{"epoch", s.epoch}, {"best", s.best},        {"best_epoch", s.best_epoch},
+                            {"stale", s.stale}, {"steps", adam.steps()}, {"rng", rng_state(rng)},
+                            {"log", log_rows}};
     save_checkpoint(ckpt, *model, norm, state);
-    char status[160];
-    std::snprintf(status, sizeof status, "train %.4f  val %.4f  best %.4f @%d  %.0f win/s", train_loss, val, best, best_epoch,
-                  n / epoch_train_seconds);
-    progress.set_status(status);
-    progress.advance();
-    result.epochs_run = epoch + 1;
-    if (stale >= o.patience) {
-      progress.finish();
-      log_info("early stop: validation loss has not improved for " + std::to_string(o.patience) + " epochs");
-      break;
-    }
-  }
-  progress.finish();
-  result.best_epoch = best_epoch;
-  result.best_validation = best;
-  result.seconds = seconds_since(start);
-  result.windows_per_second = train_seconds > 0 ? double(trained_windows) / train_seconds : 0;
+  };
+  LoopResult done = run_training_loop(loop, rng, resumed);
+  result.epochs_run = done.epochs_run;
+  result.best_epoch = done.state.best_epoch;
+  result.best_validation = done.state.best;
+  result.seconds = done.seconds;
+  result.windows_per_second = done.windows_per_second;
   return result;
 }
 
