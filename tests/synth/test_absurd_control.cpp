@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/log.h"
+#include "synth/model_registry.h"
 #include "synth/synthesizer.h"
 #include "test_support.h"
 
@@ -78,7 +79,10 @@ void expect_human(const Features& f, const std::array<double, kJoints>& walk_bon
 TEST(AbsurdControl, EverySynthesizerKeepsAHumanBody) {
   std::error_code ec;
   if (!std::filesystem::exists(kRoot / "models" / "footsteps.safetensors", ec)) GTEST_SKIP() << "no shipped weights";
-  std::vector<std::string> kinds = {"tae", "convae"};
+  std::vector<std::string> kinds;  // every registered kind with shipped weights
+  for (const ModelKind& k : model_kinds())
+    if (std::filesystem::exists(mapper_path(kRoot / "models", k.name), ec)) kinds.push_back(k.name);
+  EXPECT_GE(kinds.size(), 3u) << "tae, convae and ffae are shipped";
   auto cmu = test::cmu_dir();
   if (!cmu.empty()) kinds.push_back("nn");
   else std::fprintf(stderr, "AbsurdControl: ../shared/mocap/cmu not found, motion matching not swept\n");
