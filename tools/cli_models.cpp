@@ -305,13 +305,14 @@ void run_eval(const EvalArgs& a) {
       if (e.path().extension() == ".safetensors" && n.find(".ckpt.") == std::string::npos && is_autoencoder_file(e.path()))
         files.push_back(e.path());
     }
-    // Baselines first (the ConvAE), then the others, as in the thesis's table.
-    auto baseline = [](const std::filesystem::path& p) {
-      for (const ModelKind& k : model_kinds())
-        if (k.baseline && p.stem().string().rfind(k.name, 0) == 0) return true;
-      return false;
+    // Baselines first (the ConvAE), as in the thesis's table, then the registry's order.
+    auto rank = [](const std::filesystem::path& p) {
+      const std::vector<ModelKind>& kinds = model_kinds();
+      for (size_t i = 0; i < kinds.size(); ++i)
+        if (p.stem().string().rfind(kinds[i].name, 0) == 0) return int(i) - (kinds[i].baseline ? 1000 : 0);
+      return int(kinds.size());
     };
-    std::sort(files.begin(), files.end(), [&](auto& x, auto& y) { return baseline(x) != baseline(y) ? baseline(x) : x < y; });
+    std::sort(files.begin(), files.end(), [&](auto& x, auto& y) { return rank(x) != rank(y) ? rank(x) < rank(y) : x < y; });
     if (files.empty() && a.synthesis != "only")
       fail(Where{a.models, 0, "--models"}, "no autoencoder weights (.safetensors) in this folder");
   }

@@ -51,7 +51,8 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
   // Reconstruction (models/README.md "Evaluation").
   const auto recon = test::read_csv_table(dir / "eval" / "eval.csv");
   for (const Floor& f : {Floor{"tae", "mpjpe_cm", 1.370, 1.45}, Floor{"convae", "mpjpe_cm", 2.446, 2.60},
-                         Floor{"tae", "skate_ratio", 0.138, 0.15}, Floor{"convae", "skate_ratio", 0.236, 0.26}})
+                         Floor{"tae", "skate_ratio", 0.138, 0.15}, Floor{"convae", "skate_ratio", 0.236, 0.26},
+                         Floor{"ffae", "mpjpe_cm", 1.175, 1.25}, Floor{"ffae", "skate_ratio", 0.152, 0.165}})
     check(recon, f);
   // Control → motion (models/README.md, the synthesizer table).
   const auto synth = test::read_csv_table(dir / "eval" / "synthesis.csv");
@@ -62,7 +63,9 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
         Floor{"tae", "turn_rmse_deg_s", 4.8, 5.5}, Floor{"tae", "seam_accel_ratio", 0.942, 1.1}, Floor{"convae", "mpjpe_cm", 14.64, 15.4},
         Floor{"convae", "skate_ratio", 0.676, 0.72}, Floor{"convae", "feet_down", 0.286, 0.26, true},
         Floor{"convae+lock", "skate_ratio", 0.044, 0.05}, Floor{"convae", "sideways_rmse_cm_s", 4.1, 4.8},
-        Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn+lock", "skate_ratio", 0.025, 0.03}})
+        Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn+lock", "skate_ratio", 0.025, 0.03},
+        Floor{"ffae", "mpjpe_cm", 15.14, 15.9}, Floor{"ffae", "skate_ratio", 0.503, 0.54}, Floor{"ffae", "feet_down", 0.298, 0.27, true},
+        Floor{"ffae+lock", "skate_ratio", 0.038, 0.045}, Floor{"ffae", "sideways_rmse_cm_s", 3.9, 4.6}})
     check(synth, f);
 }
 
