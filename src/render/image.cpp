@@ -12,11 +12,9 @@ float filmic(float x) {
   return std::clamp((x * (a * x + b)) / (x * (c * x + d) + e), 0.0f, 1.0f);
 }
 
-float srgb_encode(float v) {
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
 }  // namespace
+
+float srgb_encode(float v) { return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f; }
 
 std::vector<uint8_t> to_srgb8(const Image& image, float exposure) {
   std::vector<uint8_t> out(image.rgb.size());

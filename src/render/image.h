@@ -19,5 +19,7 @@ struct Image {
 
 // Tone maps (exposure, then a filmic shoulder) and encodes to sRGB bytes, RGB interleaved.
 std::vector<uint8_t> to_srgb8(const Image& image, float exposure = 1.0f);
+// The sRGB transfer function of a linear value in [0, 1] (the one place it is written).
+float srgb_encode(float linear);
 
 }  // namespace strider

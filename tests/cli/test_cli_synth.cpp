@@ -11,6 +11,8 @@
 #include "motion/bvh.h"
 #include "motion/features.h"
 #include "motion/load.h"
+#include "synth/model_registry.h"
+#include "synth/synthesizer.h"
 #include "test_support.h"
 
 using namespace strider;
@@ -44,7 +46,7 @@ Features features_of(const std::filesystem::path& npz) {
 
 TEST(CliSynth, DemoWalksTurnsAndStopsAsTheScriptSays) {
   test::ScratchDir dir;
-  for (const char* model : {"tae", "convae"}) {
+  for (const char* model : {"tae", "convae", "ffae"}) {
     std::string out;
     auto npz = dir / (std::string(model) + ".npz");
     ASSERT_EQ(test::run_strider(
@@ -150,8 +152,14 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
   std::string csv = read_file(dir / "synthesis.csv");
   EXPECT_EQ(csv.rfind("synthesizer,mpjpe_cm,", 0), 0u);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10)
-      << "header, ground truth, both pipelines unconstrained, constrained and locked, motion matching and locked";
+  // Every registered kind with shipped weights is evaluated (tae, convae, ffae).
+  std::vector<std::string> kinds;
+  for (const ModelKind& k : model_kinds())
+    if (std::filesystem::exists(mapper_path(kRoot / "models", k.name))) kinds.push_back(k.name);
+  ASSERT_GE(kinds.size(), 3u);
+  const long per_clip = 3 * long(kinds.size()) + 2;  // each pipeline unconstrained, constrained and locked; motion matching and locked
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2 + per_clip) << "header, ground truth and the synthesizers' rows";
+  EXPECT_NE(csv.find("\nffae,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\ntae+lock,"), std::string::npos) << csv;
   // The refinement makes the body follow its root: the constrained rows'
   // sideways and forward RMSE are well below the raw rows' (measured on the
@@ -171,21 +179,21 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
     return std::stod(line.substr(0, line.find(',')));
   };
   ASSERT_NE(header.find(",sideways_rmse_cm_s,forward_rmse_cm_s,"), std::string::npos) << header;
-  for (const char* kind : {"tae", "convae"})
+  for (const std::string& kind : kinds)
     for (const char* name : {"sideways_rmse_cm_s", "forward_rmse_cm_s"})
       EXPECT_LT(column(kind, name), 0.7 * column(std::string(kind) + "-raw", name)) << kind << " " << name;
   // The refinement does not keep planted feet still by lifting them out of
   // the skating measure: the share of foot frames below 5 cm stays within
   // 0.05 of the raw pipeline's or above it (measured 0.329 → 0.365 and
   // 0.246 → 0.291; ground truth 0.316).
-  for (const char* kind : {"tae", "convae"})
+  for (const std::string& kind : kinds)
     EXPECT_GT(column(kind, "feet_down"), column(std::string(kind) + "-raw", "feet_down") - 0.05) << kind;
   EXPECT_TRUE(std::filesystem::exists(dir / "synthesis_control.png"));
   // One row per clip and synthesizer, ground truth included.
   std::string clips = read_file(dir / "synthesis_clips.csv");
   EXPECT_EQ(clips.rfind("clip,synthesizer,mpjpe_cm,", 0), 0u);
   long rows = std::count(clips.begin(), clips.end(), '\n') - 1;
-  EXPECT_EQ(rows % 9, 0) << "ground truth and eight synthesizer rows per clip\n" << clips;
-  EXPECT_GE(rows, 9 * 10) << "at least ten clips";
+  EXPECT_EQ(rows % (per_clip + 1), 0) << "ground truth and the synthesizers' rows per clip\n" << clips;
+  EXPECT_GE(rows, (per_clip + 1) * 10) << "at least ten clips";
   EXPECT_NE(clips.find(",tae-raw,"), std::string::npos);
 }
