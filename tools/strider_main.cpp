@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   std::string frames_spec, size_spec = "640x360", camera = "follow";
   std::string out_dir;
   auto* view_cmd =
-      app.add_subcommand("view", "render a clip as a ray-traced skeleton (or, with --body, a fitted body): frames and strip.png");
+      app.add_subcommand("view", "render a clip as a ray-traced skeleton (or, with --body, a fitted body), a one-subject shot: frames/, strip.png, shot.json");
   add_motion_args(view_cmd, view_args);
   view_cmd->add_option("-o,--out", out_dir, "output folder (default renders/<clip name>/)");
   view_cmd->add_option("--fps", view.fps, "rendered frames per second of motion (motion is 60 fps)")->default_val(30);

@@ -12,11 +12,13 @@
 // file, the line and the key.
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "control/control_signal.h"
+#include "motion/joints.h"
 #include "render/scene.h"
 
 namespace strider {
@@ -36,9 +38,10 @@ struct SubjectSpec {
   std::string label;                // panel and strip label
   Colour colour{0.7f, 0.5f, 0.4f};  // linear albedo
   ShowMode show = ShowMode::Mesh;
-  std::filesystem::path body;                // body .npz (default: smpl/strider_neutral.npz)
-  std::optional<std::vector<double>> betas;  // fixed shape; default: fitted to the motion's bone lengths
-  std::filesystem::path file;                // truth: the clip (default: the replayed clip); motion: required
+  std::filesystem::path body;                 // body .npz (default: smpl/strider_neutral.npz)
+  std::optional<std::vector<double>> betas;   // fixed shape; default: fitted to the motion's bone lengths
+  std::filesystem::path file;                 // truth: the clip (default: the replayed clip); motion: required
+  std::shared_ptr<const JointMotion> motion;  // a motion already in memory, used instead of reading `file` (strider view)
   bool lock_feet = true;
   bool constrain = true;              // model kinds: constrained latent refinement (synth/synthesize.h)
   std::optional<PanelCamera> camera;  // this panel's camera (default: the layout's)

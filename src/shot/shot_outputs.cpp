@@ -31,6 +31,7 @@ RenderSettings still_settings(const RenderSettings& frames) {
 // file is written while the next frame traces.
 class FramesWriter : public ShotWriter {
  public:
+  bool wants_frames() const override { return true; }
   void frame(const ShotCanvas& c, size_t index, Picture& picture) override {
     if (pending_.valid()) pending_.get();
     pending_ = std::async(std::launch::async, [path = c.frame_dir / numbered("frame_%05zu.png", index), pic = std::move(picture)] {
@@ -51,6 +52,7 @@ class FramesWriter : public ShotWriter {
 class ExrWriter : public ShotWriter {
  public:
   bool wants_aovs() const override { return true; }
+  bool wants_frames() const override { return true; }
   void panel(const ShotCanvas& c, size_t index, int panel, const Image& image, const AovImage* aovs) override {
     const std::filesystem::path folder = c.dir / "exr" / c.panels[size_t(panel)].slug;
     ensure_directory(folder);
@@ -73,7 +75,11 @@ class StripWriter : public ShotWriter {
       row.label = panel.label;
       for (int i : strip_index) {
         const int f = c.frames[size_t(i)];
-        c.scenes[p]->update(panel_scene(c.prepared, c.geometry, panel.subjects, panel.offsets, f));
+        SceneDesc desc = panel_scene(c.prepared, c.geometry, panel.subjects, panel.offsets, f);
+        if (c.scenes[p])
+          c.scenes[p]->update(std::move(desc));
+        else
+          c.scenes[p] = std::make_unique<EmbreeScene>(desc);
         row.pictures.push_back(to_picture(render_image(*c.scenes[p], panel.cameras[size_t(f)], still, uint32_t(f)), c.settings.exposure));
       }
       if (panel.subjects.size() == 1) srgb8_of(c.prepared.subjects[size_t(panel.subjects[0])].spec.colour, row.swatch);

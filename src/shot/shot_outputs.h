@@ -28,7 +28,7 @@ struct ShotCanvas {
   const PreparedSubjects& prepared;
   const ShotGeometry& geometry;
   const std::vector<Panel>& panels;
-  std::vector<std::unique_ptr<EmbreeScene>>& scenes;  // one per panel, kept for the stills
+  std::vector<std::unique_ptr<EmbreeScene>>& scenes;  // one per panel, kept for the stills (null until first traced)
   const std::vector<int>& frames;                     // the timeline frames rendered
   RenderSettings settings;                            // the frames' settings
   std::filesystem::path dir;                          // OUT_ROOT/NAME
@@ -43,6 +43,7 @@ class ShotWriter {
   virtual ~ShotWriter() = default;
   virtual WriterStage stage() const { return WriterStage::Write; }
   virtual bool wants_aovs() const { return false; }
+  virtual bool wants_frames() const { return false; }  // needs every frame traced (else it only finishes)
   // Output frame `index` (timeline frame `frame`) of panel `panel`, traced.
   virtual void panel(const ShotCanvas&, size_t /*index*/, int /*panel*/, const Image& /*image*/, const AovImage* /*aovs*/) {}
   // Output frame `index`: every panel, labelled, side by side. The frames

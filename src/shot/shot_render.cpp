@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "compose/picture.h"
 #include "compose/video.h"
@@ -43,7 +44,7 @@ std::vector<int> shot_frames(const ShotSpec& shot, int timeline_frames) {
 ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
   const auto start = Clock::now();
   ShotResult r;
-  r.dir = o.out_root / shot.name;
+  r.dir = o.dir.empty() ? o.out_root / shot.name : o.dir;
   if (!shot.output.video.empty() && find_ffmpeg().empty())
     fail(Where{shot.file.string(), 0, "output.video"},
          "ffmpeg is not on PATH (Debian: apt-get install ffmpeg); install it or set video = []");
@@ -57,6 +58,7 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
   std::vector<Panel> panels = make_panels(shot, prepared, frames.front(), frames.back());
   t.prepare = since(t0);
   r.frames = int(frames.size());
+  for (const SubjectMotion& s : prepared.subjects) r.fits.push_back({s.fit.mean_error_m, s.fit.max_error_m});
   r.panels = int(panels.size());
 
   RenderSettings settings;
@@ -76,9 +78,12 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
                     settings, r.dir,    shot.output.frames ? r.dir / "frames" : r.dir / (".frames-tmp-" + std::to_string(::getpid()))};
   if (shot.output.frames || !shot.output.video.empty()) ensure_directory(canvas.frame_dir);
   const bool aovs_wanted = std::any_of(writers.begin(), writers.end(), [](auto& w) { return w->wants_aovs(); });
+  // Only stills wanted (a strip, a sequence): they trace their own frames.
+  const bool trace_frames = std::any_of(writers.begin(), writers.end(), [](auto& w) { return w->wants_frames(); });
 
-  Progress progress("shot " + shot.name, int64_t(frames.size()) * P, "panels");
-  for (size_t k = 0; k < frames.size(); ++k) {
+  std::optional<Progress> progress;
+  if (trace_frames) progress.emplace("shot " + shot.name, int64_t(frames.size()) * P, "panels");
+  for (size_t k = 0; trace_frames && k < frames.size(); ++k) {
     const int f = frames[k];
     Picture frame_pic(rows ? W : W * P, rows ? H * P : H, 0);
     for (int p = 0; p < P; ++p) {
@@ -104,7 +109,7 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
       draw_labels(pic, prepared, panel.subjects);
       paste(frame_pic, pic, rows ? 0 : p * W, rows ? p * H : 0);
       t.write += since(tw);
-      progress.advance();
+      progress->advance();
     }
     auto tw = Clock::now();
     char time_text[32];
@@ -115,7 +120,7 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
     for (auto& w : writers) w->frame(canvas, k, frame_pic);
     t.write += since(tw);
   }
-  progress.finish();
+  if (progress) progress->finish();
   for (auto& w : writers) {
     auto tw = Clock::now();
     for (auto& out : w->finish(canvas)) r.outputs.push_back(out);

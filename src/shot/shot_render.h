@@ -19,6 +19,7 @@ namespace strider {
 
 struct RenderShotOptions {
   std::filesystem::path out_root = "renders";
+  std::filesystem::path dir;  // the shot's folder; default OUT_ROOT/NAME
   ShotPaths paths = default_shot_paths();
 };
 
@@ -40,6 +41,10 @@ struct ShotResult {
   int frames = 0, panels = 0;
   ShotTimings timings;
   std::vector<std::filesystem::path> outputs;  // relative to dir
+  struct Fit {
+    double mean_m = 0, max_m = 0;  // fitted body joints against the motion's (0 without a body)
+  };
+  std::vector<Fit> fits;  // per subject
 };
 
 ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& options = {});

@@ -76,7 +76,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
     auto t0 = std::chrono::steady_clock::now();
     const std::string& kind = spec.kind;
     if (shows_clip(kind)) {
-      s.motion = load_any_motion(spec.file);
+      s.motion = spec.motion ? *spec.motion : load_any_motion(spec.file);
       if (std::abs(s.motion.fps - 60) > 1e-6) fail({spec.file.string()}, "expected a 60 fps motion");
     } else {
       std::shared_ptr<const Synthesizer> synth = cached_synthesizer(kind, paths);

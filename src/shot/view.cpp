@@ -3,19 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <memory>
 
-#include "body/fit.h"
-#include "compose/picture.h"
-#include "compose/strip.h"
 #include "core/error.h"
-#include "core/files.h"
-#include "core/log.h"
-#include "motion/contacts.h"
-#include "motion/foot_lock.h"
-#include "shot/body_scene.h"
-#include "shot/skeleton_scene.h"
+#include "motion/features.h"
+#include "motion/replay_control.h"
+#include "shot/shot_render.h"
 
 namespace strider {
 
@@ -34,94 +26,57 @@ std::vector<int> view_frames(const JointMotion& m, const ViewOptions& o) {
   return out;
 }
 
-ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
-  auto start = std::chrono::steady_clock::now();
-  std::vector<int> frames = view_frames(m, o);
+ShotSpec view_shot(const JointMotion& m, const ViewOptions& o) {
+  const std::vector<int> frames = view_frames(m, o);
   if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
     fail({"", 0, "view.size"}, "expected a size between 16x16 and 8192x8192");
   if (o.spp < 1 || o.spp > 4096) fail({"", 0, "view.spp"}, "expected 1 to 4096 samples per pixel");
-  std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::path("renders") / m.name : o.out_dir;
+  ShotSpec shot;
+  shot.file = m.source;
+  shot.name = m.name;
+  // The clip's own control, as a shot replaying it has: its path is drawn light on the ground.
+  if (m.frames() >= 2) shot.control = control_of_features(compute_features(m));
+  SubjectSpec s;
+  s.kind = "motion";
+  s.label = m.name;
+  s.colour = {0.62f, 0.5f, 0.42f};
+  s.file = m.source;
+  s.motion = std::make_shared<const JointMotion>(m);
+  s.show = o.body.empty() ? ShowMode::Skeleton : ShowMode::Mesh;
+  if (!o.body.empty()) s.body = o.body;
+  s.lock_feet = !o.body.empty() && o.lock_feet;  // feet are locked for the body fit; a skeleton shows the joints as they are
+  shot.subjects = {s};
+  shot.quality.preset = "view";
+  shot.quality.width = o.width;
+  shot.quality.height = o.height;
+  shot.quality.spp = o.spp;
+  shot.quality.ao_rays = 1;
+  shot.quality.fps = o.fps;
+  shot.layout.mode = LayoutMode::Columns;
+  shot.layout.camera = o.camera == CameraMode::Fixed ? PanelCamera::Fixed : PanelCamera::Follow;
+  shot.start_s = frames.front() / m.fps;
+  shot.end_s = o.last < 0 ? -1 : (o.last + 1) / m.fps;  // -1: to the clip's end, as a shot says it
+  shot.output.frames = o.write_frames;
+  shot.output.exr = false;
+  shot.output.strip = o.strip_frames;
+  shot.output.sequence = 0;
+  shot.output.video.clear();
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(m.source, ec)) shot.inputs.push_back(m.source);
+  return shot;
+}
 
-  RenderSettings settings;
-  settings.width = o.width;
-  settings.height = o.height;
-  settings.spp = o.spp;
-  auto contacts = detect_contacts(m);
-  std::vector<glm::vec3> path = ground_path(m);
-
-  std::vector<Camera> cameras;
-  if (o.camera == CameraMode::Follow) {
-    std::vector<glm::vec3> targets;
-    for (int f = 0; f < m.frames(); ++f) targets.emplace_back(float(m.at(f, kHips).x), 0.9f, float(m.at(f, kHips).z));
-    cameras = follow_cameras(targets, m.fps);
-  } else {
-    glm::vec3 lo(1e9f), hi(-1e9f);
-    for (int f : frames)
-      for (int j = 0; j < kJoints; ++j) {
-        glm::vec3 p(float(m.at(f, j).x), float(m.at(f, j).y), float(m.at(f, j).z));
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
-    lo.y = 0;
-    cameras.assign(size_t(m.frames()), frame_box(lo, hi, float(o.width) / float(o.height)));
-  }
-
-  // With a body: lock the feet, fit shape and poses once, skin per frame.
-  BodyModel body;
-  BodyFit fit;
-  BodyShape shape;
+ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
+  auto start = std::chrono::steady_clock::now();
+  ShotSpec shot = view_shot(m, o);
+  RenderShotOptions ro;
+  ro.dir = o.out_dir.empty() ? std::filesystem::path("renders") / m.name : o.out_dir;
+  ShotResult r = render_shot(shot, ro);
   ViewResult result;
-  if (!o.body.empty()) {
-    body = read_body_npz(o.body);
-    JointMotion targets = m;
-    if (o.lock_feet) lock_feet(targets, contacts);
-    fit = fit_body(body, targets);
-    shape = shape_body(body, fit.betas);
-    result.fit_mean_m = fit.mean_error_m;
-    result.fit_max_m = fit.max_error_m;
-  }
-
-  ensure_directory(dir);  // after every input has been read: bad input leaves nothing behind
-  std::vector<int> strip_index = evenly_spaced(0, int(frames.size()) - 1, o.strip_frames);
-  std::vector<StripPanel> panels;
-  auto in_strip = [&](size_t i) { return std::find(strip_index.begin(), strip_index.end(), int(i)) != strip_index.end(); };
-  std::unique_ptr<EmbreeScene> scene;
-  Progress progress("rendering " + m.name, int64_t(o.write_frames ? frames.size() : strip_index.size()), "frames");
-  for (size_t i = 0; i < frames.size(); ++i) {
-    if (!o.write_frames && !in_strip(i)) continue;  // --strip-only renders just the strip's frames
-    int f = frames[i];
-    SceneDesc desc = skeleton_frame_scene(m, f, contacts[size_t(f)], path);
-    if (!o.body.empty()) {
-      desc.spheres.clear();
-      desc.capsules.clear();
-      PosedBody posed;
-      pose_body(body, shape, fit.poses[size_t(f)], posed);
-      desc.meshes.push_back(body_mesh(body, posed, Colour(0.62f, 0.5f, 0.42f)));
-    }
-    // One scene for the whole clip: a body is refitted frame to frame, not rebuilt.
-    if (scene)
-      scene->update(std::move(desc));
-    else
-      scene = std::make_unique<EmbreeScene>(desc);
-    Picture pic = to_picture(render_image(*scene, cameras[size_t(f)], settings, uint32_t(f)));
-    if (o.write_frames) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%05zu.png", i);
-      write_picture(dir / name, pic);
-      ++result.frames_written;
-    }
-    if (in_strip(i)) {
-      char caption[32];
-      std::snprintf(caption, sizeof caption, "t = %.2f s", f / m.fps);
-      panels.push_back({std::move(pic), caption});
-    }
-    progress.advance();
-  }
-  progress.finish();
-  result.strip = dir / "strip.png";
-  write_picture(result.strip,
-                make_strip(panels, m.name + "  (" + std::to_string(m.frames()) + " frames at " + std::to_string(int(m.fps)) + " fps)",
-                           std::min(o.height, 240)));
+  result.frames_written = o.write_frames ? r.frames : 0;
+  result.fit_mean_m = r.fits.at(0).mean_m;
+  result.fit_max_m = r.fits.at(0).max_m;
+  result.strip = o.strip_frames > 0 ? r.dir / "strip.png" : std::filesystem::path();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

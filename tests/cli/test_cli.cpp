@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "compose/picture.h"
 #include "core/npz.h"
 #include "motion/bvh.h"
 #include "motion/pose_fit.h"
@@ -54,9 +55,12 @@ TEST(Cli, ViewWritesFramesAndStrip) {
   rc = test::run_strider(
       "view " + bvh.string() + " -o " + (dir / "r").string() + " --size 64x48 --spp 1 --frames 0:10 --fps 30 --camera fixed -q", &out);
   ASSERT_EQ(rc, 0) << out;
-  for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::filesystem::exists(dir / "r" / ("frame_0000" + std::to_string(i) + ".png"))) << i;
-  EXPECT_FALSE(std::filesystem::exists(dir / "r" / "frame_00006.png"));
+  // A one-subject shot: the same folder layout and sidecar as `strider render`.
+  for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::filesystem::exists(dir / "r" / "frames" / ("frame_0000" + std::to_string(i) + ".png"))) << i;
+  EXPECT_FALSE(std::filesystem::exists(dir / "r" / "frames" / "frame_00006.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "r" / "strip.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "r" / "shot.json"));
+  EXPECT_EQ(read_picture(dir / "r" / "frames" / "frame_00000.png").width, 64);
 }
 
 TEST(Cli, FeaturesNpzHasTheDocumentedArrays) {

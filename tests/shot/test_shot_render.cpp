@@ -10,8 +10,10 @@
 #include "compose/video.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "shot/any_motion.h"
 #include "shot/shot_render.h"
 #include "shot/shot_sidecar.h"
+#include "shot/view.h"
 #include "shot_fixtures.h"
 
 using namespace strider;
@@ -135,4 +137,32 @@ TEST(ShotRender, BadInputWritesNothing) {
   o.out_root = dir / "out";
   EXPECT_THROW(render_shot(read_shot(dir.write("bad.toml", test::tiny_shot("bad"))), o), InputError);
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "bad"));
+}
+
+// `strider view` is a one-subject shot: its frames are the ones `strider
+// render` draws for a shot that replays the clip and shows it, byte for byte.
+TEST(ShotRender, ViewIsTheOneSubjectShotOfTheClip) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  JointMotion clip = load_any_motion(dir / "walk_b.npz");
+  ViewOptions v;
+  v.out_dir = dir / "view";
+  v.width = 64, v.height = 36, v.spp = 1, v.fps = 10, v.strip_frames = 0;
+  ViewResult vr = render_view(clip, v);
+  EXPECT_EQ(vr.frames_written, 10);  // frames 0..59, every 6th
+  RenderShotOptions o;
+  o.out_root = dir / "out";
+  ShotResult r = render_shot(read_shot(dir.write("walk_b.toml",
+                                                 "replay = \"walk_b.npz\"\n[shot]\nsize = [64, 36]\nspp = 1\nfps = 10\n"
+                                                 "[[subject]]\nkind = \"motion\"\nfile = \"walk_b.npz\"\nshow = \"skeleton\"\nlabel = \"" +
+                                                     clip.name +
+                                                     "\"\ncolour = [0.62, 0.5, 0.42]\nlock_feet = false\n"
+                                                     "[output]\nstrip = 0\nsequence = 0\nvideo = []\n")),
+                             o);
+  ASSERT_EQ(r.frames, 10);
+  for (int k = 0; k < vr.frames_written; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    EXPECT_EQ(read_file(dir / "view" / "frames" / name), read_file(r.dir / "frames" / name)) << name;
+  }
 }
