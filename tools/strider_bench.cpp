@@ -22,6 +22,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/text.h"
 #include "motion/contacts.h"
 #include "motion/load.h"
 #include "render/embree_scene.h"
@@ -219,7 +220,7 @@ int main(int argc, char** argv) {
     if (*threads_cmd) return bench::bench_threads(threads_data, threads_models, threads_repeat);
     if (*synth) return bench::bench_synth(synth_script, synth_models, synth_data, std::max(synth_repeat, 1), !no_nn);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "strider-bench: error: %s\n", e.what());
+    std::fprintf(stderr, "strider-bench: error: %s\n", printable(e.what()).c_str());
     return 2;
   }
   return 0;

@@ -2,6 +2,7 @@
 // Every user error exits with status 2 and one line naming what was wrong.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <new>
 
 #include "body/amass.h"
 #include "body/fit.h"
@@ -91,8 +92,8 @@ int main(int argc, char** argv) {
   ViewOptions view;
   std::string frames_spec, size_spec = "640x360", camera = "follow";
   std::string out_dir;
-  auto* view_cmd =
-      app.add_subcommand("view", "render a clip as a ray-traced skeleton (or, with --body, a fitted body), a one-subject shot: frames/, strip.png, shot.json");
+  auto* view_cmd = app.add_subcommand(
+      "view", "render a clip as a ray-traced skeleton (or, with --body, a fitted body), a one-subject shot: frames/, strip.png, shot.json");
   add_motion_args(view_cmd, view_args);
   view_cmd->add_option("-o,--out", out_dir, "output folder (default renders/<clip name>/)");
   view_cmd->add_option("--fps", view.fps, "rendered frames per second of motion (motion is 60 fps)")->default_val(30);
@@ -140,6 +141,27 @@ int main(int argc, char** argv) {
   auto run_body_command = cli::add_body_commands(app);
   auto run_render_command = cli::add_render_commands(app);
 
+  // An unknown command is named (CLI11 would only say that one is required).
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--threads") {
+      ++i;
+      continue;
+    }
+    if (arg.empty() || arg[0] == '-') continue;
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->check_name(arg);
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "strider: error: unknown command '%s' (commands: %s; tools/strider --help)\n", printable(arg, 60).c_str(),
+                   names.c_str());
+      return 2;
+    }
+    break;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -196,14 +218,18 @@ int main(int argc, char** argv) {
       log_info(buf);
     }
   } catch (const InputError& e) {
-    std::fprintf(stderr, "strider: error: %s\n", e.what());
+    std::fprintf(stderr, "strider: error: %s\n", printable(e.what()).c_str());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "strider: error: out of memory: the input asks for more than this machine has\n");
     return 2;
   } catch (const InternalError& e) {
-    std::fprintf(stderr, "strider: internal error (a bug in strider, please report it): %s\n", e.what());
+    std::fprintf(stderr, "strider: internal error (a bug in strider, please report it): %s\n", printable(e.what()).c_str());
     return 3;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "strider: internal error: %s\n", e.what());
-    return 1;
+    // Not classified where it was thrown: a bug in strider, reported as one.
+    std::fprintf(stderr, "strider: internal error (a bug in strider, please report it): %s\n", printable(e.what()).c_str());
+    return 3;
   }
   return 0;
 }

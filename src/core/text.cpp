@@ -107,4 +107,42 @@ std::string html_escape(const std::string& text) {
   return out;
 }
 
+std::string printable(const std::string& text, size_t max_chars) {
+  std::string out;
+  auto escape = [&](unsigned char c) {
+    char buf[8];
+    if (c == '\n')
+      std::snprintf(buf, sizeof buf, "\\n");
+    else if (c == '\t')
+      std::snprintf(buf, sizeof buf, "\\t");
+    else if (c == '\r')
+      std::snprintf(buf, sizeof buf, "\\r");
+    else
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+    out += buf;
+  };
+  size_t i = 0;
+  while (i < text.size() && out.size() < max_chars) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c), ++i;
+      continue;
+    }
+    // A well-formed UTF-8 sequence of a printable character (not C1 controls) stays as it is.
+    int n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    bool ok = n > 0 && i + size_t(n) <= text.size();
+    for (int k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(text[i + size_t(k)]) & 0xc0) == 0x80;
+    if (ok && c == 0xc2 && static_cast<unsigned char>(text[i + 1]) < 0xa0) ok = false;  // U+0080..U+009F
+    if (ok) {
+      out.append(text, i, size_t(n));
+      i += size_t(n);
+    } else {
+      escape(c);
+      ++i;
+    }
+  }
+  if (i < text.size()) out += "...";
+  return out;
+}
+
 }  // namespace strider

@@ -41,6 +41,11 @@ void parse_image_size(std::string_view text, const Where& where, int& width, int
 
 // Text safe inside HTML element content and attribute values (& < > " escaped).
 std::string html_escape(const std::string& text);
+// A message safe to print on one terminal line: control bytes and bytes
+// outside printable ASCII/UTF-8 escaped (\n, \t, \x1b, ...), cut to at most
+// `max_chars` characters with "..." (a file's bytes quoted in an error must
+// not move the cursor, colour the terminal or fill the screen).
+std::string printable(const std::string& text, size_t max_chars = 300);
 // A CSV field (RFC 4180): quoted, with quotes doubled, when it holds a comma,
 // a quote or a line break; as it is otherwise.
 std::string csv_field(const std::string& text);

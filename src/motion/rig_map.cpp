@@ -122,11 +122,13 @@ const RigMap& detect_rig(const Skeleton& skeleton, const std::string& file) {
       best_missing = missing;
     }
   }
+  // The hint first and a short list: the message is one line of at most 300 characters.
   std::string list;
-  for (auto& m : best_missing) list += (list.empty() ? "" : ", ") + m;
-  fail({file}, "unknown rig: could not place " + std::to_string(best_missing.size()) + " of the 21 joints (closest built-in rig '" +
-                   best->name + "' lacks " + list + "); write a joint map (docs/joint-maps.md) and pass it as " +
-                   option_label("load.joint_map"));
+  for (size_t i = 0; i < best_missing.size() && i < 3; ++i) list += (i ? ", " : "") + best_missing[i];
+  if (best_missing.size() > 3) list += " and " + std::to_string(best_missing.size() - 3) + " more";
+  fail({file}, "unknown rig: could not place " + std::to_string(best_missing.size()) +
+                   " of the 21 joints; write a joint map (docs/joint-maps.md) and pass it as " + option_label("load.joint_map") +
+                   " (closest built-in rig '" + best->name + "' lacks " + list + ")");
 }
 
 double guess_metres_per_unit(const Skeleton& s, const RigMap& rig) {

@@ -196,11 +196,7 @@ FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, co
     csv += std::to_string(e.epoch) + "," + std::to_string(e.train_loss) + "," + std::to_string(e.validation) + "\n";
     write_file_atomic(log, csv);
   };
-  LoopResult done = run_training_loop(loop, rng);
-  r.epochs_run = done.epochs_run;
-  r.best_epoch = done.state.best_epoch;
-  r.best_validation = done.state.best;
-  r.seconds = done.seconds;
+  static_cast<TrainingOutcome&>(r) = outcome_of(run_training_loop(loop, rng));
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include "nn/conv1d.h"
 #include "synth/dataset.h"
 #include "synth/footsteps.h"
+#include "synth/training_loop.h"
 
 namespace strider {
 
@@ -53,10 +54,7 @@ struct FootstepTraining {
   std::filesystem::path out;
   nlohmann::json info;
 };
-struct FootstepTrainResult {
-  double best_validation = 0, seconds = 0;
-  int best_epoch = 0, epochs_run = 0;
-};
+struct FootstepTrainResult : TrainingOutcome {};
 // Trains on the clips with role "train", stops early on "validation", writes `out`.
 FootstepTrainResult train_footstep_net(const std::vector<DatasetClip>& clips, const Split& split, const FootstepTraining& t);
 

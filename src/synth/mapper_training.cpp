@@ -201,12 +201,7 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
                   sum_constraint / steps, e.validation, vp.constraint, e.state->best, e.state->best_epoch, e.windows_per_second);
     return row;
   };
-  LoopResult done = run_training_loop(loop, rng);
-  r.epochs_run = done.epochs_run;
-  r.best_epoch = done.state.best_epoch;
-  r.best_validation = done.state.best;
-  r.seconds = done.seconds;
-  r.windows_per_second = done.windows_per_second;
+  static_cast<TrainingOutcome&>(r) = outcome_of(run_training_loop(loop, rng));
   return r;
 }
 

@@ -18,6 +18,7 @@
 
 #include "synth/constraints.h"
 #include "synth/dataset.h"
+#include "synth/training_loop.h"
 
 namespace strider {
 
@@ -27,16 +28,14 @@ struct MapperTraining {
   int context = 12, epochs = 100, batch = 32, patience = 20;
   double latent_sigma = 4;  // frames: the mapper's fixed low-pass (control_mapper.h)
   double lr = 1e-4, weight_decay = 1e-4, clip_norm = 1.0;
-  double constraint_loss = 0;        // λ; 0: the thesis's reconstruction loss alone
+  double constraint_loss = 0;  // λ; 0: the thesis's reconstruction loss alone
   ConstraintWeights constraint_weights;
   uint64_t seed = 1;
   bool mirror = true;
   nlohmann::json info;  // copied into the weights file
 };
 
-struct MapperTrainResult {
-  int epochs_run = 0, best_epoch = 0;
-  double best_validation = 0, seconds = 0, windows_per_second = 0;
+struct MapperTrainResult : TrainingOutcome {
   double best_validation_mse = 0, best_validation_constraint = 0;  // the two parts of best_validation
 };
 

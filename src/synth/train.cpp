@@ -149,12 +149,7 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
                             {"log", log_rows}};
     save_checkpoint(ckpt, *model, norm, state);
   };
-  LoopResult done = run_training_loop(loop, rng, resumed);
-  result.epochs_run = done.epochs_run;
-  result.best_epoch = done.state.best_epoch;
-  result.best_validation = done.state.best;
-  result.seconds = done.seconds;
-  result.windows_per_second = done.windows_per_second;
+  static_cast<TrainingOutcome&>(result) = outcome_of(run_training_loop(loop, rng, resumed));
   return result;
 }
 

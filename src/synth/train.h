@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "synth/dataset.h"
+#include "synth/training_loop.h"
 
 namespace strider {
 
@@ -22,9 +23,7 @@ struct TrainOptions {
   nlohmann::json info;  // copied into the weights file (data, split, command)
 };
 
-struct TrainResult {
-  int epochs_run = 0, best_epoch = 0;
-  double best_validation = 0, seconds = 0, windows_per_second = 0;
+struct TrainResult : TrainingOutcome {
   int64_t parameters = 0;
 };
 

@@ -14,6 +14,16 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
+TrainingOutcome outcome_of(const LoopResult& r) {
+  TrainingOutcome o;
+  o.epochs_run = r.epochs_run;
+  o.best_epoch = r.state.best_epoch;
+  o.best_validation = r.state.best;
+  o.seconds = r.seconds;
+  o.windows_per_second = r.windows_per_second;
+  return o;
+}
+
 LoopResult run_training_loop(const TrainingLoop& loop, std::mt19937_64& rng, LoopState state) {
   LoopResult result;
   result.epochs_run = state.epoch;

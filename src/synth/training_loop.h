@@ -58,6 +58,13 @@ struct LoopResult {
   double seconds = 0, windows_per_second = 0;  // this run; windows/s over the batches alone
 };
 
+// What every trainer reports (each trainer's result adds its own).
+struct TrainingOutcome {
+  int epochs_run = 0, best_epoch = 0;
+  double best_validation = 0, seconds = 0, windows_per_second = 0;
+};
+TrainingOutcome outcome_of(const LoopResult& result);
+
 // Runs epochs state.epoch + 1 .. loop.epochs, stopping early after
 // loop.patience epochs without a better validation loss.
 LoopResult run_training_loop(const TrainingLoop& loop, std::mt19937_64& rng, LoopState state = {});

@@ -134,4 +134,10 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_NE(output.find("--size"), std::string::npos) << output;
   EXPECT_EQ(test::run_strider("view " + good.string() + " --frames 3:1 -o " + (dir / "v").string(), &output), 2);
   EXPECT_NE(output.find("--frames: range 3:1 is reversed"), std::string::npos) << output;
+  // An unknown command is named; control bytes in a path are escaped, not echoed.
+  EXPECT_EQ(test::run_strider("rendr scene.toml", &output), 2);
+  EXPECT_NE(output.find("unknown command 'rendr' (commands: view,"), std::string::npos) << output;
+  EXPECT_EQ(test::run_strider("view '" + (dir / "red\x1b[31m").string() + "'", &output), 2);
+  EXPECT_EQ(output.find('\x1b'), std::string::npos) << output;
+  EXPECT_NE(output.find("red\\x1b[31m"), std::string::npos) << output;
 }

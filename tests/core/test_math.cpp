@@ -75,3 +75,18 @@ TEST(Text, ImageSizesAreTwoWholeNumbersInRange) {
 }
 
 }  // namespace strider
+
+// Error messages quote file bytes: they must not drive the terminal.
+TEST(Text, PrintableEscapesControlBytesAndCutsLongMessages) {
+  EXPECT_EQ(printable("plain: 1.5 m/s"), "plain: 1.5 m/s");
+  EXPECT_EQ(printable("a\nb\tc\rd"), "a\\nb\\tc\\rd");
+  EXPECT_EQ(printable(std::string("red \x1b[31m!")), "red \\x1b[31m!");
+  EXPECT_EQ(printable(std::string("nul \0 byte", 10)), "nul \\x00 byte");
+  EXPECT_EQ(printable("\xff\xfe"), "\\xff\\xfe") << "not UTF-8";
+  EXPECT_EQ(printable("30°, Δt"), "30°, Δt") << "UTF-8 text stays readable";
+  EXPECT_EQ(printable("\xc2\x9b"), "\\xc2\\x9b") << "a C1 control (CSI) in UTF-8 is escaped";
+  const std::string huge(2'000'000, 'x');
+  const std::string cut = printable(huge);
+  EXPECT_LE(cut.size(), 305u);
+  EXPECT_EQ(cut.substr(cut.size() - 3), "...");
+}
