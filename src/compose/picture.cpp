@@ -26,13 +26,13 @@ void write_picture(const std::filesystem::path& path, const Picture& pic) {
   OIIO::ImageSpec spec(pic.width, pic.height, 3, OIIO::TypeDesc::UINT8);
   // zlib level 3: 2.2x faster than the default 6 for 15% larger files (a 1920x360 frame: 39 vs 84 ms).
   spec.attribute("png:compressionLevel", 3);
-  if (!writer->open(out.temp().string(), spec) || !writer->write_image(OIIO::TypeDesc::UINT8, pic.rgb.data()) ||
-      !writer->close())
+  if (!writer->open(out.temp().string(), spec) || !writer->write_image(OIIO::TypeDesc::UINT8, pic.rgb.data()) || !writer->close())
     fail({path.string()}, "cannot write image: " + writer->geterror());
   out.commit();
 }
 
 Picture read_picture(const std::filesystem::path& path) {
+  require_regular_file(path);
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) fail({path.string()}, "cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();

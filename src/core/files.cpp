@@ -14,9 +14,22 @@
 
 namespace strider {
 
-std::string read_file(const fs::path& path) {
+void require_regular_file(const fs::path& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) fail({path.string()}, "is a folder, expected a file");
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::regular) return;
+  if (st.type() == fs::file_type::not_found || ec) fail({path.string()}, "no such file");
+  const char* what = st.type() == fs::file_type::directory   ? "a folder"
+                     : st.type() == fs::file_type::fifo      ? "a FIFO (named pipe)"
+                     : st.type() == fs::file_type::character ? "a character device"
+                     : st.type() == fs::file_type::block     ? "a block device"
+                     : st.type() == fs::file_type::socket    ? "a socket"
+                                                             : "not a regular file";
+  fail({path.string()}, std::string("is ") + what + ", expected a regular file");
+}
+
+std::string read_file(const fs::path& path) {
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) fail({path.string()}, std::string("cannot open: ") + std::strerror(errno));
   std::ostringstream ss;

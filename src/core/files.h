@@ -11,7 +11,11 @@ namespace strider {
 namespace fs = std::filesystem;
 
 // Reads a whole file; fails with "PATH: cannot open ..." when missing.
-std::string read_file(const fs::path& path);
+// Fails naming the file unless it is a regular file (or a link to one): a
+// folder, a FIFO (which would block), a device (/dev/zero never ends) or a
+// socket is refused by name, before anything opens it.
+void require_regular_file(const fs::path& path);
+std::string read_file(const fs::path& path);  // after require_regular_file
 
 // A temporary path beside `target` that keeps its extension (image writers
 // choose the format by extension): "dir/.name.tmp-PID-N.ext".

@@ -3,7 +3,6 @@
 #include <zip.h>
 
 #include <cctype>
-
 #include <cstring>
 
 #include "core/error.h"
@@ -53,9 +52,12 @@ std::string header_value(const std::string& header, const std::string& key, cons
   size_t start = colon + 1;
   while (start < header.size() && header[start] == ' ') ++start;
   size_t end = start;
-  if (header[start] == '(') end = header.find(')', start) + 1;
-  else if (header[start] == '\'') end = header.find('\'', start + 1) + 1;
-  else end = header.find_first_of(",}", start);
+  if (header[start] == '(')
+    end = header.find(')', start) + 1;
+  else if (header[start] == '\'')
+    end = header.find('\'', start + 1) + 1;
+  else
+    end = header.find_first_of(",}", start);
   if (end == std::string::npos || end <= start) fail({context}, "malformed npy header");
   return header.substr(start, end - start);
 }
@@ -80,15 +82,24 @@ std::vector<double> NpyArray::to_doubles(const std::string& context) const {
       out[i] = double(v);
     }
   };
-  if (dtype == "<f4") copy(float{});
-  else if (dtype == "<f8") copy(double{});
-  else if (dtype == "<i4") copy(int32_t{});
-  else if (dtype == "<i8") copy(int64_t{});
-  else if (dtype == "<u4") copy(uint32_t{});
-  else if (dtype == "<u8") copy(uint64_t{});
-  else if (dtype == "|u1" || dtype == "|b1") copy(uint8_t{});
-  else if (dtype == "|i1") copy(int8_t{});
-  else fail({context}, "expected a numeric array, found dtype '" + dtype + "'");
+  if (dtype == "<f4")
+    copy(float{});
+  else if (dtype == "<f8")
+    copy(double{});
+  else if (dtype == "<i4")
+    copy(int32_t{});
+  else if (dtype == "<i8")
+    copy(int64_t{});
+  else if (dtype == "<u4")
+    copy(uint32_t{});
+  else if (dtype == "<u8")
+    copy(uint64_t{});
+  else if (dtype == "|u1" || dtype == "|b1")
+    copy(uint8_t{});
+  else if (dtype == "|i1")
+    copy(int8_t{});
+  else
+    fail({context}, "expected a numeric array, found dtype '" + dtype + "'");
   return out;
 }
 
@@ -125,8 +136,7 @@ NpyArray npy_string(const std::string& value) {
 }
 
 std::string encode_npy(const NpyArray& a) {
-  std::string header = "{'descr': '" + a.dtype + "', 'fortran_order': False, 'shape': " +
-                       shape_string(a.shape) + ", }";
+  std::string header = "{'descr': '" + a.dtype + "', 'fortran_order': False, 'shape': " + shape_string(a.shape) + ", }";
   // magic(6) + version(2) + len(2) + header, padded with spaces to 64 bytes, ending '\n'.
   size_t total = 10 + header.size() + 1;
   header.append((64 - total % 64) % 64, ' ');
@@ -141,8 +151,7 @@ std::string encode_npy(const NpyArray& a) {
 }
 
 NpyArray decode_npy(const std::vector<uint8_t>& b, const std::string& context) {
-  if (b.size() < 10 || std::memcmp(b.data(), "\x93NUMPY", 6) != 0)
-    fail({context}, "not a .npy array (bad magic)");
+  if (b.size() < 10 || std::memcmp(b.data(), "\x93NUMPY", 6) != 0) fail({context}, "not a .npy array (bad magic)");
   int major = b[6];
   size_t header_len, offset;
   if (major == 1) {
@@ -164,12 +173,10 @@ NpyArray decode_npy(const std::vector<uint8_t>& b, const std::string& context) {
     fail({context}, "Fortran-order arrays are not supported; save with np.ascontiguousarray");
   std::string shape = header_value(header, "shape", context);
   std::string dims = shape.substr(1, shape.size() - 2);  // named: the tokens view into it
-  for (auto tok : split_tokens(dims, true))
-    a.shape.push_back(size_t(parse_int(tok, {context, 0, "shape"})));
+  for (auto tok : split_tokens(dims, true)) a.shape.push_back(size_t(parse_int(tok, {context, 0, "shape"})));
   size_t need = a.size() * dtype_itemsize(a.dtype, context);
   size_t data_offset = offset + header_len;
-  if (b.size() - data_offset < need)
-    fail({context}, "array data is truncated: expected " + std::to_string(need) + " bytes");
+  if (b.size() - data_offset < need) fail({context}, "array data is truncated: expected " + std::to_string(need) + " bytes");
   a.bytes.assign(b.begin() + long(data_offset), b.begin() + long(data_offset + need));
   return a;
 }
@@ -205,8 +212,7 @@ void write_npz(const std::filesystem::path& path, const NpzArchive& arrays, bool
 }
 
 NpzArchive read_npz(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) fail({path.string()}, "no such file");
+  require_regular_file(path);
   int err = 0;
   zip_t* zip = zip_open(path.c_str(), ZIP_RDONLY, &err);
   if (!zip) fail({path.string()}, "not a readable .npz (zip) archive");

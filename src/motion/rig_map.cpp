@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "core/option_label.h"
 #include "core/text.h"
 
@@ -51,6 +52,7 @@ const std::vector<RigMap>& builtin_rigs() {
 
 RigMap read_joint_map(const std::filesystem::path& path) {
   toml::table t;
+  require_regular_file(path);  // a FIFO would block toml++
   try {
     t = toml::parse_file(path.string());
   } catch (const toml::parse_error& e) {
