@@ -1,7 +1,10 @@
 // strider command line: parses arguments (CLI11) and calls the library.
 // Every user error exits with status 2 and one line naming what was wrong.
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <new>
 
 #include "body/amass.h"
@@ -38,12 +41,24 @@ struct MotionArgs {
   LoadOptions load;
 };
 
+// A finite number > 0 (CLI11's PositiveNumber lets NaN through).
+const CLI::Validator kFinitePositive(
+    [](std::string& text) {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      return text.empty() || *end || !std::isfinite(v) || v <= 0 ? "expected a finite number > 0, found '" + text + "'" : std::string();
+    },
+    "NUMBER > 0");
+
 void add_motion_args(CLI::App* cmd, MotionArgs& a) {
   cmd->add_option("CLIP", a.clip, "motion file: .amc (with its .asf), .bvh, strider's motion .npz, or an AMASS .npz")->required();
   cmd->add_option("--skeleton", a.load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
   cmd->add_option("--joint-map", a.load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
-  cmd->add_option("--source-fps", a.load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120);
-  cmd->add_option("--units", a.load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)");
+  cmd->add_option("--source-fps", a.load.source_fps, "frame rate of an AMC file (it stores none)")
+      ->default_val(120)
+      ->check(kFinitePositive);
+  cmd->add_option("--units", a.load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)")
+      ->check(kFinitePositive);
   cmd->add_flag("--keep-first-frame", a.load.keep_first_frame,
                 "keep a first frame that looks like a bind pose (T-pose, or a jump into frame 1); dropped by default");
 }
@@ -54,16 +69,20 @@ void parse_frames(const std::string& spec, ViewOptions& o) {
   if (spec.empty()) return;
   size_t colon = spec.find(':');
   Where w{"", 0, "--frames"};
-  try {
-    if (colon == std::string::npos) {
-      o.first = o.last = std::stoi(spec);
-    } else {
-      std::string a = spec.substr(0, colon), b = spec.substr(colon + 1);
-      o.first = a.empty() ? 0 : std::stoi(a);
-      o.last = b.empty() ? -1 : std::stoi(b);
-    }
-  } catch (const std::exception&) {
-    fail(w, "expected A:B (motion frames at 60 fps), found '" + spec + "'");
+  // Whole numbers only: "3x:5" is an error, not frames 3 to 5.
+  auto frame = [&](const std::string& text, int empty) {
+    if (text.empty()) return empty;
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (*end || errno || v < 0 || v > 100000000) fail(w, "expected A:B (motion frames at 60 fps, whole numbers), found '" + spec + "'");
+    return int(v);
+  };
+  if (colon == std::string::npos) {
+    o.first = o.last = frame(spec, 0);
+  } else {
+    o.first = frame(spec.substr(0, colon), 0);
+    o.last = frame(spec.substr(colon + 1), -1);
   }
 }
 
@@ -98,12 +117,12 @@ int main(int argc, char** argv) {
   view_cmd->add_option("-o,--out", out_dir, "output folder (default renders/<clip name>/)");
   view_cmd->add_option("--fps", view.fps, "rendered frames per second of motion (motion is 60 fps)")->default_val(30);
   view_cmd->add_option("--size", size_spec, "image size WIDTHxHEIGHT")->default_val("640x360");
-  view_cmd->add_option("--spp", view.spp, "samples per pixel")->default_val(4);
+  view_cmd->add_option("--spp", view.spp, "samples per pixel")->default_val(4)->check(CLI::Range(1, 4096));
   view_cmd->add_option("--camera", camera, "follow (damped) or fixed (frames the whole motion)")
       ->check(CLI::IsMember({"follow", "fixed"}))
       ->default_val("follow");
   view_cmd->add_option("--frames", frames_spec, "motion frame range A:B at 60 fps (inclusive; A: or :B open)");
-  view_cmd->add_option("--strip", view.strip_frames, "frames in strip.png")->default_val(8);
+  view_cmd->add_option("--strip", view.strip_frames, "frames in strip.png (0: none)")->default_val(8)->check(CLI::Range(0, 64));
   bool strip_only = false;
   view_cmd->add_flag("--strip-only", strip_only, "write strip.png only, no per-frame PNGs");
   std::string body_file;

@@ -43,6 +43,8 @@ AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body)
   std::vector<double> p = poses.to_doubles(ctx + ": poses"), t = trans.to_doubles(ctx + ": trans");
   for (double v : p)
     if (!std::isfinite(v)) fail(Where{ctx, 0, "poses"}, "holds a value that is not finite");
+  for (double v : t)
+    if (!std::isfinite(v) || std::abs(v) > 1e4) fail(Where{ctx, 0, "trans"}, "holds a value that is not finite or beyond 10 km");
   AmassMotion a;
   a.source_fps = rate[0];
   if (z.count("betas")) a.betas = z.at("betas").to_doubles(ctx + ": betas");

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.h"
+
 namespace strider {
 namespace {
 
@@ -29,7 +31,7 @@ bool is_t_pose(const JointMotion& m, int f) {
     Vec3 s = m.at(f, arms[a][0]), e = m.at(f, arms[a][1]), w = m.at(f, arms[a][2]);
     double chain = glm::length(e - s) + glm::length(w - e), reach = glm::length(w - s);
     if (chain < 1e-6) return false;
-    if (reach / chain < 0.95) return false;                  // elbow bent
+    if (reach / chain < 0.95) return false;                          // elbow bent
     if (std::abs(w.y - s.y) / reach > std::sin(0.35)) return false;  // more than 20° from horizontal
     dir[a] = (w - s) / reach;
   }
@@ -90,6 +92,19 @@ std::string describe_teleports(const std::string& file, const std::vector<Telepo
   char rate[48];
   std::snprintf(rate, sizeof rate, " at %.0f fps, counting from 0", fps);
   return s + rate;
+}
+
+void check_positions(const JointMotion& m, const std::string& where) {
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    const Vec3& p = m.positions[i];
+    if (std::isfinite(p.x + p.y + p.z) && std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate &&
+        std::abs(p.z) <= kMaxCoordinate)
+      continue;
+    const int frame = int(i / kJoints), joint = int(i % kJoints);
+    fail(Where{where}, std::string(kJointNames[size_t(joint)]) + " at frame " + std::to_string(frame) +
+                           (std::isfinite(p.x + p.y + p.z) ? " lies more than 10 km from the origin (check the units)"
+                                                           : " is not finite (NaN or infinity)"));
+  }
 }
 
 }  // namespace strider

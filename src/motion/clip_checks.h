@@ -31,10 +31,16 @@ BindPoseCheck check_first_frame(const JointMotion& motion);
 bool is_t_pose(const JointMotion& motion, int frame);
 
 struct Teleport {
-  int frame = 0;       // the jump lands on this frame (0-based, at the motion's rate)
-  double metres = 0;   // hips displacement
+  int frame = 0;      // the jump lands on this frame (0-based, at the motion's rate)
+  double metres = 0;  // hips displacement
 };
 std::vector<Teleport> find_teleports(const JointMotion& motion, double max_speed = kTeleportSpeed);
+
+// Every joint finite and within kMaxCoordinate metres of the origin; fails
+// naming `where`, the frame and the joint. Values past that are a unit error
+// or garbage, and would overflow the renderer's and the networks' floats.
+constexpr double kMaxCoordinate = 10000.0;  // 10 km
+void check_positions(const JointMotion& motion, const std::string& where);
 
 // Removes frame 0 in place (positions only).
 void drop_first_frame(JointMotion& motion);

@@ -26,7 +26,11 @@ JointMotion load_npz_motion(const std::filesystem::path& path, double fps) {
   m.name = path.stem().string();
   m.source = path.string();
   m.fps = 60;
-  if (auto f = npz.find("fps"); f != npz.end()) m.fps = f->second.to_doubles(path.string() + ":fps").at(0);
+  if (auto f = npz.find("fps"); f != npz.end()) {
+    std::vector<double> rate = f->second.to_doubles(path.string() + ":fps");
+    if (rate.size() != 1 || !(rate[0] > 0 && rate[0] <= 1000)) fail({path.string(), 0, "fps"}, "expected one frame rate in (0, 1000]");
+    m.fps = rate[0];
+  }
   m.positions.resize(v.size() / 3);
   for (size_t i = 0; i < m.positions.size(); ++i) {
     m.positions[i] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
@@ -34,6 +38,7 @@ JointMotion load_npz_motion(const std::filesystem::path& path, double fps) {
       fail({path.string(), 0, "joints"}, "contains NaN or infinite values");
   }
   if (m.frames() == 0) fail({path.string(), 0, "joints"}, "has no frames");
+  check_positions(m, path.string() + ": joints");
   if (std::abs(m.fps - fps) > 1e-6)
     fail({path.string(), 0, "fps"}, "motion .npz is at " + std::to_string(m.fps) + " fps; expected " + std::to_string(fps));
   return m;
@@ -113,6 +118,7 @@ JointMotion load_motion(const std::filesystem::path& path, const LoadOptions& o)
   {
     JointMotion raw = extract_joints(lc.clip, lc.rig);
     raw.fps = lc.clip.fps;
+    check_positions(raw, path.string());  // before the bind-pose check reads a 1e300 root as a jump
     if (check_frames(raw, path, o)) {
       const size_t per = size_t(lc.clip.skeleton.size());
       lc.clip.translations.erase(lc.clip.translations.begin(), lc.clip.translations.begin() + per);
@@ -121,8 +127,7 @@ JointMotion load_motion(const std::filesystem::path& path, const LoadOptions& o)
   }
   Clip clip = resample(lc.clip, o.fps);
   JointMotion m = extract_joints(clip, lc.rig);
-  for (const Vec3& p : m.positions)
-    if (!std::isfinite(p.x + p.y + p.z)) fail({path.string()}, "motion contains NaN or infinite values");
+  check_positions(m, path.string());
   place_on_ground(m);
   return m;
 }

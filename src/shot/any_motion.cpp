@@ -2,6 +2,7 @@
 
 #include "body/amass.h"
 #include "body/body_model.h"
+#include "motion/clip_checks.h"
 
 namespace strider {
 
@@ -10,6 +11,7 @@ JointMotion load_any_motion(const std::filesystem::path& p, const LoadOptions& o
     BodyModel body = read_body_npz(default_body_path());
     JointMotion m = amass_joints(body, read_amass(p, body), p.stem().string());
     m.source = p.string();
+    check_positions(m, p.string());
     return m;
   }
   return load_motion(p, options);

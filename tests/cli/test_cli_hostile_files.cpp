@@ -4,11 +4,18 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "core/files.h"
+#include "core/npz.h"
+#include "motion/bvh.h"
+#include "motion/pose_fit.h"
+#include "motion/synthetic.h"
 #include "test_support.h"
 
 using namespace strider;
@@ -55,5 +62,66 @@ TEST(CliHostileFiles, FifosDevicesAndFoldersAreRefusedByName) {
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 15) << c.args << ": it waited on the pipe";
     EXPECT_NE(output.find(c.named), std::string::npos) << c.args << "\n" << output;
     EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.args << " wrote something";
+    std::filesystem::remove_all(dir / "out");
+  }
+}
+
+// Numbers no motion has, and flags that are not what they look like: each a
+// located error with exit status 2, never a crash, and nothing written.
+TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
+  test::ScratchDir dir;
+  JointMotion walk = test::walking_motion(30, 1.2, 0.0);
+  std::vector<double> joints;
+  for (const Vec3& p : walk.positions) joints.insert(joints.end(), {p.x, p.y, p.z});
+  auto motion_npz = [&](const std::string& name, const NpyArray& fps, double scale) {
+    NpzArchive z;
+    std::vector<double> j = joints;
+    for (double& v : j) v *= scale;
+    z["joints"] = npy_float64(j, {30, 21, 3});
+    z["fps"] = fps;
+    write_npz(dir / name, z);
+    return (dir / name).string();
+  };
+  const std::string nan_fps = motion_npz("nan_fps.npz", npy_float64({std::nan("")}, {1}), 1);
+  const std::string no_fps = motion_npz("no_fps.npz", npy_float64({}, {0}), 1);
+  const std::string far = motion_npz("far.npz", npy_scalar(60), 1e30);
+  NpzArchive amass;
+  std::vector<double> trans(40 * 3, 0.0);
+  trans[15] = std::nan("");
+  amass["trans"] = npy_float64(trans, {40, 3});
+  amass["poses"] = npy_float64(std::vector<double>(40 * 156, 0.0), {40, 156});
+  amass["mocap_framerate"] = npy_scalar(120);
+  amass["betas"] = npy_float64(std::vector<double>(16, 0.0), {16});
+  write_npz(dir / "amass_nan.npz", amass);
+  write_bvh(dir / "far.bvh", joints_to_clip(walk));
+  std::string bvh = read_file(dir / "far.bvh");
+  const size_t motion = bvh.find("Frame Time:");
+  const size_t first = bvh.find('\n', motion) + 1;
+  bvh.replace(first, bvh.find(' ', first) - first, "1e300");
+  write_file_atomic(dir / "far.bvh", bvh);
+
+  struct Case {
+    std::string args, expect;
+  };
+  const std::string out = (dir / "out").string(), clip = (dir / "far.bvh").string();
+  const std::vector<Case> cases = {
+      {"features " + nan_fps + " -o " + out + "/f.npz", "nan_fps.npz: fps: expected one frame rate in (0, 1000]"},
+      {"features " + no_fps + " -o " + out + "/f.npz", "no_fps.npz: fps: expected one frame rate"},
+      {"view " + far + " -o " + out, "far.npz: joints: hips at frame 0 lies more than 10 km from the origin"},
+      {"view " + (dir / "amass_nan.npz").string() + " -o " + out, "amass_nan.npz: trans: holds a value that is not finite"},
+      {"view " + clip + " -o " + out, "far.bvh: hips at frame 0 lies more than 10 km from the origin"},
+      {"view " + nan_fps + " --frames 3x:5 -o " + out, "--frames: expected A:B"},
+      {"view " + nan_fps + " --strip -5 -o " + out, "--strip"},
+      {"features " + clip + " --units nan -o " + out + "/f.npz", "--units: expected a finite number > 0, found 'nan'"},
+      {"features " + clip + " --units 0 -o " + out + "/f.npz", "--units: expected a finite number > 0"},
+  };
+  for (const Case& c : cases) {
+    std::string output;
+    EXPECT_EQ(run_with_timeout(c.args, &output), 2) << c.args << "\n" << output;
+    EXPECT_NE(output.find(c.expect), std::string::npos) << c.args << "\n" << output;
+    EXPECT_EQ(std::count(output.begin(), output.end(), '\n'), output.find("Run with --help") == std::string::npos ? 1 : 2)
+        << "one line: " << output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.args << " wrote something";
+    std::filesystem::remove_all(dir / "out");
   }
 }
