@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 
@@ -26,6 +27,39 @@ namespace strider {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Where frames go when only the videos want them; removed after encoding and
+// at the start of the next run (a killed run's leftovers).
+constexpr const char* kScratchFrames = ".frames-tmp";
+
+// An earlier run into the same folder may have written more frames, or
+// outputs this run does not: they go, so the folder holds this run alone.
+void remove_stale_outputs(const std::filesystem::path& dir, const ShotSpec& shot, const ShotResult& r) {
+  auto written = [&](const std::string& name) { return std::find(r.outputs.begin(), r.outputs.end(), name) != r.outputs.end(); };
+  std::error_code ec;
+  for (const std::string& name : std::vector<std::string>{"strip.png", "sequence.png", shot.name + ".mp4", shot.name + ".gif"})
+    if (!written(name)) std::filesystem::remove(dir / name, ec);
+  // Numbered files past this run's count, in frames/ and every exr/ panel folder.
+  auto prune = [&](const std::filesystem::path& folder, const char* ext) {
+    for (auto it = std::filesystem::directory_iterator(folder, ec); !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+      const std::string n = it->path().filename().string();
+      int index = -1;
+      if (n.rfind("frame_", 0) == 0 && it->path().extension() == ext) index = std::atoi(n.c_str() + 6);
+      if (index >= r.frames) std::filesystem::remove(it->path(), ec);
+    }
+  };
+  if (!written("frames"))
+    std::filesystem::remove_all(dir / "frames", ec);
+  else
+    prune(dir / "frames", ".png");
+  if (!written("exr")) {
+    std::filesystem::remove_all(dir / "exr", ec);
+  } else {
+    for (auto it = std::filesystem::directory_iterator(dir / "exr", ec); !ec && it != std::filesystem::directory_iterator();
+         it.increment(ec))
+      if (it->is_directory(ec)) prune(it->path(), ".exr");
+  }
+}
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 }  // namespace
@@ -70,12 +104,15 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
   const int W = settings.width, H = settings.height, P = int(panels.size());
 
   ensure_directory(r.dir);  // after every input has been read: bad input leaves nothing behind
+  // A folder with shot.json is finished: not while this run writes into it.
+  // A killed run's scratch frames go now.
+  std::filesystem::remove(r.dir / "shot.json");
+  std::filesystem::remove_all(r.dir / kScratchFrames);
   std::vector<std::unique_ptr<ShotWriter>> writers = make_shot_writers(shot);
   std::vector<std::unique_ptr<EmbreeScene>> scenes(panels.size());
   // Video without kept frames: the frames go to a scratch folder, removed afterwards.
-  ShotCanvas canvas{shot,     prepared, geometry,
-                    panels,   scenes,   frames,
-                    settings, r.dir,    shot.output.frames ? r.dir / "frames" : r.dir / (".frames-tmp-" + std::to_string(::getpid()))};
+  ShotCanvas canvas{
+      shot, prepared, geometry, panels, scenes, frames, settings, r.dir, shot.output.frames ? r.dir / "frames" : r.dir / kScratchFrames};
   if (shot.output.frames || !shot.output.video.empty()) ensure_directory(canvas.frame_dir);
   const bool aovs_wanted = std::any_of(writers.begin(), writers.end(), [](auto& w) { return w->wants_aovs(); });
   // Only stills wanted (a strip, a sequence): they trace their own frames.
@@ -126,6 +163,7 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
     for (auto& out : w->finish(canvas)) r.outputs.push_back(out);
     (w->stage() == WriterStage::Stills ? t.stills : w->stage() == WriterStage::Video ? t.video : t.write) += since(tw);
   }
+  remove_stale_outputs(r.dir, shot, r);
   t.total = since(start);
   r.outputs.push_back("shot.json");
   write_shot_json(r.dir / "shot.json", shot, o.paths, r);

@@ -166,3 +166,40 @@ TEST(ShotRender, ViewIsTheOneSubjectShotOfTheClip) {
     EXPECT_EQ(read_file(dir / "view" / "frames" / name), read_file(r.dir / "frames" / name)) << name;
   }
 }
+
+// Rendering into a folder an earlier run filled: the folder ends with this
+// run's outputs alone (a 0.5 s render after a 1 s one keeps 5 frames, not 10),
+// and a killed run's scratch frames are gone.
+TEST(ShotRender, ARerenderLeavesOnlyItsOwnOutputs) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  RenderShotOptions o;
+  o.out_root = dir / "out";
+  const std::filesystem::path file = dir.write("again.toml", test::tiny_shot("again", "exr = true\n"));
+  ShotResult first = render_shot(read_shot(file), o);
+  ASSERT_EQ(first.frames, 10);
+  ensure_directory(first.dir / ".frames-tmp");  // as a killed video-only render leaves it
+  write_file_atomic(first.dir / ".frames-tmp" / "frame_00000.png", "partial");
+  ShotOverrides shorter;
+  shorter.seconds = 0.5;
+  ShotResult second = render_shot(
+      read_shot(
+          dir.write("again.toml", test::tiny_shot("again", "").replace(test::tiny_shot("again", "").find("strip = 3"), 9, "strip = 0")),
+          shorter),
+      o);
+  ASSERT_EQ(second.frames, 5);
+  auto count = [](const std::filesystem::path& folder) {
+    int n = 0;
+    std::error_code ec;
+    for (auto it = std::filesystem::directory_iterator(folder, ec); !ec && it != std::filesystem::directory_iterator(); it.increment(ec))
+      ++n;
+    return n;
+  };
+  EXPECT_EQ(count(second.dir / "frames"), 5);
+  EXPECT_FALSE(std::filesystem::exists(second.dir / "exr")) << "this run wrote no EXRs";
+  EXPECT_FALSE(std::filesystem::exists(second.dir / "strip.png")) << "nor a strip";
+  EXPECT_TRUE(std::filesystem::exists(second.dir / "sequence.png"));
+  EXPECT_FALSE(std::filesystem::exists(second.dir / ".frames-tmp"));
+  nlohmann::json j = nlohmann::json::parse(read_file(second.dir / "shot.json"));
+  EXPECT_EQ(j["frames"], 5);
+}
