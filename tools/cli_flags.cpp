@@ -10,6 +10,7 @@ void label_options_with_cli_flags() {
   static const std::pair<const char*, const char*> kFlags[] = {
       {"batch.fail_fast", "--fail-fast"},
       {"batch.shard", "--shard"},
+      {"control.max_seconds", "--max-seconds"},
       {"eval.data", "--data"},
       {"eval.figure_window", "--figure-window"},
       {"golden.goldens", "--goldens"},

@@ -10,6 +10,7 @@
 #include "body/amass.h"
 #include "body/fit.h"
 #include "compose/gltf_export.h"
+#include "control/script.h"
 #include "core/check.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -106,6 +107,10 @@ int main(int argc, char** argv) {
                  "threads for all parallel work (default: $STRIDER_THREADS, else the CPUs this process may use: "
                  "affinity mask and cgroup quota)")
       ->check(CLI::NonNegativeNumber);
+  double max_seconds = kDefaultMaxControlSeconds;
+  app.add_option("--max-seconds", max_seconds, "the longest control a script may ask for, in seconds (raise it for longer takes)")
+      ->default_val(kDefaultMaxControlSeconds)
+      ->check(kFinitePositive);
 
   MotionArgs view_args;
   ViewOptions view;
@@ -163,7 +168,7 @@ int main(int argc, char** argv) {
   // An unknown command is named (CLI11 would only say that one is required).
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--threads") {
+    if (arg == "--threads" || arg == "--max-seconds") {
       ++i;
       continue;
     }
@@ -190,6 +195,7 @@ int main(int argc, char** argv) {
   set_quiet(quiet);
   try {
     set_thread_count(threads);  // also checks STRIDER_THREADS
+    set_max_control_seconds(max_seconds);
     if (run_model_command() || run_control_command() || run_synth_command() || run_body_command() || run_render_command()) {
     } else if (*view_cmd) {
       parse_frames(frames_spec, view);

@@ -10,6 +10,7 @@
 #include "core/files.h"
 #include "core/log.h"
 #include "core/math.h"
+#include "core/option_label.h"
 #include "core/text.h"
 #include "core/toml_fields.h"
 
@@ -32,13 +33,13 @@ void check_keys(const Ctx& c, const toml::table& t, const std::string& part, std
   c.check_keys(t, part, keys);
 }
 
-double number(const Ctx& c, const toml::table& t, const std::string& part, const char* key, double fallback,
-              double lo = -1e9, double hi = 1e9) {
+double number(const Ctx& c, const toml::table& t, const std::string& part, const char* key, double fallback, double lo = -1e9,
+              double hi = 1e9) {
   return c.number(t, part, key, fallback, lo, hi);
 }
 
-double required(const Ctx& c, const toml::table& t, const toml::node& where, const std::string& part, const char* key,
-                double lo, double hi) {
+double required(const Ctx& c, const toml::table& t, const toml::node& where, const std::string& part, const char* key, double lo,
+                double hi) {
   if (!t.get(key)) c.error(where, part + "." + key, "missing (required)");
   return number(c, t, part, key, 0, lo, hi);
 }
@@ -51,7 +52,16 @@ std::string text(const Ctx& c, const toml::table& t, const toml::node& where, co
   return *s;
 }
 
-void push_seconds(ControlSignal& s, double seconds, const std::function<ControlFrame(double)>& at) {
+double g_max_seconds = kDefaultMaxControlSeconds;
+
+// A part's frames; a script longer than the limit fails at that part before
+// a frame is made (a trace ending at t = 1e9 s would fill the memory).
+void push_seconds(const Ctx& c, const toml::node& where, const std::string& part, ControlSignal& s, double seconds,
+                  const std::function<ControlFrame(double)>& at) {
+  if (!(s.seconds() + seconds <= g_max_seconds + 1e-9))
+    c.error(where, part,
+            "the control reaches " + format_number(s.seconds() + seconds, "%.0f") + " s here, beyond the limit of " +
+                format_number(g_max_seconds, "%g") + " s (" + option_label("control.max_seconds") + " raises it)");
   int n = int(std::lround(seconds * kFps));
   for (int i = 0; i < n; ++i) s.frames.push_back(at(i / kFps));
 }
@@ -67,8 +77,8 @@ void record_key_lines(const Ctx& c, const toml::table& t, ControlPart& part) {
     const char* name;
     int ControlPart::*line;
   };
-  for (const Key k : {Key{"sideways", &ControlPart::sideways_line}, Key{"forward", &ControlPart::forward_line},
-                      Key{"turn", &ControlPart::turn_line}}) {
+  for (const Key k :
+       {Key{"sideways", &ControlPart::sideways_line}, Key{"forward", &ControlPart::forward_line}, Key{"turn", &ControlPart::turn_line}}) {
     if (const toml::node* n = t.get(k.name)) part.*k.line = c.line(*n);
     const toml::array* points = t["points"].as_array();
     if (!points || !points->is_array_of_tables()) continue;
@@ -91,7 +101,7 @@ void add_segment(const Ctx& c, const toml::table& t, const std::string& part, Co
                       number(c, t, part, "turn", 0, -1080, 1080)};
   double ease = std::min(duration, number(c, t, part, "ease", 0.3, 0, 60));
   ControlFrame from = last_or_rest(s);
-  push_seconds(s, duration, [&](double time) { return ease > 0 ? lerp(from, target, ease_in_out(time / ease)) : target; });
+  push_seconds(c, t, part, s, duration, [&](double time) { return ease > 0 ? lerp(from, target, ease_in_out(time / ease)) : target; });
 }
 
 void add_keyframes(const Ctx& c, const toml::table& t, const std::string& part, ControlSignal& s) {
@@ -108,17 +118,20 @@ void add_keyframes(const Ctx& c, const toml::table& t, const std::string& part, 
     double time = required(c, *k, (*pts)[i], name, "time", 0, 3600);
     if (!keys.empty() && time <= keys.back().first)
       c.error((*pts)[i], name + ".time", "times must increase (previous " + std::to_string(keys.back().first) + ")");
-    keys.push_back({time, {number(c, *k, name, "sideways", prev.sideways, -20, 20), number(c, *k, name, "forward", prev.forward, -20, 20),
-                           number(c, *k, name, "turn", prev.turn, -1080, 1080)}});
+    keys.push_back({time,
+                    {number(c, *k, name, "sideways", prev.sideways, -20, 20), number(c, *k, name, "forward", prev.forward, -20, 20),
+                     number(c, *k, name, "turn", prev.turn, -1080, 1080)}});
   }
   // Before the first key: ease from where the signal was; then smooth steps between keys.
   std::vector<std::pair<double, ControlFrame>> all;
   all.push_back({0.0, last_or_rest(s)});
   for (auto& k : keys)
-    if (k.first > 0) all.push_back(k);
-    else all[0].second = k.second;
+    if (k.first > 0)
+      all.push_back(k);
+    else
+      all[0].second = k.second;
   if (all.size() < 2) c.error(t, part + ".points", "expected at least one key after time 0");
-  push_seconds(s, all.back().first, [&](double time) {
+  push_seconds(c, t, part, s, all.back().first, [&](double time) {
     size_t i = 1;
     while (i + 1 < all.size() && time >= all[i].first) ++i;
     double w = (time - all[i - 1].first) / (all[i].first - all[i - 1].first);
@@ -172,6 +185,10 @@ void add_path(const Ctx& c, const toml::table& t, const std::string& part, Contr
     if (last) want = std::min(want, std::sqrt(2 * decel * std::max(0.0, dist - 0.02)));
     v += std::clamp(want - v, -decel * dt * 2, decel * dt * 2);
     s.frames.push_back({0, v, turn * 180 / kPi});
+    if (s.seconds() > g_max_seconds)
+      c.error(t, part,
+              "the control passes the limit of " + format_number(g_max_seconds, "%g") + " s on this path (" +
+                  option_label("control.max_seconds") + " raises it)");
     h += turn * dt;
     x += v * dt * std::sin(h);
     z += v * dt * std::cos(h);
@@ -215,7 +232,7 @@ void add_trace(const Ctx& c, const toml::table& t, const std::string& part, Cont
   }
   if (times.size() < 2) fail(Where{file.string(), 0, part}, "a trace needs at least two samples");
   size_t i = 0;
-  push_seconds(s, times.back() - times.front(), [&](double time) {
+  push_seconds(c, t, part, s, times.back() - times.front(), [&](double time) {
     double at = times.front() + time;
     while (i + 2 < times.size() && at >= times[i + 1]) ++i;
     double w = std::clamp((at - times[i]) / (times[i + 1] - times[i]), 0.0, 1.0);
@@ -223,8 +240,7 @@ void add_trace(const Ctx& c, const toml::table& t, const std::string& part, Cont
   });
 }
 
-void add_replay(const Ctx& c, const toml::node& where, const std::string& clip_text, const ReplayLoader& replay,
-                ControlSignal& s) {
+void add_replay(const Ctx& c, const toml::node& where, const std::string& clip_text, const ReplayLoader& replay, ControlSignal& s) {
   std::filesystem::path clip = clip_text;
   if (clip.is_relative()) clip = c.base / clip;
   if (!replay) c.error(where, "replay", "replaying a clip is not available here");
@@ -235,11 +251,16 @@ void add_replay(const Ctx& c, const toml::node& where, const std::string& clip_t
 
 }  // namespace
 
+void set_max_control_seconds(double seconds) {
+  if (!(seconds > 0 && seconds <= 1e7)) fail(Where{"", 0, "control.max_seconds"}, "expected seconds in (0, 1e7]");
+  g_max_seconds = seconds;
+}
+double max_control_seconds() { return g_max_seconds; }
+
 double ease_in_out(double t) { return smoothstep(t); }
 
 ControlSignal parse_control_script(const std::string& text_in, const std::string& name, const std::filesystem::path& base,
-                                   const ReplayLoader& replay, ControlScriptInfo* info,
-                                   const std::vector<std::string>& host_keys) {
+                                   const ReplayLoader& replay, ControlScriptInfo* info, const std::vector<std::string>& host_keys) {
   toml::table t = parse_toml(text_in, name);
   ControlScriptInfo local;
   if (!info) info = &local;
@@ -280,7 +301,8 @@ ControlSignal parse_control_script(const std::string& text_in, const std::string
       c.error(*n, kind, std::string("expected [[") + kind + "]] tables" + (std::string(kind) == "replay" ? " or replay = \"clip\"" : ""));
     for (size_t i = 0; i < arr->size(); ++i) parts.push_back({c.line((*arr)[i]), kind, &(*arr)[i], int(i)});
   }
-  if (parts.empty()) fail(Where{name, 0, "script"}, "empty script: add [[segment]], [[keyframes]], [[path]], [[trace]] or replay = \"clip\"");
+  if (parts.empty())
+    fail(Where{name, 0, "script"}, "empty script: add [[segment]], [[keyframes]], [[path]], [[trace]] or replay = \"clip\"");
   std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.line < b.line; });
   ControlSignal s;
   for (const Part& p : parts) {
@@ -293,10 +315,14 @@ ControlSignal parse_control_script(const std::string& text_in, const std::string
     }
     const toml::table& tab = *p.node->as_table();
     record_key_lines(c, tab, s.parts.back());
-    if (p.kind == "segment") add_segment(c, tab, label, s);
-    else if (p.kind == "keyframes") add_keyframes(c, tab, label, s);
-    else if (p.kind == "path") add_path(c, tab, label, s);
-    else if (p.kind == "trace") add_trace(c, tab, label, s);
+    if (p.kind == "segment")
+      add_segment(c, tab, label, s);
+    else if (p.kind == "keyframes")
+      add_keyframes(c, tab, label, s);
+    else if (p.kind == "path")
+      add_path(c, tab, label, s);
+    else if (p.kind == "trace")
+      add_trace(c, tab, label, s);
     else {
       check_keys(c, tab, label, {"clip"});
       add_replay(c, tab, text(c, tab, tab, label, "clip"), replay, s);

@@ -32,16 +32,22 @@ struct ControlScriptInfo {
   std::vector<std::filesystem::path> included;  // scripts read through `control = "..."`
 };
 
-ControlSignal read_control_script(const std::filesystem::path& path, const ReplayLoader& replay,
-                                  ControlScriptInfo* info = nullptr);
+ControlSignal read_control_script(const std::filesystem::path& path, const ReplayLoader& replay, ControlScriptInfo* info = nullptr);
 // The same from TOML text (`name` stands for the file in errors; relative
 // paths in it resolve against `base_dir`). `host_keys` are top-level keys
 // of a file that embeds the script (a shot file's [shot], [[subject]], ...):
 // they are left to the host instead of being reported as unknown.
 // `info->files` lists every script read (this one and any `control = ...`).
-ControlSignal parse_control_script(const std::string& text, const std::string& name,
-                                   const std::filesystem::path& base_dir, const ReplayLoader& replay,
-                                   ControlScriptInfo* info = nullptr, const std::vector<std::string>& host_keys = kShotFileKeys);
+ControlSignal parse_control_script(const std::string& text, const std::string& name, const std::filesystem::path& base_dir,
+                                   const ReplayLoader& replay, ControlScriptInfo* info = nullptr,
+                                   const std::vector<std::string>& host_keys = kShotFileKeys);
+
+// The longest control a script may ask for, summed over its parts; past it
+// the part that crosses it is a located error. Process-wide, set once at
+// start-up (the CLI's --max-seconds, option field control.max_seconds).
+constexpr double kDefaultMaxControlSeconds = 3600;
+void set_max_control_seconds(double seconds);
+double max_control_seconds();
 
 // Smooth 0→1 ramp with zero slope at both ends (smoothstep), t clamped to [0, 1].
 double ease_in_out(double t);

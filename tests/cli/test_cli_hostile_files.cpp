@@ -100,6 +100,13 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
   bvh.replace(first, bvh.find(' ', first) - first, "1e300");
   write_file_atomic(dir / "far.bvh", bvh);
 
+  // Tiny scripts asking for days of control.
+  dir.write("long.csv", "time,x,y,turn\n0,0,1,0\n100000,0,1,0\n");
+  const std::string long_trace = dir.write("long.toml", "[[trace]]\nfile = \"long.csv\"\n").string();
+  std::string hours;
+  for (int i = 0; i < 100; ++i) hours += "[[segment]]\nduration = 3000\nforward = 1\n";
+  const std::string many = dir.write("hours.toml", hours).string();
+
   struct Case {
     std::string args, expect;
   };
@@ -114,6 +121,10 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
       {"view " + nan_fps + " --strip -5 -o " + out, "--strip"},
       {"features " + clip + " --units nan -o " + out + "/f.npz", "--units: expected a finite number > 0, found 'nan'"},
       {"features " + clip + " --units 0 -o " + out + "/f.npz", "--units: expected a finite number > 0"},
+      {"control " + long_trace + " -o " + out + "/c.csv",
+       "long.toml:1: trace[0]: the control reaches 100000 s here, beyond the limit of 3600 s (--max-seconds raises it)"},
+      {"synth " + many + " -o " + out + "/s.npz", "hours.toml:4: segment[1]: the control reaches 6000 s here"},
+      {"--max-seconds 0 control " + long_trace + " -o " + out + "/c.csv", "--max-seconds: expected a finite number > 0"},
   };
   for (const Case& c : cases) {
     std::string output;

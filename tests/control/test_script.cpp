@@ -135,7 +135,7 @@ TEST(ControlScript, BadScriptsNameTheLineAndKey) {
   expect("[[segment]]\nduration = \"long\"\n", "script.toml:2: segment[0].duration", "expected a number");
   expect("[[keyframes]]\npoints = [{time = 2, forward = 1}, {time = 1}]\n", "keyframes[0].points[1].time", "must increase");
   expect("[[path]]\npoints = [[0, 0]]\nspeed = 1\n", "path[0].points", "at least two");
-  expect("[[trace]]\nfile = \"missing.csv\"\n", "missing.csv", "cannot open");
+  expect("[[trace]]\nfile = \"missing.csv\"\n", "missing.csv", "no such file");
   expect("tempo = 3\n", "script.toml:1: script.tempo", "unknown key");
   expect("segment = 3\n", "script.toml:1: segment", "expected [[segment]]");
   expect("[[segment]\n", "script.toml:1", "");
