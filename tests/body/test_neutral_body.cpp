@@ -102,3 +102,21 @@ TEST(NeutralBody, GenerateRebuildsTheShippedFile) {
   EXPECT_LT((fresh.weights - shipped.weights).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((fresh.shapedirs - shipped.shapedirs).cwiseAbs().maxCoeff(), 1e-9);
 }
+
+// Without -o the body goes beside the shipped one, never over the tracked
+// file (issue 17), and the command says whether the bytes match it.
+TEST(NeutralBody, GenerateWithoutOutWritesBesideTheShippedFile) {
+  test::ScratchDir dir;
+  const std::filesystem::path shipped = std::filesystem::path(STRIDER_TEST_DIR) / ".." / "smpl" / "strider_neutral.npz";
+  const auto before = std::filesystem::last_write_time(shipped);
+  const std::string cmd = "cd " + dir.path().string() + " && " + std::string(STRIDER_BINARY) + " body generate 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  ASSERT_EQ(pclose(pipe), 0) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "renders" / "strider_neutral.npz")) << out;
+  EXPECT_EQ(std::filesystem::last_write_time(shipped), before) << "the tracked body was not touched";
+  EXPECT_TRUE(out.find("the same bytes as") != std::string::npos || out.find("differs from") != std::string::npos) << out;
+}
