@@ -243,7 +243,8 @@ int main(int argc, char** argv) {
       log_info(buf);
     }
   } catch (const InputError& e) {
-    std::fprintf(stderr, "strider: error: %s\n", printable(e.what()).c_str());
+    // From the parts, not what(): a NUL byte quoted from a file would cut what() short.
+    std::fprintf(stderr, "strider: error: %s\n", printable(format_where(e.where(), e.message())).c_str());
     return 2;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "strider: error: out of memory: the input asks for more than this machine has\n");

@@ -106,6 +106,9 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
   std::string hours;
   for (int i = 0; i < 100; ++i) hours += "[[segment]]\nduration = 3000\nforward = 1\n";
   const std::string many = dir.write("hours.toml", hours).string();
+  // A NUL byte and an escape sequence inside a number: quoted in the message, escaped, not cut off.
+  dir.write("nul.csv", std::string("time,x,y,turn\n0,0,1\0x\x1b[2J,0\n1,0,1,0\n", 36));
+  const std::string nul_trace = dir.write("nul.toml", "[[trace]]\nfile = \"nul.csv\"\n").string();
 
   struct Case {
     std::string args, expect;
@@ -124,6 +127,7 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
       {"control " + long_trace + " -o " + out + "/c.csv",
        "long.toml:1: trace[0]: the control reaches 100000 s here, beyond the limit of 3600 s (--max-seconds raises it)"},
       {"synth " + many + " -o " + out + "/s.npz", "hours.toml:4: segment[1]: the control reaches 6000 s here"},
+      {"control " + nul_trace + " -o " + out + "/c.csv", "nul.csv:2: stick_y: expected a number, found '1\\x00x\\x1b[2J'"},
       {"--max-seconds 0 control " + long_trace + " -o " + out + "/c.csv", "--max-seconds: expected a finite number > 0"},
   };
   for (const Case& c : cases) {
