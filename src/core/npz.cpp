@@ -217,11 +217,23 @@ NpzArchive read_npz(const std::filesystem::path& path) {
   zip_t* zip = zip_open(path.c_str(), ZIP_RDONLY, &err);
   if (!zip) fail({path.string()}, "not a readable .npz (zip) archive");
   NpzArchive out;
+  std::error_code ec;
+  const uint64_t file_bytes = std::filesystem::file_size(path, ec);
   zip_int64_t n = zip_get_num_entries(zip, 0);
   for (zip_int64_t i = 0; i < n; ++i) {
     zip_stat_t st;
     if (zip_stat_index(zip, zip_uint64_t(i), 0, &st) != 0) continue;
     std::string name = st.name;
+    // Declared sizes are checked against the file before anything is allocated:
+    // a stored entry is no larger than the file, a deflated one at most 1032
+    // times its compressed bytes (deflate's limit), and none over 8 GiB.
+    const bool stored = (st.valid & ZIP_STAT_COMP_METHOD) && st.comp_method == ZIP_CM_STORE;
+    const uint64_t bound = stored ? file_bytes : std::min<uint64_t>(uint64_t(st.comp_size) * 1032 + 1024, uint64_t(1) << 33);
+    if (st.size > bound || st.size > (uint64_t(1) << 33)) {
+      zip_discard(zip);
+      fail({path.string(), 0, name}, "declares " + std::to_string(st.size) + " bytes, more than the archive can hold (" +
+                                         std::to_string(file_bytes) + " bytes on disk); a damaged or hostile file");
+    }
     std::vector<uint8_t> bytes(st.size);
     zip_file_t* f = zip_fopen_index(zip, zip_uint64_t(i), 0);
     zip_int64_t got = f ? zip_fread(f, bytes.data(), st.size) : -1;

@@ -27,13 +27,14 @@ MapperFile load_control_mapper(const std::filesystem::path& path) {
   ControlMapperConfig mc;
   for (const char* key : {"latent", "stride", "context"})
     if (!c.contains(key)) fail(Where{ctx, 0, std::string("config.") + key}, "missing");
-  mc.latent = config_int(c, "latent", 0, 1, 100000, ctx);
+  mc.latent = config_int(c, "latent", 0, 1, 4096, ctx);
   mc.stride = config_int(c, "stride", 0, 1, 64, ctx);
   mc.context = config_int(c, "context", 0, 0, 10000, ctx);
   if (!c.contains("hidden") || !c["hidden"].is_array()) fail(Where{ctx, 0, "config.hidden"}, "expected a list of layer widths");
   mc.hidden.clear();
   for (auto& h : c["hidden"]) {
-    if (!h.is_number_integer() || h.get<int>() <= 0) fail(Where{ctx, 0, "config.hidden"}, "expected positive widths");
+    if (!h.is_number_integer() || h.get<int64_t>() <= 0 || h.get<int64_t>() > 16384)
+      fail(Where{ctx, 0, "config.hidden"}, "expected widths in [1, 16384]");
     mc.hidden.push_back(h.get<int>());
   }
   mc.relu_output = c.value("relu_output", false);

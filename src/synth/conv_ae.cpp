@@ -18,8 +18,8 @@ ModelKind conv_ae_kind() {
   k.in_default_shot = true;
   k.nonnegative_latent = true;
   k.learning_rate = 1e-3;
-  k.fields = {{"channels", T::Count, d.channels, "hidden channels"},
-              {"kernel", T::Count, d.kernel, "temporal filter width"},
+  k.fields = {{"channels", T::Count, d.channels, "hidden channels", 0, 4096},
+              {"kernel", T::Count, d.kernel, "temporal filter width", 0, 255},
               {"dropout", T::Number, d.dropout, "input dropout", 0, 0.951},
               {"alpha", T::Number, d.alpha, "L1 weight penalty α (per weight, mean)", 0, 1e6}};
   k.make = [](const nlohmann::json& c) -> std::unique_ptr<Autoencoder> {

@@ -44,9 +44,13 @@ std::string range_text(const ConfigField& f) {
 // The field's value as given, checked; `v` is a JSON value from a file or the CLI.
 nlohmann::json checked_value(const ConfigField& f, const nlohmann::json& v, const Where& where) {
   switch (f.type) {
-    case ConfigField::Type::Count:
-      if (!v.is_number_integer() || v.get<int64_t>() < 1 || v.get<int64_t>() > 1000000) fail(where, "expected a positive integer");
+    case ConfigField::Type::Count: {
+      // A bound per field keeps a 1 KB file from asking for gigabytes of weights.
+      const int64_t most = f.max > 0 ? int64_t(f.max) : 1000000;
+      if (!v.is_number_integer() || v.get<int64_t>() < 1) fail(where, "expected a positive integer");
+      if (v.get<int64_t>() > most) fail(where, "expected a positive integer of at most " + std::to_string(most));
       return v.get<int>();
+    }
     case ConfigField::Type::Number: {
       if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < f.min || v.get<double>() >= f.max)
         fail(where, "expected " + range_text(f));

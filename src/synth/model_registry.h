@@ -34,7 +34,7 @@ struct ConfigField {
   Type type = Type::Count;
   nlohmann::json fallback;  // the default, also for files written before the field existed
   std::string help;
-  double min = 0, max = 0;           // Number
+  double min = 0, max = 0;           // Number: [min, max); Count: at most max (when > 0)
   std::vector<std::string> choices;  // Choice
 };
 

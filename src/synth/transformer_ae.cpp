@@ -22,13 +22,13 @@ void build_stack(const std::string& name, int in, int out, const TransformerAECo
 std::vector<ConfigField> transformer_ae_fields() {
   using T = ConfigField::Type;
   const TransformerAEConfig d;
-  return {{"dim", T::Count, d.dim, "model width d"},
-          {"heads", T::Count, d.heads, "attention heads, d a multiple of them"},
-          {"ff", T::Count, d.ff, "feed-forward hidden width"},
-          {"encoder_layers", T::Count, d.encoder_layers, "encoder layers"},
-          {"decoder_layers", T::Count, d.decoder_layers, "decoder layers"},
-          {"latent", T::Count, d.latent, "per-frame latent size"},
-          {"max_time", T::Count, d.max_time, "longest window, frames (positions are learned up to it)"},
+  return {{"dim", T::Count, d.dim, "model width d", 0, 4096},
+          {"heads", T::Count, d.heads, "attention heads, d a multiple of them", 0, 64},
+          {"ff", T::Count, d.ff, "feed-forward hidden width", 0, 16384},
+          {"encoder_layers", T::Count, d.encoder_layers, "encoder layers", 0, 64},
+          {"decoder_layers", T::Count, d.decoder_layers, "decoder layers", 0, 64},
+          {"latent", T::Count, d.latent, "per-frame latent size", 0, 4096},
+          {"max_time", T::Count, d.max_time, "longest window, frames (positions are learned up to it)", 0, 10000},
           {"positions", T::Choice, "learned", "positional encoding", 0, 0, {"learned", "sinusoidal"}},
           {"encoder_attention", T::Flag, true, "self-attention in the encoder (off is the §4.3.3 ablation, also kind ffae)"}};
 }

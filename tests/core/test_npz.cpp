@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "core/npz.h"
 #include "test_support.h"
 
@@ -61,4 +62,24 @@ TEST(Npz, FailedWriteLeavesNothingBehind) {
   int files = 0;
   for (auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
   EXPECT_EQ(files, 0) << "no temporary file may remain";
+}
+
+// A 1 KB archive whose directory claims a 4 GB entry is refused before the
+// 4 GB are allocated (issue 13: memory from tiny files).
+TEST(Npz, ADeclaredSizeTheFileCannotHoldIsRefused) {
+  test::ScratchDir dir;
+  NpzArchive a;
+  a["x"] = npy_float32(std::vector<float>(16, 1.f), {16});
+  write_npz(dir / "a.npz", a);
+  std::string bytes = read_file(dir / "a.npz");
+  const size_t central = bytes.find(std::string("PK\x01\x02", 4));
+  ASSERT_NE(central, std::string::npos);
+  for (int k = 0; k < 4; ++k) bytes[central + 24 + size_t(k)] = char(k == 3 ? 0xf0 : 0x00);  // uncompressed size 0xf0000000
+  write_file_atomic(dir / "big.npz", bytes);
+  try {
+    read_npz(dir / "big.npz");
+    FAIL() << "read a 4 GB entry from a " << bytes.size() << "-byte file";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("declares 4026531840 bytes"), std::string::npos) << e.what();
+  }
 }

@@ -90,6 +90,9 @@ TEST(ModelRegistry, BadConfigsNameTheFileAndTheField) {
   EXPECT_NE(error_of({{"kind", "tae"}, {"dim", 0}}).find("weights.safetensors: config.dim: expected a positive integer"), std::string::npos)
       << error_of({{"kind", "tae"}, {"dim", 0}});
   EXPECT_NE(error_of({{"kind", "tae"}, {"dim", "wide"}}).find("config.dim"), std::string::npos);
+  EXPECT_NE(error_of({{"kind", "tae"}, {"dim", 12288}, {"heads", 4}}).find("config.dim: expected a positive integer of at most 4096"),
+            std::string::npos)
+      << "a 1 KB file may not ask for 7 GB of weights";
   EXPECT_NE(error_of({{"kind", "tae"}, {"dim", 30}, {"heads", 4}}).find("config.heads"), std::string::npos);
   EXPECT_NE(error_of({{"kind", "tae"}, {"positions", "rotary"}}).find("config.positions"), std::string::npos);
   EXPECT_NE(error_of({{"kind", "tae"}, {"encoder_attention", "yes"}}).find("config.encoder_attention"), std::string::npos);
