@@ -201,12 +201,12 @@ std::filesystem::path write_batch_index(const std::filesystem::path& root) {
     if (j.is_discarded()) continue;
     const std::string name = d.filename().string();
     const auto& t = j["timings_s"];
-    char row[512];
-    std::snprintf(row, sizeof row, "%s,%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%s\n", name.c_str(), j.value("file", "").c_str(),
-                  j.value("frames", 0), j.value("panels", 0), t.value("prepare", 0.0), t.value("skin", 0.0), t.value("scene", 0.0),
-                  t.value("trace", 0.0), t.value("write", 0.0), t.value("stills", 0.0), t.value("video", 0.0), t.value("total", 0.0),
-                  j.value("input_hash", "").c_str());
-    csv += row;
+    // Names and paths are CSV fields (RFC 4180): a comma or a quote in them stays in its column.
+    char numbers[256];
+    std::snprintf(numbers, sizeof numbers, "%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f", j.value("frames", 0), j.value("panels", 0),
+                  t.value("prepare", 0.0), t.value("skin", 0.0), t.value("scene", 0.0), t.value("trace", 0.0), t.value("write", 0.0),
+                  t.value("stills", 0.0), t.value("video", 0.0), t.value("total", 0.0));
+    csv += csv_field(name) + "," + csv_field(j.value("file", "")) + "," + numbers + "," + j.value("input_hash", "") + "\n";
     html += "<section><h2>" + html_escape(name) + "</h2>\n<p>" + html_escape(j.value("file", "")) + " &middot; " +
             std::to_string(j.value("frames", 0)) + " frames &middot; " + std::to_string(int(t.value("total", 0.0) + 0.5)) + " s</p>\n";
     for (const auto& out : j["outputs"]) {

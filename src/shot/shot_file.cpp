@@ -1,5 +1,6 @@
 #include "shot/shot_file.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "body/body_model.h"
@@ -176,8 +177,10 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
   const toml::table& st = table("shot");
   c.check_keys(st, "shot", {"name", "quality", "size", "spp", "ao_rays", "fps", "start", "end"});
   shot.name = c.text(st, "shot", "name", path.stem().string());
-  if (shot.name.empty() || shot.name.find('/') != std::string::npos || shot.name[0] == '.')
-    c.error(st, "shot.name", "expected a plain folder name");
+  const bool control_bytes =
+      std::any_of(shot.name.begin(), shot.name.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; });
+  if (shot.name.empty() || shot.name.find('/') != std::string::npos || shot.name[0] == '.' || control_bytes)
+    c.error(st, "shot.name", "expected a plain folder name (no '/', no leading '.', no control characters)");
   std::string preset = ov.quality.empty() ? c.text(st, "shot", "quality", "preview") : ov.quality;
   if (preset != "preview" && preset != "final") {
     if (ov.quality.empty() && st.get("quality"))

@@ -224,3 +224,29 @@ TEST(Batch, Errors) {
     EXPECT_EQ(std::filesystem::exists(o.out_root / "a" / "shot.json"), !fail_fast) << "fail_fast " << fail_fast;
   }
 }
+
+// index.csv quotes its text fields (RFC 4180): a shot named "a, b" stays one
+// column; a name with a line break is refused where it is written.
+TEST(Batch, IndexCsvQuotesNamesAndLineBreaksAreRefused) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  std::string text = test::tiny_shot("a, \"b\"");
+  for (size_t p; (p = text.find("\"walk_")) != std::string::npos;) text.replace(p, 1, "\"../");
+  const std::string quoted = "name = \"a, \"b\"\"";
+  text.replace(text.find(quoted), quoted.size(), "name = 'a, \"b\"'");  // a TOML literal string
+  dir.write("shots/q.toml", text);
+  dir.write("batch.toml", "out = \"out\"\n[[shot]]\nfile = \"shots/q.toml\"\n");
+  BatchOptions o;
+  o.out_root = dir / "out";
+  run_batch(dir / "batch.toml", o);
+  const std::string csv = read_file(dir / "out" / "index.csv");
+  EXPECT_NE(csv.find("\n\"a, \"\"b\"\"\","), std::string::npos) << csv;
+  std::string bad = test::tiny_shot("x");
+  bad.replace(bad.find("name = \"x\""), 10, "name = \"x\\ny\"");
+  try {
+    read_shot(dir.write("bad.toml", bad));
+    FAIL() << "a shot name with a line break was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shot.name: expected a plain folder name"), std::string::npos) << e.what();
+  }
+}
