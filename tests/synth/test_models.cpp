@@ -12,18 +12,13 @@
 #include "synth/model_registry.h"
 #include "synth/train.h"
 #include "synth/transformer_ae.h"
+#include "synth_fixtures.h"
 #include "test_support.h"
 
 using namespace strider;
 
 namespace {
-MatrixF noise(int rows, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<float> n(0.f, 1.f);
-  MatrixF x(rows, kFeatures);
-  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = n(rng);
-  return x;
-}
+MatrixF noise(int rows, uint64_t seed) { return test::noise_features(rows, seed); }
 TransformerAEConfig small_tae() {
   TransformerAEConfig c;
   c.dim = 32;
