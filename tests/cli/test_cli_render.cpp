@@ -71,3 +71,31 @@ TEST(CliRender, BatchShardsAndGolden) {
   EXPECT_EQ(test::run_strider(golden, &out), 0) << out;
   EXPECT_TRUE(std::filesystem::exists(dir / "report" / "index.html"));
 }
+
+// Issue 13 item 8: a whole shot (synthesis with the refinement, body fits,
+// tracing, stills, EXRs) gives the same bytes on one thread and on two.
+TEST(CliRender, SameBytesOnOneAndTwoThreads) {
+  test::ScratchDir dir;
+  const std::filesystem::path models = std::filesystem::path(STRIDER_TEST_DIR) / ".." / "models";
+  if (!std::filesystem::exists(models / "tae_mapper.safetensors")) GTEST_SKIP() << "no shipped weights";
+  auto shot = dir.write("threads.toml",
+                        "[[segment]]\nduration = 1.0\nforward = 1.2\nturn = 30\n"
+                        "[shot]\nsize = [48, 32]\nspp = 1\nfps = 10\n"
+                        "[[subject]]\nkind = \"tae\"\n[[subject]]\nkind = \"convae\"\nshow = \"both\"\n"
+                        "[output]\nexr = true\nstrip = 2\nsequence = 2\nvideo = []\n");
+  std::string out;
+  for (int threads : {1, 2})
+    ASSERT_EQ(test::run_strider("--threads " + std::to_string(threads) + " render -q " + shot.string() + " -o " +
+                                    (dir / ("t" + std::to_string(threads))).string(),
+                                &out),
+              0)
+        << out;
+  int compared = 0;
+  for (auto& e : std::filesystem::recursive_directory_iterator(dir / "t1" / "threads")) {
+    if (!e.is_regular_file() || e.path().filename() == "shot.json") continue;
+    const std::filesystem::path other = dir / "t2" / "threads" / std::filesystem::relative(e.path(), dir / "t1" / "threads");
+    EXPECT_EQ(read_file(e.path()), read_file(other)) << other;
+    ++compared;
+  }
+  EXPECT_GE(compared, 10 + 2 * 10 + 2) << "frames, EXRs of both panels, strip and sequence";
+}
