@@ -173,8 +173,19 @@ NpyArray decode_npy(const std::vector<uint8_t>& b, const std::string& context) {
     fail({context}, "Fortran-order arrays are not supported; save with np.ascontiguousarray");
   std::string shape = header_value(header, "shape", context);
   std::string dims = shape.substr(1, shape.size() - 2);  // named: the tokens view into it
-  for (auto tok : split_tokens(dims, true)) a.shape.push_back(size_t(parse_int(tok, {context, 0, "shape"})));
-  size_t need = a.size() * dtype_itemsize(a.dtype, context);
+  // Each dimension non-negative and their product no more values than the
+  // bytes present: checked step by step, so a product that would overflow fails too.
+  const size_t itemsize = dtype_itemsize(a.dtype, context), available = b.size() - std::min(b.size(), offset + header_len);
+  size_t values = 1;
+  for (auto tok : split_tokens(dims, true)) {
+    const long long d = parse_int(tok, {context, 0, "shape"});
+    if (d < 0) fail({context, 0, "shape"}, "expected non-negative dimensions, found " + std::string(tok));
+    if (d != 0 && values > available / itemsize / size_t(d))
+      fail({context, 0, "shape"}, "declares more values than the file holds (" + std::to_string(available) + " bytes of data)");
+    values *= size_t(d);
+    a.shape.push_back(size_t(d));
+  }
+  size_t need = values * itemsize;
   size_t data_offset = offset + header_len;
   if (b.size() - data_offset < need) fail({context}, "array data is truncated: expected " + std::to_string(need) + " bytes");
   a.bytes.assign(b.begin() + long(data_offset), b.begin() + long(data_offset + need));

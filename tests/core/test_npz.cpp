@@ -83,3 +83,26 @@ TEST(Npz, ADeclaredSizeTheFileCannotHoldIsRefused) {
     EXPECT_NE(std::string(e.what()).find("declares 4026531840 bytes"), std::string::npos) << e.what();
   }
 }
+
+// A header whose shape multiplies past 2^64 (or is negative) is a located
+// error, not a wrapped-around size (issue 13).
+TEST(Npz, ShapesThatOverflowOrGoNegativeAreRefused) {
+  const std::string good = encode_npy(npy_float32(std::vector<float>(16, 1.f), {16}));
+  auto with_shape = [&](const std::string& shape) {
+    std::string b = good;
+    const size_t at = b.find("(16,)");
+    b.replace(at, 5, shape);
+    const size_t nl = b.find('\n', at);
+    b.erase(nl - (shape.size() - 5), shape.size() - 5);  // keep the header length: take the padding
+    return std::vector<uint8_t>(b.begin(), b.end());
+  };
+  for (const std::string shape : {"(4294967296, 4294967296, 4)", "(-1, 16)"}) {
+    try {
+      decode_npy(with_shape(shape), "x.npy");
+      FAIL() << shape << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("x.npy: shape: "), std::string::npos) << shape << ": " << e.what();
+    }
+  }
+  EXPECT_EQ(decode_npy(with_shape("(4, 4)"), "x.npy").size(), 16u) << "the same bytes with a shape that fits still read";
+}
