@@ -5,8 +5,8 @@
 #include <map>
 
 #include "core/error.h"
-#include "core/option_label.h"
 #include "core/files.h"
+#include "core/option_label.h"
 #include "core/text.h"
 
 namespace strider {
@@ -44,8 +44,8 @@ AsfBone parse_bone(LineReader& in, bool degrees) {
     if (key == "end") {
       if (b.name.empty()) fail(in.where("name"), "bone block has no name");
       if (b.limits.size() != 0 && b.limits.size() != b.dofs.size())
-        fail(in.where("limits"), "bone '" + b.name + "' has " + std::to_string(b.limits.size()) +
-                                     " limits for " + std::to_string(b.dofs.size()) + " DOFs");
+        fail(in.where("limits"),
+             "bone '" + b.name + "' has " + std::to_string(b.limits.size()) + " limits for " + std::to_string(b.dofs.size()) + " DOFs");
       return b;
     }
     if (in_limits && key[0] == '(') {
@@ -73,10 +73,8 @@ AsfBone parse_bone(LineReader& in, bool degrees) {
       for (size_t i = 1; i < t.size(); ++i) {
         std::string d = to_lower(t[i]);
         if (d == "tx" || d == "ty" || d == "tz" || d == "l")
-          fail(in.where("dof"), "bone '" + b.name + "': translation/length DOF '" + d +
-                                    "' is not supported (only rx, ry, rz)");
-        if (d != "rx" && d != "ry" && d != "rz")
-          fail(in.where("dof"), "unknown DOF '" + d + "', expected rx, ry or rz");
+          fail(in.where("dof"), "bone '" + b.name + "': translation/length DOF '" + d + "' is not supported (only rx, ry, rz)");
+        if (d != "rx" && d != "ry" && d != "rz") fail(in.where("dof"), "unknown DOF '" + d + "', expected rx, ry or rz");
         b.dofs.push_back(d);
       }
     } else if (key == "limits" || key[0] == '(') {
@@ -97,8 +95,9 @@ AsfBone parse_bone(LineReader& in, bool degrees) {
     } else if (key == "bodymass" || key == "cofmass") {
       continue;
     } else {
-      fail(in.where(std::string(t[0])), "unknown bone field (expected id, name, direction, "
-                                        "length, axis, dof, limits, end)");
+      fail(in.where(std::string(t[0])),
+           "unknown bone field (expected id, name, direction, "
+           "length, axis, dof, limits, end)");
     }
   }
   fail({in.file(), begin_line, "begin"}, "bone block is not closed by 'end'");
@@ -147,8 +146,12 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
         asf.root_orientation = asf.degrees ? Vec3(deg_to_rad(o.x), deg_to_rad(o.y), deg_to_rad(o.z)) : o;
       }
     } else if (section == ":bonedata") {
-      if (key == "begin") bones.push_back(parse_bone(in, asf.degrees));
-      else fail(in.where(), "expected 'begin' of a bone block, found '" + std::string(t[0]) + "'");
+      if (key == "begin" && bones.size() >= size_t(kMaxSkeletonJoints))
+        fail(in.where(), "more than " + std::to_string(kMaxSkeletonJoints) + " bones");
+      if (key == "begin")
+        bones.push_back(parse_bone(in, asf.degrees));
+      else
+        fail(in.where(), "expected 'begin' of a bone block, found '" + std::string(t[0]) + "'");
     } else if (section == ":hierarchy") {
       if (key == "begin" || key == "end") continue;
       for (size_t i = 1; i < t.size(); ++i) {
@@ -169,8 +172,7 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
     for (size_t i = 0; i < bones.size(); ++i) {
       if (used[i]) continue;
       auto it = parent_of.find(bones[i].name);
-      if (it == parent_of.end())
-        fail({asf.file, 0, ":hierarchy"}, "bone '" + bones[i].name + "' is not in the hierarchy");
+      if (it == parent_of.end()) fail({asf.file, 0, ":hierarchy"}, "bone '" + bones[i].name + "' is not in the hierarchy");
       if (std::find(placed.begin(), placed.end(), it->second) == placed.end()) continue;
       bones[i].parent = it->second;
       asf.bones.push_back(bones[i]);
@@ -180,8 +182,7 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
     }
     if (!progress) break;
   }
-  if (asf.bones.size() != bones.size())
-    fail({asf.file, 0, ":hierarchy"}, "some bones are not connected to the root");
+  if (asf.bones.size() != bones.size()) fail({asf.file, 0, ":hierarchy"}, "some bones are not connected to the root");
   return asf;
 }
 
@@ -214,8 +215,7 @@ Clip read_amc(const std::filesystem::path& path, const AsfSkeleton& asf, double 
   }
   std::vector<Quat> C(s.size()), Cinv(s.size());
   C[0] = acclaim_rotation(asf.root_axis_order, asf.root_orientation);
-  for (size_t i = 0; i < asf.bones.size(); ++i)
-    C[i + 1] = acclaim_rotation(asf.bones[i].axis_order, asf.bones[i].axis);
+  for (size_t i = 0; i < asf.bones.size(); ++i) C[i + 1] = acclaim_rotation(asf.bones[i].axis_order, asf.bones[i].axis);
   for (int j = 0; j < s.size(); ++j) Cinv[j] = glm::inverse(C[j]);
 
   LineReader in(read_file(path), path.string());
@@ -236,18 +236,20 @@ Clip read_amc(const std::filesystem::path& path, const AsfSkeleton& asf, double 
     if (t.empty() || t[0][0] == '#') continue;
     if (t[0][0] == ':') {
       std::string h = to_lower(t[0]);
-      if (h == ":degrees") degrees = true;
-      else if (h == ":radians") degrees = false;
+      if (h == ":degrees")
+        degrees = true;
+      else if (h == ":radians")
+        degrees = false;
       continue;
     }
     if (t.size() == 1 && std::isdigit((unsigned char)t[0][0])) {
       long long idx = parse_int(t[0], in.where("frame number"));
       check_frame_complete(in.where());
       if (frame >= 0) ++expected_index;
-      if (frame < 0) expected_index = int(idx);
+      if (frame < 0)
+        expected_index = int(idx);
       else if (idx != expected_index)
-        fail(in.where("frame number"), "expected frame " + std::to_string(expected_index) +
-                                           ", found " + std::to_string(idx));
+        fail(in.where("frame number"), "expected frame " + std::to_string(expected_index) + ", found " + std::to_string(idx));
       if (size_t(clip.frames()) >= kMaxFrames) fail(in.where(), "absurd frame count (over 10 million)");
       frame = clip.add_rest_frame();
       seen.assign(s.size(), false);
@@ -265,15 +267,15 @@ Clip read_amc(const std::filesystem::path& path, const AsfSkeleton& asf, double 
     auto angle = [&](double a) { return degrees ? deg_to_rad(a) : a; };
     if (j == 0) {
       if (v.size() != asf.root_order.size())
-        fail(in.where("root"), "expected " + std::to_string(asf.root_order.size()) + " values, found " +
-                                   std::to_string(v.size()));
+        fail(in.where("root"), "expected " + std::to_string(asf.root_order.size()) + " values, found " + std::to_string(v.size()));
       Vec3 pos = asf.root_position, rot(0.0);
       std::string rot_order;
       for (size_t k = 0; k < v.size(); ++k) {
         const std::string& ch = asf.root_order[k];
         int axis = ch[1] - 'X';
         if (axis < 0 || axis > 2) fail({asf.file, 0, "root order"}, "unknown channel '" + ch + "'");
-        if (ch[0] == 'T') pos[axis] = v[k] + asf.root_position[axis];
+        if (ch[0] == 'T')
+          pos[axis] = v[k] + asf.root_position[axis];
         else {
           rot[int(rot_order.size())] = angle(v[k]);
           rot_order += ch[1];
@@ -284,8 +286,7 @@ Clip read_amc(const std::filesystem::path& path, const AsfSkeleton& asf, double 
     } else {
       const AsfBone& b = asf.bones[size_t(j - 1)];
       if (v.size() != b.dofs.size())
-        fail(in.where(name), "expected " + std::to_string(b.dofs.size()) + " values, found " +
-                                 std::to_string(v.size()));
+        fail(in.where(name), "expected " + std::to_string(b.dofs.size()) + " values, found " + std::to_string(v.size()));
       Vec3 rot(0.0);
       std::string order;
       for (size_t k = 0; k < v.size(); ++k) {

@@ -33,8 +33,7 @@ class Tokens {
   }
   void expect_word(const char* word) {
     std::string_view t = expect(word);
-    if (to_lower(t) != to_lower(word))
-      fail(where(), std::string("expected '") + word + "', found '" + std::string(t) + "'");
+    if (to_lower(t) != to_lower(word)) fail(where(), std::string("expected '") + word + "', found '" + std::string(t) + "'");
   }
   double number(const char* field) { return parse_double(expect("a number"), where(field)); }
   // The remaining tokens of the current line (used for "Frame Time:" and data rows).
@@ -68,8 +67,7 @@ struct Channel {
   int axis;  // 0 x, 1 y, 2 z
 };
 
-void parse_joint(Tokens& in, Skeleton& s, std::vector<Channel>& channels, int parent,
-                 std::string name, int depth) {
+void parse_joint(Tokens& in, Skeleton& s, std::vector<Channel>& channels, int parent, std::string name, int depth) {
   if (depth > 512) fail(in.where(), "hierarchy is nested too deeply");
   in.expect_word("{");
   in.expect_word("OFFSET");
@@ -77,6 +75,7 @@ void parse_joint(Tokens& in, Skeleton& s, std::vector<Channel>& channels, int pa
   offset.x = in.number("OFFSET");
   offset.y = in.number("OFFSET");
   offset.z = in.number("OFFSET");
+  if (s.size() >= kMaxSkeletonJoints) fail(in.where("JOINT"), "more than " + std::to_string(kMaxSkeletonJoints) + " joints");
   if (s.find(name) >= 0) fail(in.where("JOINT"), "joint name '" + name + "' appears twice");
   int j = s.add_joint(name, parent, offset);
   std::string_view t = in.expect("CHANNELS, JOINT, End Site or }");
@@ -155,12 +154,12 @@ Clip read_bvh(const std::filesystem::path& path, double metres_per_unit) {
   for (long long f = 0; f < frames; ++f) {
     do {
       if (!in.next_line(row))
-        fail(in.where("MOTION"), "file ends after " + std::to_string(f) + " of the " +
-                                     std::to_string(frames) + " frames its header promises");
+        fail(in.where("MOTION"),
+             "file ends after " + std::to_string(f) + " of the " + std::to_string(frames) + " frames its header promises");
     } while (row.empty());
     if (row.size() != channels.size())
-      fail(in.where("frame " + std::to_string(f)), "expected " + std::to_string(channels.size()) +
-                                                       " values, found " + std::to_string(row.size()));
+      fail(in.where("frame " + std::to_string(f)),
+           "expected " + std::to_string(channels.size()) + " values, found " + std::to_string(row.size()));
     values.resize(row.size());
     for (size_t i = 0; i < row.size(); ++i) values[i] = parse_double(row[i], in.where("frame " + std::to_string(f)));
     int frame = clip.add_rest_frame();
@@ -177,8 +176,7 @@ Clip read_bvh(const std::filesystem::path& path, double metres_per_unit) {
   }
   std::vector<std::string_view> extra;
   while (in.next_line(extra))
-    if (!extra.empty())
-      fail(in.where("MOTION"), "more frame rows than the header's Frames: " + std::to_string(frames));
+    if (!extra.empty()) fail(in.where("MOTION"), "more frame rows than the header's Frames: " + std::to_string(frames));
   return clip;
 }
 
@@ -204,7 +202,8 @@ void write_bvh(const std::filesystem::path& path, const Clip& clip) {
     for (int c : kids) write_joint(c);
     if (kids.empty()) {
       Vec3 e = s.has_end_site[j] ? s.end_sites[j] : Vec3(0.0);
-      out << indent(d + 1) << "End Site\n" << indent(d + 1) << "{\n"
+      out << indent(d + 1) << "End Site\n"
+          << indent(d + 1) << "{\n"
           << indent(d + 2) << "OFFSET " << e.x << " " << e.y << " " << e.z << "\n"
           << indent(d + 1) << "}\n";
     }

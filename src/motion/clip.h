@@ -13,8 +13,8 @@ namespace strider {
 
 struct Skeleton {
   std::vector<std::string> names;
-  std::vector<int> parents;   // -1 for the root; parents[j] < j
-  std::vector<Vec3> offsets;  // rest translation from the parent joint, metres
+  std::vector<int> parents;     // -1 for the root; parents[j] < j
+  std::vector<Vec3> offsets;    // rest translation from the parent joint, metres
   std::vector<Vec3> end_sites;  // tip of a leaf joint in its own frame (BVH "End Site"); 0 if none
   std::vector<bool> has_end_site;
 
@@ -24,6 +24,11 @@ struct Skeleton {
   std::vector<int> children(int joint) const;
   int add_joint(std::string name, int parent, Vec3 offset);
 };
+
+// The most joints a skeleton file may declare. Real rigs have tens to a few
+// hundred; the readers' checks are linear per joint, so this bounds them
+// (a file of a million joints would otherwise take hours).
+constexpr int kMaxSkeletonJoints = 4096;
 
 struct Clip {
   std::string name;    // e.g. "16_15"
@@ -44,8 +49,7 @@ struct Clip {
 };
 
 // World positions (and optionally global rotations) of every joint at `frame`.
-void forward_kinematics(const Clip& clip, int frame, std::vector<Vec3>& positions,
-                        std::vector<Quat>* globals = nullptr);
+void forward_kinematics(const Clip& clip, int frame, std::vector<Vec3>& positions, std::vector<Quat>* globals = nullptr);
 
 // Resamples to `fps` by linear interpolation of translations and slerp of
 // rotations. An integer rate ratio (120 -> 60) picks every k-th frame exactly.

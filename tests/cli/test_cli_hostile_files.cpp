@@ -110,6 +110,12 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
   dir.write("nul.csv", std::string("time,x,y,turn\n0,0,1\0x\x1b[2J,0\n1,0,1,0\n", 36));
   const std::string nul_trace = dir.write("nul.toml", "[[trace]]\nfile = \"nul.csv\"\n").string();
 
+  // A flat BVH of 5,000 joints: refused at the limit, at once (a million used to take hours).
+  std::string flat = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+  for (int i = 0; i < 5000; ++i) flat += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n";
+  flat += "}\nMOTION\nFrames: 1\nFrame Time: 0.0166667\n0 0 0 0 0 0\n";
+  const std::string many_joints = dir.write("many.bvh", flat).string();
+
   struct Case {
     std::string args, expect;
   };
@@ -128,6 +134,7 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
        "long.toml:1: trace[0]: the control reaches 100000 s here, beyond the limit of 3600 s (--max-seconds raises it)"},
       {"synth " + many + " -o " + out + "/s.npz", "hours.toml:4: segment[1]: the control reaches 6000 s here"},
       {"control " + nul_trace + " -o " + out + "/c.csv", "nul.csv:2: stick_y: expected a number, found '1\\x00x\\x1b[2J'"},
+      {"features " + many_joints + " -o " + out + "/f.npz", "many.bvh:32768: JOINT: more than 4096 joints"},
       {"--max-seconds 0 control " + long_trace + " -o " + out + "/c.csv", "--max-seconds: expected a finite number > 0"},
   };
   for (const Case& c : cases) {
