@@ -41,6 +41,7 @@ MapperFile load_control_mapper(const std::filesystem::path& path) {
   mc.latent_sigma = c.value("latent_sigma", 0.0);
   if (!(mc.latent_sigma >= 0 && mc.latent_sigma < 100)) fail(Where{ctx, 0, "config.latent_sigma"}, "expected frames in [0, 100)");
   MapperFile f{ControlMapper(mc), {}, metadata_json(st, "info", ctx, true)};
+  if (!f.info.is_object() && !f.info.is_null()) fail(Where{ctx, 0, "__metadata__.info"}, "expected a JSON object");
   read_params(st, f.mapper.params(), ctx);
   // Stored relative to the mapper; a mapper copied away from where it was
   // trained finds its autoencoder by file name in its own folder.

@@ -53,6 +53,7 @@ ModelFile load_model(const std::filesystem::path& path) {
   mf.model = make_autoencoder(metadata_json(st, "config", ctx), ctx);
   unpack(st, *mf.model, mf.norm, ctx);
   mf.info = metadata_json(st, "info", ctx, true);
+  if (!mf.info.is_object()) fail(Where{ctx, 0, "__metadata__.info"}, "expected a JSON object");
   return mf;
 }
 

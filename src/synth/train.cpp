@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -75,13 +76,18 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
     if (!std::filesystem::exists(ckpt, ec)) fail(Where{ckpt.string(), 0, "train.resume"}, "no checkpoint to resume from");
     Normalization saved;
     nlohmann::json st = load_checkpoint(ckpt, *model, saved);
-    resumed.epoch = st.at("epoch").get<int>();
-    resumed.best = st.at("best").get<double>();
-    resumed.best_epoch = st.at("best_epoch").get<int>();
-    resumed.stale = st.at("stale").get<int>();
-    adam.set_steps(st.at("steps").get<long>());
-    std::istringstream(st.at("rng").get<std::string>()) >> rng;
-    log_rows = st.at("log");
+    try {
+      resumed.epoch = st.at("epoch").get<int>();
+      resumed.best = st.at("best").get<double>();
+      resumed.best_epoch = st.at("best_epoch").get<int>();
+      resumed.stale = st.at("stale").get<int>();
+      adam.set_steps(st.at("steps").get<long>());
+      std::istringstream(st.at("rng").get<std::string>()) >> rng;
+      log_rows = st.at("log");
+      if (!log_rows.is_array() || resumed.epoch < 0 || resumed.stale < 0) throw std::invalid_argument("out of range");
+    } catch (const std::exception& e) {  // a checkpoint edited or damaged by hand
+      fail(Where{ckpt.string(), 0, "__metadata__.state"}, std::string("expected the training state strider writes: ") + e.what());
+    }
     log_info("resuming " + ckpt.string() + " after epoch " + std::to_string(resumed.epoch));
   }
 

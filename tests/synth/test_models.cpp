@@ -200,4 +200,18 @@ TEST(Models, TrainingLearnsRepeatsPerSeedAndResumesExactly) {
   load_checkpoint(dir / "d.ckpt.safetensors", *straight, n2);
   auto pr = resumed->params(), ps = straight->params();
   for (size_t i = 0; i < pr.size(); ++i) EXPECT_EQ(pr[i]->value, ps[i]->value) << pr[i]->name;
+
+  // A checkpoint whose state was edited by hand is a located input error, not a crash.
+  SafeTensors ck = read_safetensors(dir / "d.ckpt.safetensors");
+  ck.metadata["state"] = R"({"epoch": "four"})";
+  write_safetensors(dir / "e.ckpt.safetensors", ck);
+  o.out = dir / "e.safetensors";
+  o.resume = true;
+  try {
+    train_autoencoder(o, train, val, norm);
+    FAIL() << "resumed from a damaged state";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("e.ckpt.safetensors: __metadata__.state: expected the training state"), std::string::npos)
+        << e.what();
+  }
 }
