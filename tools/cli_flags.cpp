@@ -1,5 +1,8 @@
 #include "tools/cli_flags.h"
 
+#include <cmath>
+#include <cstdlib>
+#include <string>
 #include <utility>
 
 #include "core/option_label.h"
@@ -31,5 +34,21 @@ void label_options_with_cli_flags() {
   };
   for (const auto& [field, flag] : kFlags) set_option_label(field, flag);
 }
+
+namespace {
+CLI::Validator finite_at_least(double least, bool strict, const char* name) {
+  return CLI::Validator(
+      [least, strict](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool ok = !text.empty() && !*end && std::isfinite(v) && (strict ? v > least : v >= least);
+        return ok ? std::string() : std::string("expected a finite number ") + (strict ? "> 0" : ">= 0") + ", found '" + text + "'";
+      },
+      name);
+}
+}  // namespace
+
+const CLI::Validator kPositive = finite_at_least(0, true, "NUMBER > 0");
+const CLI::Validator kNonNegative = finite_at_least(0, false, "NUMBER >= 0");
 
 }  // namespace strider

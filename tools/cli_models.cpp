@@ -23,6 +23,7 @@
 #include "synth/model_registry.h"
 #include "synth/synthesizer.h"
 #include "synth/training_run.h"
+#include "tools/cli_flags.h"
 #include "tools/cli_synth.h"
 
 namespace strider::cli {
@@ -399,16 +400,16 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   t->add_option("--out", a->out, "weights file (.safetensors is added); the CSV log goes beside it")->required();
   t->add_option("--checkpoint", a->checkpoint, "checkpoint file (default OUT.ckpt.safetensors)");
   t->add_flag("--resume", a->resume, "continue from the checkpoint");
-  t->add_option("--epochs", a->epochs, "maximum epochs")->default_val(a->epochs)->check(CLI::PositiveNumber);
-  t->add_option("--batch", a->batch, "windows per batch")->default_val(a->batch)->check(CLI::PositiveNumber);
+  t->add_option("--epochs", a->epochs, "maximum epochs")->default_val(a->epochs)->check(kPositive);
+  t->add_option("--batch", a->batch, "windows per batch")->default_val(a->batch)->check(kPositive);
   std::string rates;
   for (const ModelKind& k : model_kinds()) rates += (rates.empty() ? "" : ", ") + format_number(k.learning_rate, "%g") + " " + k.name;
-  t->add_option("--lr", a->lr, "Adam learning rate (default " + rates + ", 1e-3 footsteps, 1e-4 mapper)")->check(CLI::PositiveNumber);
+  t->add_option("--lr", a->lr, "Adam learning rate (default " + rates + ", 1e-3 footsteps, 1e-4 mapper)")->check(kPositive);
   t->add_option("--patience", a->patience, "early stop after this many epochs without a better validation loss")
       ->default_val(a->patience)
-      ->check(CLI::PositiveNumber);
-  t->add_option("--weight-decay", a->weight_decay, "AdamW decoupled weight decay")->default_val(0.0)->check(CLI::NonNegativeNumber);
-  t->add_option("--clip", a->clip, "gradient norm clip (0: off)")->default_val(1.0)->check(CLI::NonNegativeNumber);
+      ->check(kPositive);
+  t->add_option("--weight-decay", a->weight_decay, "AdamW decoupled weight decay")->default_val(0.0)->check(kNonNegative);
+  t->add_option("--clip", a->clip, "gradient norm clip (0: off)")->default_val(1.0)->check(kNonNegative);
   t->add_option("--seed", a->seed, "seed for init, shuffling, dropout")->default_val(1);
   t->add_flag("--no-mirror", a->no_mirror, "no left/right mirror augmentation");
   t->add_option("--skeleton-for", a->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")->default_str("35=09.asf");
@@ -416,30 +417,22 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   t->add_option("--test-subjects", a->test, "subjects never trained on (strider eval)")->default_str("09 35");
   add_model_field_options(*t, *a);
   auto* steps = t->add_option_group("FootstepNet");
-  steps->add_option("--hidden", a->hidden, "hidden channels")->default_val(a->hidden)->check(CLI::PositiveNumber);
-  steps->add_option("--width1", a->width1, "first convolution's width (thesis 5, Holden 65)")
-      ->default_val(a->width1)
-      ->check(CLI::PositiveNumber);
-  steps->add_option("--width2", a->width2, "second convolution's width (thesis 3, Holden 45)")
-      ->default_val(a->width2)
-      ->check(CLI::PositiveNumber);
+  steps->add_option("--hidden", a->hidden, "hidden channels")->default_val(a->hidden)->check(kPositive);
+  steps->add_option("--width1", a->width1, "first convolution's width (thesis 5, Holden 65)")->default_val(a->width1)->check(kPositive);
+  steps->add_option("--width2", a->width2, "second convolution's width (thesis 3, Holden 45)")->default_val(a->width2)->check(kPositive);
   auto* map = t->add_option_group("ControlMapper");
   map->add_option("--autoencoder", a->autoencoder, "the frozen, pretrained autoencoder (models/tae.safetensors)");
-  map->add_option("--context", a->context, "control frames on each side of a latent step")
-      ->default_val(a->context)
-      ->check(CLI::NonNegativeNumber);
+  map->add_option("--context", a->context, "control frames on each side of a latent step")->default_val(a->context)->check(kNonNegative);
   map->add_option("--latent-sigma", a->mapper_sigma, "the mapper's fixed Gaussian low-pass over time (frames; 0: off)")
       ->default_val(a->mapper_sigma)
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   map->add_option("--constraint-loss", a->constraint_loss,
                   "weight of the refinement's costs (the terms of --constraint-weight, docs/synthesis.md) in the loss; 0: off")
       ->default_val(a->constraint_loss)
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   map->add_option("--constraint-weight", a->constraint_weights,
                   "TERM=WEIGHT of one of those costs in the loss (as synth's --constrain-weight; defaults: the refinement's)");
-  map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")
-      ->default_val(a->l2)
-      ->check(CLI::NonNegativeNumber);
+  map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")->default_val(a->l2)->check(kNonNegative);
   auto e = std::make_shared<EvalArgs>();
   auto* ev = app.add_subcommand("eval", "score the autoencoders (Table 4.2) and control → motion on held-out clips: tables, CSV, figures");
   ev->add_option("--data", e->data,
@@ -461,11 +454,9 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
       ->default_val(e->cmu);
   ev->add_option("--extra-latent-sigma", e->latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
       ->default_val(e->latent_sigma)
-      ->check(CLI::NonNegativeNumber);
-  ev->add_option("--hop", e->hop, "frames between decoder windows")->default_val(e->hop)->check(CLI::PositiveNumber);
-  ev->add_option("--overlap", e->overlap, "blend frames at window edges (0: hard cuts)")
-      ->default_val(e->overlap)
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
+  ev->add_option("--hop", e->hop, "frames between decoder windows")->default_val(e->hop)->check(kPositive);
+  ev->add_option("--overlap", e->overlap, "blend frames at window edges (0: hard cuts)")->default_val(e->overlap)->check(kNonNegative);
   // A plain flag with its own callback: CLI11's negated "!--flag" form printed "{false}" in --help.
   ev->add_flag_callback(
       "--no-lock-feet", [e] { e->lock_feet = false; }, "leave out the rows with foot locking");

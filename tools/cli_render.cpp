@@ -12,6 +12,7 @@
 #include "shot/batch.h"
 #include "shot/golden.h"
 #include "shot/shot_render.h"
+#include "tools/cli_flags.h"
 
 namespace strider::cli {
 namespace {
@@ -28,7 +29,7 @@ void add_override_options(CLI::App* c, OverrideArgs& a) {
   c->add_option("--size", a.size, "panel size WIDTHxHEIGHT, overrides the preset");
   c->add_option("--spp", a.ov.spp, "camera samples per pixel, overrides the preset")->check(CLI::Range(1, 4096));
   c->add_option("--fps", a.ov.fps, "rendered frames per second (the motion is 60 fps)")->check(CLI::Range(1.0, 60.0));
-  // CLI::PositiveNumber's message printed the whole range up to DBL_MAX (issue 17).
+  // kPositive's message printed the whole range up to DBL_MAX (issue 17).
   const CLI::Validator positive_seconds(
       [](std::string& text) -> std::string {
         char* end = nullptr;

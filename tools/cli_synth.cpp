@@ -13,6 +13,7 @@
 #include "shot/any_motion.h"
 #include "synth/control_range.h"
 #include "synth/synthesizer.h"
+#include "tools/cli_flags.h"
 
 namespace strider::cli {
 
@@ -23,8 +24,8 @@ void add_constrain_options(CLI::App* c, ConstrainOptions& o) {
       "--no-constrain", [&o] { o.enabled = false; }, "the raw pipeline: no constrained refinement of the latent (docs/synthesis.md)");
   c->add_option("--constrain-iterations", o.iterations, "Adam steps of the constrained refinement")
       ->default_val(o.iterations)
-      ->check(CLI::NonNegativeNumber);
-  c->add_option("--constrain-step", o.step, "Adam step of the constrained refinement")->default_val(o.step)->check(CLI::PositiveNumber);
+      ->check(kNonNegative);
+  c->add_option("--constrain-step", o.step, "Adam step of the constrained refinement")->default_val(o.step)->check(kPositive);
   std::string names;
   for (const ConstraintTermInfo& t : kConstraintTerms) names += std::string(names.empty() ? "" : ", ") + t.name;
   c->add_option_function<std::vector<std::string>>(
@@ -67,14 +68,14 @@ std::function<bool()> add_synth_command(CLI::App& app) {
                 "output .npz (numpy: features, joints, contacts) or .bvh (Blender); "
                 "default renders/SCRIPT_MODEL.npz");
   c->add_option("--data", a->data, "clips for the motion-matching database (--model nn)")->default_val(a->data);
-  c->add_option("--hop", a->synth.hop, "frames between decoder windows")->default_val(a->synth.hop)->check(CLI::PositiveNumber);
+  c->add_option("--hop", a->synth.hop, "frames between decoder windows")->default_val(a->synth.hop)->check(kPositive);
   c->add_option("--overlap", a->synth.overlap, "blend frames at window edges (0: hard cuts)")
       ->default_val(a->synth.overlap)
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   c->add_flag("--no-lock-feet", a->raw, "the network's raw output: no foot locking (docs/synthesis.md)");
   c->add_option("--extra-latent-sigma", a->synth.extra_latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
       ->default_val(0)
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   add_constrain_options(c, a->synth.constrain);
   return [a, c]() {
     if (!*c) return false;

@@ -149,8 +149,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();
   int threads = 0;
-  app.add_option("--threads", threads, "threads (default: $STRIDER_THREADS, else the CPUs this process may use)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", threads, "threads (default: $STRIDER_THREADS, else the CPUs this process may use)")->check(kNonNegative);
   std::string size = "640x360", clip;
   int spp = 4, repeat = 9;
   auto* render = app.add_subcommand("render", "skeleton scene: renderer vs a raw Embree loop over the same rays");
@@ -164,7 +163,7 @@ int main(int argc, char** argv) {
   int batch = 32;
   bool no_torch = false;
   auto* nn = app.add_subcommand("nn", "TransformerAE/ConvAE forward ms, GFLOP/s, training windows/s (vs PyTorch)");
-  nn->add_option("--batch", batch, "training batch")->default_val(32)->check(CLI::PositiveNumber);
+  nn->add_option("--batch", batch, "training batch")->default_val(32)->check(kPositive);
   nn->add_option("--repeat", repeat, "timed runs; the median is reported")->default_val(9);
   nn->add_flag("--no-torch", no_torch, "skip the PyTorch comparison");
   std::string dump_dir;
@@ -200,9 +199,7 @@ int main(int argc, char** argv) {
   auto* threads_cmd = app.add_subcommand("threads",
                                          "each stage and two commands with 1 and 2 threads, quiet and beside 2 and 4 "
                                          "busy processes (issue 14: at most 4x slower, 2 threads never slower)");
-  threads_cmd->add_option("--repeat", threads_repeat, "timed runs per cell; the median is reported")
-      ->default_val(3)
-      ->check(CLI::PositiveNumber);
+  threads_cmd->add_option("--repeat", threads_repeat, "timed runs per cell; the median is reported")->default_val(3)->check(kPositive);
   threads_cmd->add_option("--data", threads_data, "CMU folder (its asfamc/16_15.amc is used)")->default_val(threads_data);
   threads_cmd->add_option("--models", threads_models, "folder with the shipped networks")->default_val(threads_models);
   CLI11_PARSE(app, argc, argv);

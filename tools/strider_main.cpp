@@ -42,24 +42,12 @@ struct MotionArgs {
   LoadOptions load;
 };
 
-// A finite number > 0 (CLI11's PositiveNumber lets NaN through).
-const CLI::Validator kFinitePositive(
-    [](std::string& text) {
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      return text.empty() || *end || !std::isfinite(v) || v <= 0 ? "expected a finite number > 0, found '" + text + "'" : std::string();
-    },
-    "NUMBER > 0");
-
 void add_motion_args(CLI::App* cmd, MotionArgs& a) {
   cmd->add_option("CLIP", a.clip, "motion file: .amc (with its .asf), .bvh, strider's motion .npz, or an AMASS .npz")->required();
   cmd->add_option("--skeleton", a.load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
   cmd->add_option("--joint-map", a.load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
-  cmd->add_option("--source-fps", a.load.source_fps, "frame rate of an AMC file (it stores none)")
-      ->default_val(120)
-      ->check(kFinitePositive);
-  cmd->add_option("--units", a.load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)")
-      ->check(kFinitePositive);
+  cmd->add_option("--source-fps", a.load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120)->check(kPositive);
+  cmd->add_option("--units", a.load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)")->check(kPositive);
   cmd->add_flag("--keep-first-frame", a.load.keep_first_frame,
                 "keep a first frame that looks like a bind pose (T-pose, or a jump into frame 1); dropped by default");
 }
@@ -106,11 +94,11 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads,
                  "threads for all parallel work (default: $STRIDER_THREADS, else the CPUs this process may use: "
                  "affinity mask and cgroup quota)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   double max_seconds = kDefaultMaxControlSeconds;
   app.add_option("--max-seconds", max_seconds, "the longest control a script may ask for, in seconds (raise it for longer takes)")
       ->default_val(kDefaultMaxControlSeconds)
-      ->check(kFinitePositive);
+      ->check(kPositive);
 
   MotionArgs view_args;
   ViewOptions view;

@@ -26,6 +26,15 @@ std::string upper(std::string_view s) {
   return o;
 }
 
+// An Acclaim axis order: three letters, each of X, Y and Z (a longer one
+// would be read past its three angles).
+std::string axis_order(std::string_view token, const Where& where) {
+  std::string o = upper(token);
+  const bool ok = o.size() == 3 && o.find_first_not_of("XYZ") == std::string::npos && o[0] != o[1] && o[1] != o[2] && o[0] != o[2];
+  if (!ok) fail(where, "expected an axis order of X, Y and Z (such as XYZ), found '" + std::string(token) + "'");
+  return o;
+}
+
 Vec3 parse_vec3(const std::vector<std::string_view>& t, size_t first, const Where& w) {
   if (t.size() < first + 3) fail(w, "expected three numbers");
   return {parse_double(t[first], w), parse_double(t[first + 1], w), parse_double(t[first + 2], w)};
@@ -68,7 +77,7 @@ AsfBone parse_bone(LineReader& in, bool degrees) {
     } else if (key == "axis") {
       Vec3 a = parse_vec3(t, 1, in.where("axis"));
       b.axis = degrees ? Vec3(deg_to_rad(a.x), deg_to_rad(a.y), deg_to_rad(a.z)) : a;
-      if (t.size() >= 5) b.axis_order = upper(t[4]);
+      if (t.size() >= 5) b.axis_order = axis_order(t[4], in.where("axis"));
     } else if (key == "dof") {
       for (size_t i = 1; i < t.size(); ++i) {
         std::string d = to_lower(t[i]);
@@ -138,7 +147,7 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
       if (key == "order") {
         for (size_t i = 1; i < t.size(); ++i) asf.root_order.push_back(upper(t[i]));
       } else if (key == "axis" && t.size() >= 2) {
-        asf.root_axis_order = upper(t[1]);
+        asf.root_axis_order = axis_order(t[1], in.where("root axis"));
       } else if (key == "position") {
         asf.root_position = parse_vec3(t, 1, in.where("root position"));
       } else if (key == "orientation") {

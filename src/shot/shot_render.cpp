@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/log.h"
+#include "core/text.h"
 #include "render/embree_scene.h"
 #include "render/renderer.h"
 #include "shot/shot_cameras.h"
@@ -66,8 +67,13 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 std::vector<int> shot_frames(const ShotSpec& shot, int timeline_frames) {
   const int step = std::max(1, int(std::lround(60.0 / shot.quality.fps)));
-  const int first = int(std::lround(shot.start_s * 60));
-  int last = shot.end_s < 0 ? timeline_frames - 1 : std::min(timeline_frames - 1, int(std::lround(shot.end_s * 60)) - 1);
+  const double start_frame = std::round(shot.start_s * 60);
+  if (start_frame > timeline_frames - 1)
+    fail(Where{shot.file.string(), 0, "shot.start"},
+         "starts after the motion ends (" + format_number(timeline_frames / 60.0, "%.2f") + " s)");
+  const int first = int(start_frame);
+  // In doubles until clamped: an end of 1e9 s is past the motion, not an int that wrapped around.
+  int last = shot.end_s < 0 ? timeline_frames - 1 : int(std::min(double(timeline_frames - 1), std::round(shot.end_s * 60) - 1));
   if (first > last)
     fail(Where{shot.file.string(), 0, "shot.start"}, "starts after the motion ends (" + std::to_string(timeline_frames / 60.0) + " s)");
   std::vector<int> out;

@@ -135,6 +135,7 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
       {"synth " + many + " -o " + out + "/s.npz", "hours.toml:4: segment[1]: the control reaches 6000 s here"},
       {"control " + nul_trace + " -o " + out + "/c.csv", "nul.csv:2: stick_y: expected a number, found '1\\x00x\\x1b[2J'"},
       {"features " + many_joints + " -o " + out + "/f.npz", "many.bvh:32768: JOINT: more than 4096 joints"},
+      {"synth " + long_trace + " --hop 0 -o " + out + "/s.npz", "--hop: expected a finite number > 0, found '0'"},
       {"--max-seconds 0 control " + long_trace + " -o " + out + "/c.csv", "--max-seconds: expected a finite number > 0"},
   };
   for (const Case& c : cases) {

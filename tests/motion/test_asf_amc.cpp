@@ -160,6 +160,31 @@ TEST(AsfAmc, BadInputNamesFileAndLine) {
   }
 }
 
+// An axis order names X, Y and Z once each: a nine-letter order would be read
+// past its three angles (issue 13: it was aliased onto a 3-vector).
+TEST(AsfAmc, AxisOrdersAreThreeDistinctAxes) {
+  test::ScratchDir dir;
+  const std::string text = kAsf;
+  for (const char* bad : {"XYZXYZXYZ", "XXY", "XY", "XYW"}) {
+    std::string edited = text;
+    edited.replace(edited.find("axis 0 0 0 XYZ"), 14, std::string("axis 0 0 0 ") + bad);
+    try {
+      read_asf(dir.write("07.asf", edited));
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("07.asf:19: axis: expected an axis order of X, Y and Z"), std::string::npos) << e.what();
+    }
+  }
+  std::string root = text;
+  root.replace(root.find("axis XYZ"), 8, "axis 0");
+  try {
+    read_asf(dir.write("07.asf", root));
+    ADD_FAILURE() << "a root axis order '0' was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("07.asf:10: root axis:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(AsfAmc, FindsTheSubjectSkeleton) {
   test::ScratchDir dir;
   dir.write("16.asf", kAsf);

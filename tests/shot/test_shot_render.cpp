@@ -203,3 +203,16 @@ TEST(ShotRender, ARerenderLeavesOnlyItsOwnOutputs) {
   nlohmann::json j = nlohmann::json::parse(read_file(second.dir / "shot.json"));
   EXPECT_EQ(j["frames"], 5);
 }
+
+// --seconds 1e9 renders to the motion's end: the range is clamped in doubles,
+// not wrapped around in an int (issue 13: "starts after the motion ends").
+TEST(ShotRender, AHugeEndIsTheMotionsEnd) {
+  ShotSpec shot;
+  shot.quality.fps = 30;
+  shot.end_s = 1e9;
+  std::vector<int> frames = shot_frames(shot, 600);
+  ASSERT_EQ(frames.size(), 300u);
+  EXPECT_EQ(frames.back(), 598);
+  shot.start_s = 1e9;
+  EXPECT_THROW(shot_frames(shot, 600), InputError);
+}
