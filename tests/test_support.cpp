@@ -37,8 +37,12 @@ std::filesystem::path cmu_dir() {
   return {};
 }
 
-int run_strider(const std::string& args, std::string* output) {
-  std::string cmd = std::string(STRIDER_BINARY) + " " + args + " 2>&1";
+int run_strider(const std::string& args, std::string* output) { return run_shell(std::string(STRIDER_BINARY) + " " + args, output); }
+
+std::string strider_binary() { return STRIDER_BINARY; }
+
+int run_shell(const std::string& command, std::string* output) {
+  std::string cmd = command + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return -1;
   std::array<char, 4096> buf;

@@ -26,6 +26,10 @@ std::filesystem::path cmu_dir();
 // Runs the strider binary with `args` (no shell quoting needed for simple
 // args); returns the exit status and puts stderr+stdout into `output`.
 int run_strider(const std::string& args, std::string* output = nullptr);
+// The same for any shell command line (`cd DIR && ...`, `timeout 20 ...`),
+// and the binary's path to put in one.
+int run_shell(const std::string& command, std::string* output = nullptr);
+std::string strider_binary();
 
 // A CSV strider wrote (no quoted fields) as rows[first column][header]: the
 // numeric cells only (text columns such as a model's kind are left out).

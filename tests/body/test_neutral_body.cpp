@@ -109,13 +109,8 @@ TEST(NeutralBody, GenerateWithoutOutWritesBesideTheShippedFile) {
   test::ScratchDir dir;
   const std::filesystem::path shipped = std::filesystem::path(STRIDER_TEST_DIR) / ".." / "smpl" / "strider_neutral.npz";
   const auto before = std::filesystem::last_write_time(shipped);
-  const std::string cmd = "cd " + dir.path().string() + " && " + std::string(STRIDER_BINARY) + " body generate 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
   std::string out;
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-  ASSERT_EQ(pclose(pipe), 0) << out;
+  ASSERT_EQ(test::run_shell("cd " + dir.path().string() + " && " + test::strider_binary() + " body generate", &out), 0) << out;
   EXPECT_TRUE(std::filesystem::exists(dir / "renders" / "strider_neutral.npz")) << out;
   EXPECT_EQ(std::filesystem::last_write_time(shipped), before) << "the tracked body was not touched";
   EXPECT_TRUE(out.find("the same bytes as") != std::string::npos || out.find("differs from") != std::string::npos) << out;

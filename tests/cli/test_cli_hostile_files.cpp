@@ -23,15 +23,7 @@ using namespace strider;
 namespace {
 // strider under `timeout`, so a reader that blocks fails the test instead of hanging it.
 int run_with_timeout(const std::string& args, std::string* output) {
-  std::string cmd = "timeout 20 " + std::string(STRIDER_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char buf[4096];
-  size_t n;
-  output->clear();
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) output->append(buf, n);
-  int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::run_shell("timeout 20 " + test::strider_binary() + " " + args, output);
 }
 }  // namespace
 
