@@ -22,6 +22,7 @@
 #include "synth/model_file.h"
 #include "synth/model_registry.h"
 #include "synth/synthesizer.h"
+#include "synth/time_reversal.h"
 #include "synth/training_run.h"
 #include "tools/cli_flags.h"
 #include "tools/cli_synth.h"
@@ -44,7 +45,7 @@ struct TrainArgs {
   int context = 12;
   double l2 = 1e-4, mapper_sigma = 4, constraint_loss = 0;
   std::vector<std::string> constraint_weights;
-  bool no_mirror = false, resume = false;
+  bool no_mirror = false, resume = false, reversed_walks = false;
   // The model kinds' config fields as given on the command line (model_registry.h):
   // key → text, and the option each came from.
   std::map<std::string, std::string> field_text;
@@ -107,8 +108,19 @@ std::string join_args(int argc, char** argv) {
   return s;
 }
 
-void run_train_footsteps(const TrainArgs& a, const std::string& command) {
+// The training clips, and with --reversed-walks every walk among them played backwards.
+std::vector<DatasetClip> training_clips(const TrainArgs& a) {
   std::vector<DatasetClip> clips = load_clips(a.data, dataset_options(a.skeleton_for));
+  if (!a.reversed_walks) return clips;
+  std::vector<DatasetClip> reversed = reversed_walks(clips);
+  log_info("adding " + std::to_string(reversed.size()) + " walks played backwards (--reversed-walks) to " + std::to_string(clips.size()) +
+           " clips");
+  clips.insert(clips.end(), reversed.begin(), reversed.end());
+  return clips;
+}
+
+void run_train_footsteps(const TrainArgs& a, const std::string& command) {
+  std::vector<DatasetClip> clips = training_clips(a);
   Split split;
   split.validation = {a.validation.begin(), a.validation.end()};
   split.test = {a.test.begin(), a.test.end()};
@@ -148,7 +160,7 @@ void run_train_footsteps(const TrainArgs& a, const std::string& command) {
 
 void run_train_mapper(const TrainArgs& a, const std::string& command) {
   if (a.autoencoder.empty()) fail(Where{"", 0, "--autoencoder"}, "train mapper needs the frozen autoencoder's weights");
-  std::vector<DatasetClip> clips = load_clips(a.data, dataset_options(a.skeleton_for));
+  std::vector<DatasetClip> clips = training_clips(a);
   Split split;
   split.validation = {a.validation.begin(), a.validation.end()};
   split.test = {a.test.begin(), a.test.end()};
@@ -194,6 +206,7 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
 void run_train(const TrainArgs& a, const std::string& command) {
   if (a.kind == "footsteps") return run_train_footsteps(a, command);
   if (a.kind == "mapper") return run_train_mapper(a, command);
+  if (a.reversed_walks) fail(Where{"", 0, "--reversed-walks"}, "only footsteps and mapper train on reversed walks");
   TrainingRun run;
   run.data = a.data;
   run.data_options = dataset_options(a.skeleton_for);
@@ -240,7 +253,7 @@ struct EvalArgs {
   int figure_window = -1, figure_clip = -1;
   double latent_sigma = 0;
   int hop = SynthesisOptions{}.hop, overlap = SynthesisOptions{}.overlap;
-  bool lock_feet = true;
+  bool lock_feet = true, time_reverse = false;
   ConstrainOptions constrain;
   std::string synthesis = "auto";
   std::string cmu = "../shared/mocap/cmu";  // its test subjects are evaluated, its training ones form the nn database
@@ -322,6 +335,10 @@ void run_eval(const EvalArgs& a) {
   split.test = {a.test.begin(), a.test.end()};
   bool unseen = !a.data.empty();
   EvalData data = load_eval_data(unseen ? a.data : a.cmu, dopt, split, unseen);
+  if (a.time_reverse) {
+    keep_reversed_walks(data);
+    log_info("evaluating " + std::to_string(data.evaluated.size()) + " walks played backwards (--time-reverse)");
+  }
   std::vector<ModelEval> evals;
   for (auto& f : files) {
     if (a.synthesis == "only") break;
@@ -412,6 +429,8 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   t->add_option("--clip", a->clip, "gradient norm clip (0: off)")->default_val(1.0)->check(kNonNegative);
   t->add_option("--seed", a->seed, "seed for init, shuffling, dropout")->default_val(1);
   t->add_flag("--no-mirror", a->no_mirror, "no left/right mirror augmentation");
+  t->add_flag("--reversed-walks", a->reversed_walks,
+              "footsteps and mapper: also train on every walk played backwards, as backward walking (docs/synthesis.md)");
   t->add_option("--skeleton-for", a->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")->default_str("35=09.asf");
   t->add_option("--validation-subjects", a->validation, "subjects held out for early stopping")->default_str("13 49");
   t->add_option("--test-subjects", a->test, "subjects never trained on (strider eval)")->default_str("09 35");
@@ -460,6 +479,8 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   // A plain flag with its own callback: CLI11's negated "!--flag" form printed "{false}" in --help.
   ev->add_flag_callback(
       "--no-lock-feet", [e] { e->lock_feet = false; }, "leave out the rows with foot locking");
+  ev->add_flag("--time-reverse", e->time_reverse,
+               "evaluate the walks among the clips played backwards: backward walking from forward walks (docs/synthesis.md)");
   add_constrain_options(ev, e->constrain);
   ev->add_option("--figure-clip", e->figure_clip, "clip index the control figure shows (default: the longest)");
   ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one without padding)");

@@ -3,14 +3,14 @@
 #include <chrono>
 
 #include "core/error.h"
-#include "core/option_label.h"
 #include "core/log.h"
+#include "core/option_label.h"
+#include "synth/time_reversal.h"
 #include "synth/training_run.h"
 
 namespace strider {
 
-EvalData load_eval_data(const std::filesystem::path& dir, const DatasetOptions& options, const Split& split,
-                        bool all_clips) {
+EvalData load_eval_data(const std::filesystem::path& dir, const DatasetOptions& options, const Split& split, bool all_clips) {
   EvalData d;
   d.clips = load_clips(dir, options);
   std::vector<int> ids;
@@ -22,12 +22,25 @@ EvalData load_eval_data(const std::filesystem::path& dir, const DatasetOptions& 
     std::string subjects;
     for (auto& s : split.test) subjects += (subjects.empty() ? "" : ", ") + s;
     d.description = "test subjects " + subjects + " of " + dir.string();
-    if (ids.empty()) fail(Where{dir.string()}, "no clips of the test subjects (" + subjects + ") here; use " + option_label("eval.data") + " to evaluate every clip of a folder");
+    if (ids.empty())
+      fail(Where{dir.string()}, "no clips of the test subjects (" + subjects + ") here; use " + option_label("eval.data") +
+                                    " to evaluate every clip of a folder");
   }
   d.evaluated = ids;
   d.windows = make_windows(d.clips, ids);
   if (d.windows.count() == 0) fail(Where{dir.string()}, "no clip is long enough for a window (60 frames at least)");
   return d;
+}
+
+void keep_reversed_walks(EvalData& d) {
+  std::vector<DatasetClip> evaluated;
+  for (int i : d.evaluated) evaluated.push_back(d.clips[size_t(i)]);
+  d.clips = reversed_walks(evaluated);
+  d.evaluated.resize(d.clips.size());
+  for (size_t i = 0; i < d.clips.size(); ++i) d.evaluated[i] = int(i);
+  d.description = "the walks among " + d.description + ", played backwards";
+  if (d.clips.empty()) fail(Where{"", 0, "--time-reverse"}, "no walk among the evaluated clips (median forward speed 0.3 to 2 m/s)");
+  d.windows = make_windows(d.clips, d.evaluated);
 }
 
 ModelEval evaluate_model(const std::filesystem::path& weights, const WindowSet& windows) {
@@ -47,8 +60,7 @@ ModelEval evaluate_model(const std::filesystem::path& weights, const WindowSet& 
     mf.model->reconstruct(xb, n, y);
     e.reconstruction.middleRows(Eigen::Index(first) * length, Eigen::Index(n) * length) = y;
   }
-  e.ms_per_window = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
-                    windows.count();
+  e.ms_per_window = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / windows.count();
   mf.norm.invert(e.reconstruction);
   e.metrics = motion_metrics(windows, e.reconstruction, mf.norm);
   return e;
