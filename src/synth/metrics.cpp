@@ -76,6 +76,15 @@ MatrixF joint_errors_cm(const MatrixF& truth, const MatrixF& pred) {
   return e;
 }
 
+MotionMetrics smoothness_metrics(const std::vector<Vec3>& world, int frames) {
+  MotionMetrics m;
+  m.has_reference = false;
+  Smoothness s;
+  add_smoothness(world, frames, s);
+  finish_smoothness(s, m);
+  return m;
+}
+
 MotionMetrics reference_metrics(const WindowSet& truth) {
   MotionMetrics m;
   m.has_reference = false;

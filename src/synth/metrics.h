@@ -37,6 +37,10 @@ MotionMetrics motion_metrics(const WindowSet& truth, const MatrixF& predicted, c
 // Ground truth's own smoothness and skating (the error metrics are zero).
 MotionMetrics reference_metrics(const WindowSet& truth);
 
+// Smoothness, skating and feet down of world joints (frames × 21, any
+// placement): msd_cm2, accel_cm, skate_cm_s, skate_ratio, feet_down.
+MotionMetrics smoothness_metrics(const std::vector<Vec3>& world, int frames);
+
 // Per-frame, per-joint root-local error of one window, cm: (length × 21).
 MatrixF joint_errors_cm(const MatrixF& truth_window, const MatrixF& predicted_window);
 
