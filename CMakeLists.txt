@@ -61,7 +61,7 @@ target_include_directories(strider_compose PUBLIC /usr/include/stb)
 strider_stage(shot strider_motion strider_synth strider_body strider_render strider_compose)
 
 # ---- executables ----
-add_executable(strider tools/strider_main.cpp tools/cli_flags.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp tools/cli_body.cpp tools/cli_render.cpp)
+add_executable(strider tools/strider_main.cpp tools/cli_flags.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp tools/cli_body.cpp tools/cli_render.cpp tools/cli_metrics.cpp)
 target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider PRIVATE strider_shot)
 

@@ -51,4 +51,13 @@ CLI::Validator finite_at_least(double least, bool strict, const char* name) {
 const CLI::Validator kPositive = finite_at_least(0, true, "NUMBER > 0");
 const CLI::Validator kNonNegative = finite_at_least(0, false, "NUMBER >= 0");
 
+void add_clip_reading_options(CLI::App* cmd, LoadOptions& load) {
+  cmd->add_option("--skeleton", load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
+  cmd->add_option("--joint-map", load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
+  cmd->add_option("--source-fps", load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120)->check(kPositive);
+  cmd->add_option("--units", load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)")->check(kPositive);
+  cmd->add_flag("--keep-first-frame", load.keep_first_frame,
+                "keep a first frame that looks like a bind pose (T-pose, or a jump into frame 1); dropped by default");
+}
+
 }  // namespace strider

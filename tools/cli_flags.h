@@ -4,6 +4,8 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include "motion/load.h"
+
 namespace strider {
 
 void label_options_with_cli_flags();
@@ -11,5 +13,9 @@ void label_options_with_cli_flags();
 // Finite numbers > 0 and >= 0, with short messages (CLI11's own let NaN
 // through and print a 300-digit bound).
 extern const CLI::Validator kPositive, kNonNegative;
+
+// How to read a clip: --skeleton, --joint-map, --source-fps, --units,
+// --keep-first-frame (every command that reads motion files).
+void add_clip_reading_options(CLI::App* cmd, LoadOptions& load);
 
 }  // namespace strider

@@ -29,6 +29,7 @@
 #include "tools/cli_body.h"
 #include "tools/cli_control.h"
 #include "tools/cli_flags.h"
+#include "tools/cli_metrics.h"
 #include "tools/cli_models.h"
 #include "tools/cli_render.h"
 #include "tools/cli_synth.h"
@@ -44,12 +45,7 @@ struct MotionArgs {
 
 void add_motion_args(CLI::App* cmd, MotionArgs& a) {
   cmd->add_option("CLIP", a.clip, "motion file: .amc (with its .asf), .bvh, strider's motion .npz, or an AMASS .npz")->required();
-  cmd->add_option("--skeleton", a.load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
-  cmd->add_option("--joint-map", a.load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
-  cmd->add_option("--source-fps", a.load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120)->check(kPositive);
-  cmd->add_option("--units", a.load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)")->check(kPositive);
-  cmd->add_flag("--keep-first-frame", a.load.keep_first_frame,
-                "keep a first frame that looks like a bind pose (T-pose, or a jump into frame 1); dropped by default");
+  add_clip_reading_options(cmd, a.load);
 }
 
 JointMotion load_any_motion(const MotionArgs& a) { return load_any_motion(a.clip, a.load); }
@@ -152,6 +148,7 @@ int main(int argc, char** argv) {
   auto run_synth_command = cli::add_synth_command(app);
   auto run_body_command = cli::add_body_commands(app);
   auto run_render_command = cli::add_render_commands(app);
+  auto run_metrics_command = cli::add_metrics_command(app);
 
   // An unknown command is named (CLI11 would only say that one is required).
   for (int i = 1; i < argc; ++i) {
@@ -184,7 +181,8 @@ int main(int argc, char** argv) {
   try {
     set_thread_count(threads);  // also checks STRIDER_THREADS
     set_max_control_seconds(max_seconds);
-    if (run_model_command() || run_control_command() || run_synth_command() || run_body_command() || run_render_command()) {
+    if (run_model_command() || run_control_command() || run_synth_command() || run_body_command() || run_render_command() ||
+        run_metrics_command()) {
     } else if (*view_cmd) {
       parse_frames(frames_spec, view);
       parse_image_size(size_spec, {"", 0, "--size"}, view.width, view.height);

@@ -34,7 +34,7 @@ TEST(Cli, HelpListsSubcommands) {
   std::string out;
   EXPECT_EQ(test::run_strider("--help", &out), 0);
   for (const char* cmd :
-       {"render", "batch", "golden", "view", "features", "convert", "export", "synth", "body", "train", "eval", "control"})
+       {"render", "batch", "golden", "view", "features", "convert", "export", "synth", "body", "train", "eval", "control", "metrics"})
     EXPECT_NE(out.find(cmd), std::string::npos) << out;
   EXPECT_NE(out.find("tools/strider test"), std::string::npos) << "the launcher's commands are listed too: " << out;
   EXPECT_EQ(test::run_strider("view --help", &out), 0);
