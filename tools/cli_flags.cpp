@@ -17,8 +17,13 @@ void label_options_with_cli_flags() {
       {"eval.data", "--data"},
       {"eval.figure_window", "--figure-window"},
       {"golden.goldens", "--goldens"},
+      {"load.array_fps", "--source-fps"},
       {"load.joint_map", "--joint-map"},
       {"load.keep_first_frame", "--keep-first-frame"},
+      {"load.layout", "--layout"},
+      {"load.metres_per_unit", "--units"},
+      {"load.sample", "--sample"},
+      {"load.up", "--up"},
       {"motion.skeleton", "--skeleton"},
       {"render.quality", "--quality"},
       {"report.figure_clip", "--figure-clip"},
@@ -54,8 +59,15 @@ const CLI::Validator kNonNegative = finite_at_least(0, false, "NUMBER >= 0");
 void add_clip_reading_options(CLI::App* cmd, LoadOptions& load) {
   cmd->add_option("--skeleton", load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
   cmd->add_option("--joint-map", load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
-  cmd->add_option("--source-fps", load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120)->check(kPositive);
-  cmd->add_option("--units", load.metres_per_unit, "metres per BVH file unit (default: guessed from the leg length)")->check(kPositive);
+  cmd->add_option("--source-fps", load.source_fps,
+                  "frame rate of a file that stores none: AMC (default 120, CMU's), joint arrays (default the layout's)")
+      ->check(kPositive);
+  cmd->add_option("--units", load.metres_per_unit, "metres per BVH or joint-array unit (default: guessed from the leg length)")
+      ->check(kPositive);
+  cmd->add_option("--layout", load.layout, "joint layout of a .npy array: cmu21, smpl22 (HumanML3D), smpl24 (default: by joint count)");
+  cmd->add_option("--up", load.up, "up axis of a .npy array: y or z (default: where the head is above the feet)")
+      ->check(CLI::IsMember({"y", "z"}));
+  cmd->add_option("--sample", load.sample, "which motion of a batch array (N, J, 3, T)")->default_val(0)->check(kNonNegative);
   cmd->add_flag("--keep-first-frame", load.keep_first_frame,
                 "keep a first frame that looks like a bind pose (T-pose, or a jump into frame 1); dropped by default");
 }

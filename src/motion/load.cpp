@@ -11,6 +11,7 @@
 #include "motion/asf_amc.h"
 #include "motion/bvh.h"
 #include "motion/clip_checks.h"
+#include "motion/joint_arrays.h"
 
 namespace strider {
 namespace {
@@ -62,11 +63,11 @@ LoadedClip load_clip(const std::filesystem::path& path, const LoadOptions& o) {
   LoadedClip out;
   if (ext == ".amc") {
     std::filesystem::path asf = o.skeleton.empty() ? asf_for_amc(path) : std::filesystem::path(o.skeleton);
-    out.clip = read_amc(path, read_asf(asf), o.source_fps);
+    out.clip = read_amc(path, read_asf(asf), o.source_fps > 0 ? o.source_fps : 120);
   } else if (ext == ".bvh") {
     out.clip = read_bvh(path, 1.0);
   } else {
-    fail({path.string()}, "unknown motion format '" + ext + "' (expected .amc, .bvh or .npz)");
+    fail({path.string()}, "unknown motion format '" + ext + "' (expected .amc, .bvh, .npz or .npy)");
   }
   out.rig = o.joint_map.empty() ? detect_rig(out.clip.skeleton, path.string()) : read_joint_map(o.joint_map);
   if (!o.joint_map.empty()) check_joint_map_fits(out.clip.skeleton, out.rig, path.string());
@@ -108,7 +109,33 @@ bool check_frames(JointMotion& raw, const std::filesystem::path& path, const Loa
 
 }  // namespace
 
+// Joint positions to `fps` by linear interpolation (arrays carry no rotations to slerp).
+static JointMotion resample_joints(const JointMotion& m, double fps) {
+  if (std::abs(m.fps - fps) < 1e-9) return m;
+  JointMotion out = m;
+  out.fps = fps;
+  const double duration = double(m.frames() - 1) / m.fps;
+  const int frames = int(std::floor(duration * fps + 1e-9)) + 1;
+  out.positions.resize(size_t(frames) * kJoints);
+  for (int f = 0; f < frames; ++f) {
+    const double s = std::min(double(f) / fps * m.fps, double(m.frames() - 1));
+    const int i = int(s), k = std::min(i + 1, m.frames() - 1);
+    const double u = s - i;
+    for (int j = 0; j < kJoints; ++j) out.at(f, j) = (1 - u) * m.at(i, j) + u * m.at(k, j);
+  }
+  return out;
+}
+
 JointMotion load_motion(const std::filesystem::path& path, const LoadOptions& o) {
+  if (to_lower(path.extension().string()) == ".npy") {
+    JointArrayOptions a{o.layout, o.source_fps, o.up, o.metres_per_unit, o.sample};
+    JointMotion raw = read_joint_array(path, a);
+    check_positions(raw, path.string());
+    check_frames(raw, path, o);
+    JointMotion m = resample_joints(raw, o.fps);
+    place_on_ground(m);
+    return m;
+  }
   if (to_lower(path.extension().string()) == ".npz") {
     JointMotion m = load_npz_motion(path, o.fps);
     check_frames(m, path, o);

@@ -1,0 +1,210 @@
+#include "motion/joint_arrays.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/log.h"
+#include "core/npz.h"
+#include "core/option_label.h"
+
+namespace strider {
+
+namespace {
+
+// SMPL body joint order (HumanML3D's 22 are its first 22).
+enum Smpl : int {
+  kPelvis,
+  kLHipS,
+  kRHipS,
+  kSpine1,
+  kLKneeS,
+  kRKneeS,
+  kSpine2,
+  kLAnkleS,
+  kRAnkleS,
+  kSpine3,
+  kLFootS,
+  kRFootS,
+  kNeckS,
+  kLCollar,
+  kRCollar,
+  kHeadS,
+  kLShoulderS,
+  kRShoulderS,
+  kLElbowS,
+  kRElbowS,
+  kLWristS,
+  kRWristS,
+  kLHandS,
+  kRHandS
+};
+
+constexpr std::array<int, kJoints> kSmplAs21 = {kPelvis,  kLHipS,   kLKneeS, kLAnkleS,    kLFootS,  kRHipS,   kRKneeS,
+                                                kRAnkleS, kRFootS,  kSpine1, kSpine3,     kNeckS,   kHeadS,   kLShoulderS,
+                                                kLElbowS, kLWristS, -1,      kRShoulderS, kRElbowS, kRWristS, -1};
+
+std::array<int, kJoints> identity21() {
+  std::array<int, kJoints> a{};
+  for (int j = 0; j < kJoints; ++j) a[size_t(j)] = j;
+  return a;
+}
+
+constexpr double kForearmToTip = 0.4;  // hand tip past the wrist, as a share of the forearm (smpl22)
+
+std::string number(double v, const char* f = "%.3g") {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+const std::vector<JointLayout>& joint_layouts() {
+  static const std::vector<JointLayout> kLayouts = {
+      {"cmu21", "strider's 21 joints (docs/motion.md)", kJoints, 60, identity21(), -1, -1},
+      {"smpl22", "SMPL body joints in HumanML3D / MDM / T2M-GPT order", 22, 20, kSmplAs21, -1, -1},
+      {"smpl24", "the 24 SMPL joints (body and hands)", 24, 30, kSmplAs21, kLHandS, kRHandS},
+  };
+  return kLayouts;
+}
+
+const JointLayout* find_joint_layout(const std::string& name) {
+  for (const JointLayout& l : joint_layouts())
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+JointMotion read_joint_array(const std::filesystem::path& path, const JointArrayOptions& o) {
+  const std::string file = path.string();
+  const std::string bytes = read_file(path);
+  NpyArray a = decode_npy(std::vector<uint8_t>(bytes.begin(), bytes.end()), file);
+  if (a.dtype.find('O') != std::string::npos)
+    fail(Where{file}, "a NumPy object array (pickled Python objects, like MDM's results.npy): save its 'motion' array with numpy.save");
+  const std::vector<size_t>& s = a.shape;
+  // Element (t, j, k) is at t·ts + j·js + k·ks (after the sample's offset).
+  size_t frames = 0, joints = 0, ts = 0, js = 0, ks = 0, offset = 0, samples = 1;
+  std::string layout_of_shape;
+  if (s.size() == 3 && s[2] == 3) {
+    frames = s[0], joints = s[1], ts = s[1] * 3, js = 3, ks = 1, layout_of_shape = "(T, J, 3)";
+  } else if (s.size() == 3 && s[1] == 3) {
+    joints = s[0], frames = s[2], js = 3 * s[2], ks = s[2], ts = 1, layout_of_shape = "(J, 3, T)";
+  } else if (s.size() == 4 && (s[3] == 3 || s[2] == 3)) {
+    samples = s[0];
+    if (o.sample < 0 || size_t(o.sample) >= samples)
+      fail(Where{file, 0, "load.sample"}, "sample " + std::to_string(o.sample) + " of a batch of " + std::to_string(samples) +
+                                              " (expected 0 to " + std::to_string(samples - 1) + ")");
+    if (s[3] == 3)
+      frames = s[1], joints = s[2], ts = s[2] * 3, js = 3, ks = 1, layout_of_shape = "(N, T, J, 3)";
+    else
+      joints = s[1], frames = s[3], js = 3 * s[3], ks = s[3], ts = 1, layout_of_shape = "(N, J, 3, T)";
+    offset = size_t(o.sample) * s[1] * s[2] * s[3];
+  } else {
+    std::string shape;
+    for (size_t d : s) shape += (shape.empty() ? "" : ", ") + std::to_string(d);
+    fail(Where{file}, "joint positions of shape (" + shape + "); expected (T, J, 3), (J, 3, T), (N, J, 3, T) or (N, T, J, 3)");
+  }
+  if (frames < 2) fail(Where{file}, "joint positions with " + std::to_string(frames) + " frame(s); expected at least 2");
+
+  const JointLayout* layout = nullptr;
+  std::string names;
+  for (const JointLayout& l : joint_layouts()) names += (names.empty() ? "" : ", ") + l.name + " (" + std::to_string(l.joints) + ")";
+  if (!o.layout.empty()) {
+    layout = find_joint_layout(o.layout);
+    if (!layout) fail(Where{"", 0, "load.layout"}, "unknown joint layout '" + o.layout + "' (expected " + names + ")");
+    if (size_t(layout->joints) != joints)
+      fail(Where{file, 0, "load.layout"},
+           "has " + std::to_string(joints) + " joints; layout " + layout->name + " has " + std::to_string(layout->joints));
+  } else {
+    for (const JointLayout& l : joint_layouts()) layout = size_t(l.joints) == joints ? &l : layout;
+    if (!layout)
+      fail(Where{file},
+           std::to_string(joints) + " joints per frame fit no joint layout (" + names + "; " + option_label("load.layout") + " names one)");
+  }
+
+  const std::vector<double> v = a.to_doubles(file);
+  auto at = [&](size_t t, int j) {
+    const size_t i = offset + t * ts + size_t(j) * js;
+    return Vec3(v[i], v[i + ks], v[i + 2 * ks]);
+  };
+  for (size_t t = 0; t < frames; ++t)
+    for (size_t j = 0; j < joints; ++j) {
+      Vec3 p = at(t, int(j));
+      if (!std::isfinite(p.x + p.y + p.z))
+        fail(Where{file}, "joint " + std::to_string(j) + " of frame " + std::to_string(t) + " is not a finite number");
+    }
+
+  // Up: the axis along which the head stands farthest above the heels.
+  const int head = layout->source[kHead], la = layout->source[kLAnkle], ra = layout->source[kRAnkle];
+  Vec3 rise(0.0);
+  for (size_t t = 0; t < frames; ++t) rise += at(t, head) - 0.5 * (at(t, la) + at(t, ra));
+  std::string up = o.up, up_why = "given";
+  if (up.empty()) {
+    up = std::abs(rise.z) > std::abs(rise.y) ? "z" : "y";
+    up_why = "the head is above the feet along it";
+    const double along = up == "z" ? rise.z : rise.y;
+    if (!(along > 0))
+      fail(Where{file}, "the head is below the feet along Y and Z: not a standing body in Y-up or Z-up (" + option_label("load.up") +
+                            " names the axis)");
+  } else if (up != "y" && up != "z") {
+    fail(Where{"", 0, "load.up"}, "expected y or z, found '" + up + "'");
+  }
+  // Z up (x right, y forward) to Y up: (x, y, z) → (x, z, −y), a right-handed turn about X.
+  auto y_up = [&](Vec3 p) { return up == "z" ? Vec3(p.x, p.z, -p.y) : p; };
+
+  double leg = 0;
+  const int hip = layout->source[kLHip], knee = layout->source[kLKnee];
+  for (size_t t = 0; t < frames; ++t) leg += glm::length(at(t, hip) - at(t, knee)) + glm::length(at(t, knee) - at(t, la));
+  leg /= double(frames);
+  double unit = o.metres_per_unit;
+  std::string unit_why = "given";
+  if (unit <= 0) {
+    // The unit that makes the leg closest to an adult's 0.85 m (in ratio).
+    double best = 1e30;
+    for (double u : {1.0, 0.01, 0.001}) {
+      const double off = std::abs(std::log(leg * u / 0.85));
+      if (off < best) best = off, unit = u;
+    }
+    if (!(leg > 0) || best > std::log(3.0))
+      fail(Where{file}, "a leg (hip to knee to ankle) of " + number(leg) +
+                            " file units fits neither metres, centimetres nor millimetres (" + option_label("load.metres_per_unit") +
+                            " gives the unit)");
+    unit_why = "leg " + number(leg * unit, "%.2f") + " m";
+  }
+  const double fps = o.fps > 0 ? o.fps : layout->fps;
+  if (!(fps > 0 && fps <= 1000)) fail(Where{"", 0, "load.array_fps"}, "expected a frame rate in (0, 1000]");
+
+  JointMotion m;
+  m.name = path.stem().string();
+  m.source = file;
+  m.fps = fps;
+  m.positions.resize(frames * kJoints);
+  for (size_t t = 0; t < frames; ++t) {
+    auto p = [&](int j) { return y_up(at(t, j)) * unit; };
+    for (int j = 0; j < kJoints; ++j) {
+      const int src = layout->source[size_t(j)];
+      if (src >= 0) {
+        m.at(int(t), j) = p(src);
+        continue;
+      }
+      const bool left = j == kLHandTip;
+      const int wrist = layout->source[left ? kLWrist : kRWrist], hand = left ? layout->l_hand : layout->r_hand;
+      if (hand >= 0)
+        m.at(int(t), j) = p(hand) + (p(hand) - p(wrist));
+      else
+        m.at(int(t), j) = p(wrist) + kForearmToTip * (p(wrist) - p(layout->source[left ? kLElbow : kRElbow]));
+    }
+  }
+  const std::string unit_name = unit == 1.0     ? "metres"
+                                : unit == 0.01  ? "centimetres"
+                                : unit == 0.001 ? "millimetres"
+                                                : number(unit) + " m per unit";
+  log_info(file + ": " + layout->name + " joints " + layout_of_shape +
+           (samples > 1 ? ", sample " + std::to_string(o.sample) + " of " + std::to_string(samples) : "") + ", " + std::to_string(frames) +
+           " frames at " + number(fps) + " fps (" + (o.fps > 0 ? "given" : "the layout's; " + option_label("load.array_fps") + " sets it") +
+           "), " + (up == "z" ? "Z" : "Y") + " up (" + up_why + "), " + unit_name + " (" + unit_why + ")");
+  return m;
+}
+
+}  // namespace strider
