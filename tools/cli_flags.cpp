@@ -17,7 +17,7 @@ void label_options_with_cli_flags() {
       {"eval.data", "--data"},
       {"eval.figure_window", "--figure-window"},
       {"golden.goldens", "--goldens"},
-      {"load.array_fps", "--source-fps"},
+      {"load.array_fps", "--array-fps"},
       {"load.joint_map", "--joint-map"},
       {"load.keep_first_frame", "--keep-first-frame"},
       {"load.layout", "--layout"},
@@ -59,8 +59,8 @@ const CLI::Validator kNonNegative = finite_at_least(0, false, "NUMBER >= 0");
 void add_clip_reading_options(CLI::App* cmd, LoadOptions& load) {
   cmd->add_option("--skeleton", load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
   cmd->add_option("--joint-map", load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
-  cmd->add_option("--source-fps", load.source_fps,
-                  "frame rate of a file that stores none: AMC (default 120, CMU's), joint arrays (default the layout's)")
+  cmd->add_option("--source-fps", load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120)->check(kPositive);
+  cmd->add_option("--array-fps", load.array_fps, "frame rate of a .npy joint array (default: the layout's: cmu21 60, smpl22 20, smpl24 30)")
       ->check(kPositive);
   cmd->add_option("--units", load.metres_per_unit, "metres per BVH or joint-array unit (default: guessed from the leg length)")
       ->check(kPositive);

@@ -20,6 +20,7 @@
 #include "motion/contacts.h"
 #include "motion/features.h"
 #include "motion/foot_lock.h"
+#include "motion/joint_arrays.h"
 #include "motion/load.h"
 #include "motion/motion_npz.h"
 #include "motion/pose_fit.h"
@@ -130,9 +131,18 @@ int main(int argc, char** argv) {
 
   MotionArgs conv_args;
   std::string conv_out;
-  auto* conv_cmd = app.add_subcommand("convert", "write a clip as a 21-joint CMU-style BVH (metres, 60 fps)");
+  std::string conv_layout = "cmu21";
+  double conv_fps = 0;
+  auto* conv_cmd = app.add_subcommand(
+      "convert", "write a clip as a 21-joint CMU-style BVH (metres, 60 fps) or as joint positions in a research layout (.npy)");
   add_motion_args(conv_cmd, conv_args);
-  conv_cmd->add_option("-o,--out", conv_out, "output .bvh")->required();
+  conv_cmd->add_option("-o,--out", conv_out, "output .bvh, or .npy: a (T, J, 3) float32 array of joint positions (metres, Y up)")
+      ->required();
+  conv_cmd->add_option("--write-layout", conv_layout, "joint layout of a .npy output: cmu21, smpl22 (HumanML3D order), smpl24")
+      ->default_val(conv_layout)
+      ->check(CLI::IsMember({"cmu21", "smpl22", "smpl24"}));
+  conv_cmd->add_option("--write-fps", conv_fps, "frame rate of a .npy output (default: the layout's: cmu21 60, smpl22 20, smpl24 30)")
+      ->check(kPositive);
 
   MotionArgs export_args;
   std::string export_out, export_body = default_body_path().string();
@@ -218,6 +228,12 @@ int main(int argc, char** argv) {
       Features f = compute_features(m);
       write_motion_npz(feat_out, m, f);
       log_info("wrote " + feat_out + ": " + std::to_string(f.frames()) + " frames x 73 features at 60 fps");
+    } else if (*conv_cmd && to_lower(std::filesystem::path(conv_out).extension().string()) == ".npy") {
+      JointMotion m = load_any_motion(conv_args);
+      const JointLayout& layout = *find_joint_layout(conv_layout);
+      write_joint_array(conv_out, m, layout, conv_fps);
+      log_info("wrote " + conv_out + ": " + layout.name + " joint positions (T, " + std::to_string(layout.joints) + ", 3) at " +
+               format_number(conv_fps > 0 ? conv_fps : layout.fps, "%g") + " fps, metres, Y up");
     } else if (*conv_cmd) {
       JointMotion m = load_any_motion(conv_args);
       Clip clip = joints_to_clip(m);

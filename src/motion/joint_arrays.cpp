@@ -45,6 +45,23 @@ constexpr std::array<int, kJoints> kSmplAs21 = {kPelvis,  kLHipS,   kLKneeS, kLA
                                                 kRAnkleS, kRFootS,  kSpine1, kSpine3,     kNeckS,   kHeadS,   kLShoulderS,
                                                 kLElbowS, kLWristS, -1,      kRShoulderS, kRElbowS, kRWristS, -1};
 
+std::vector<std::array<int, 2>> smpl_from21(int joints) {
+  std::vector<std::array<int, 2>> f = {{kHips, kHips},           {kLHip, kLHip},           {kRHip, kRHip},       {kLowerBack, kLowerBack},
+                                       {kLKnee, kLKnee},         {kRKnee, kRKnee},         {kLowerBack, kSpine}, {kLAnkle, kLAnkle},
+                                       {kRAnkle, kRAnkle},       {kSpine, kSpine},         {kLToe, kLToe},       {kRToe, kRToe},
+                                       {kNeck, kNeck},           {kNeck, kLShoulder},      {kNeck, kRShoulder},  {kHead, kHead},
+                                       {kLShoulder, kLShoulder}, {kRShoulder, kRShoulder}, {kLElbow, kLElbow},   {kRElbow, kRElbow},
+                                       {kLWrist, kLWrist},       {kRWrist, kRWrist},       {kLWrist, kLHandTip}, {kRWrist, kRHandTip}};
+  f.resize(size_t(joints));
+  return f;
+}
+
+std::vector<std::array<int, 2>> identity_from21() {
+  std::vector<std::array<int, 2>> f;
+  for (int j = 0; j < kJoints; ++j) f.push_back({j, j});
+  return f;
+}
+
 std::array<int, kJoints> identity21() {
   std::array<int, kJoints> a{};
   for (int j = 0; j < kJoints; ++j) a[size_t(j)] = j;
@@ -63,9 +80,9 @@ std::string number(double v, const char* f = "%.3g") {
 
 const std::vector<JointLayout>& joint_layouts() {
   static const std::vector<JointLayout> kLayouts = {
-      {"cmu21", "strider's 21 joints (docs/motion.md)", kJoints, 60, identity21(), -1, -1},
-      {"smpl22", "SMPL body joints in HumanML3D / MDM / T2M-GPT order", 22, 20, kSmplAs21, -1, -1},
-      {"smpl24", "the 24 SMPL joints (body and hands)", 24, 30, kSmplAs21, kLHandS, kRHandS},
+      {"cmu21", "strider's 21 joints (docs/motion.md)", kJoints, 60, identity21(), -1, -1, identity_from21()},
+      {"smpl22", "SMPL body joints in HumanML3D / MDM / T2M-GPT order", 22, 20, kSmplAs21, -1, -1, smpl_from21(22)},
+      {"smpl24", "the 24 SMPL joints (body and hands)", 24, 30, kSmplAs21, kLHandS, kRHandS, smpl_from21(24)},
   };
   return kLayouts;
 }
@@ -172,7 +189,7 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
                             " gives the unit)");
     unit_why = "leg " + number(leg * unit, "%.2f") + " m";
   }
-  const double fps = o.fps > 0 ? o.fps : layout->fps;
+  const double fps = o.array_fps > 0 ? o.array_fps : layout->fps;
   if (!(fps > 0 && fps <= 1000)) fail(Where{"", 0, "load.array_fps"}, "expected a frame rate in (0, 1000]");
 
   JointMotion m;
@@ -202,9 +219,22 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
                                                 : number(unit) + " m per unit";
   log_info(file + ": " + layout->name + " joints " + layout_of_shape +
            (samples > 1 ? ", sample " + std::to_string(o.sample) + " of " + std::to_string(samples) : "") + ", " + std::to_string(frames) +
-           " frames at " + number(fps) + " fps (" + (o.fps > 0 ? "given" : "the layout's; " + option_label("load.array_fps") + " sets it") +
-           "), " + (up == "z" ? "Z" : "Y") + " up (" + up_why + "), " + unit_name + " (" + unit_why + ")");
+           " frames at " + number(fps) + " fps (" +
+           (o.array_fps > 0 ? "given" : "the layout's; " + option_label("load.array_fps") + " sets it") + "), " + (up == "z" ? "Z" : "Y") +
+           " up (" + up_why + "), " + unit_name + " (" + unit_why + ")");
   return m;
+}
+
+void write_joint_array(const std::filesystem::path& path, const JointMotion& motion, const JointLayout& layout, double fps) {
+  const JointMotion m = resample_joints(motion, fps > 0 ? fps : layout.fps);
+  const size_t frames = size_t(m.frames()), joints = layout.from21.size();
+  std::vector<float> v(frames * joints * 3);
+  for (size_t t = 0; t < frames; ++t)
+    for (size_t j = 0; j < joints; ++j) {
+      const Vec3 p = 0.5 * (m.at(int(t), layout.from21[j][0]) + m.at(int(t), layout.from21[j][1]));
+      for (int k = 0; k < 3; ++k) v[(t * joints + j) * 3 + size_t(k)] = float(p[k]);
+    }
+  write_file_atomic(path, encode_npy(npy_float32(v, {frames, joints, 3})));
 }
 
 }  // namespace strider

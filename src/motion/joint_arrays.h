@@ -29,6 +29,9 @@ struct JointLayout {
   // hand tip derived as described above.
   std::array<int, kJoints> source{};
   int l_hand = -1, r_hand = -1;  // hand joints for the tips (-1: from the forearm)
+  // Writing: each of the layout's joints as the midpoint of two of the 21
+  // (the same one twice where strider has that joint).
+  std::vector<std::array<int, 2>> from21;
 };
 
 const std::vector<JointLayout>& joint_layouts();
@@ -37,7 +40,7 @@ const JointLayout* find_joint_layout(const std::string& name);
 
 struct JointArrayOptions {
   std::string layout;          // "" : the layout whose joint count matches
-  double fps = 0;              // 0: the layout's rate
+  double array_fps = 0;        // 0: the layout's rate
   std::string up;              // "", "y" or "z" ("": the body says)
   double metres_per_unit = 0;  // 0: guessed from the leg length
   int sample = 0;              // which motion of a batch
@@ -45,5 +48,12 @@ struct JointArrayOptions {
 
 // The 21 joints at the file's rate, metres, Y up (not grounded, not resampled).
 JointMotion read_joint_array(const std::filesystem::path& path, const JointArrayOptions& options = {});
+
+// The motion as a (T, J, 3) float32 .npy in `layout` at `fps` (0: the
+// layout's), metres, Y up, written atomically: what read_joint_array reads
+// back. SMPL joints strider has none for sit between two of its joints
+// (spine2 between lower back and spine, collars between neck and shoulders;
+// smpl24's hands halfway from wrist to hand tip, so its tips read back exactly).
+void write_joint_array(const std::filesystem::path& path, const JointMotion& motion, const JointLayout& layout, double fps = 0);
 
 }  // namespace strider

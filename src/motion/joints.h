@@ -11,9 +11,27 @@ namespace strider {
 
 constexpr int kJoints = 21;
 enum Joint : int {
-  kHips, kLHip, kLKnee, kLAnkle, kLToe, kRHip, kRKnee, kRAnkle, kRToe,
-  kLowerBack, kSpine, kNeck, kHead, kLShoulder, kLElbow, kLWrist, kLHandTip,
-  kRShoulder, kRElbow, kRWrist, kRHandTip
+  kHips,
+  kLHip,
+  kLKnee,
+  kLAnkle,
+  kLToe,
+  kRHip,
+  kRKnee,
+  kRAnkle,
+  kRToe,
+  kLowerBack,
+  kSpine,
+  kNeck,
+  kHead,
+  kLShoulder,
+  kLElbow,
+  kLWrist,
+  kLHandTip,
+  kRShoulder,
+  kRElbow,
+  kRWrist,
+  kRHandTip
 };
 extern const std::array<int, kJoints> kParents;
 extern const std::array<const char*, kJoints> kJointNames;
@@ -33,6 +51,10 @@ struct JointMotion {
   Vec3& at(int f, int j) { return positions[size_t(f) * kJoints + j]; }
   const Vec3& at(int f, int j) const { return positions[size_t(f) * kJoints + j]; }
 };
+
+// The motion at `fps`, positions interpolated linearly between frames (the
+// last frame at or before the source's end).
+JointMotion resample_joints(const JointMotion& motion, double fps);
 
 // Index of a joint by its name in kJointNames; -1 if unknown.
 int joint_index(const std::string& name);

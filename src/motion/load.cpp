@@ -63,7 +63,7 @@ LoadedClip load_clip(const std::filesystem::path& path, const LoadOptions& o) {
   LoadedClip out;
   if (ext == ".amc") {
     std::filesystem::path asf = o.skeleton.empty() ? asf_for_amc(path) : std::filesystem::path(o.skeleton);
-    out.clip = read_amc(path, read_asf(asf), o.source_fps > 0 ? o.source_fps : 120);
+    out.clip = read_amc(path, read_asf(asf), o.source_fps);
   } else if (ext == ".bvh") {
     out.clip = read_bvh(path, 1.0);
   } else {
@@ -109,26 +109,9 @@ bool check_frames(JointMotion& raw, const std::filesystem::path& path, const Loa
 
 }  // namespace
 
-// Joint positions to `fps` by linear interpolation (arrays carry no rotations to slerp).
-static JointMotion resample_joints(const JointMotion& m, double fps) {
-  if (std::abs(m.fps - fps) < 1e-9) return m;
-  JointMotion out = m;
-  out.fps = fps;
-  const double duration = double(m.frames() - 1) / m.fps;
-  const int frames = int(std::floor(duration * fps + 1e-9)) + 1;
-  out.positions.resize(size_t(frames) * kJoints);
-  for (int f = 0; f < frames; ++f) {
-    const double s = std::min(double(f) / fps * m.fps, double(m.frames() - 1));
-    const int i = int(s), k = std::min(i + 1, m.frames() - 1);
-    const double u = s - i;
-    for (int j = 0; j < kJoints; ++j) out.at(f, j) = (1 - u) * m.at(i, j) + u * m.at(k, j);
-  }
-  return out;
-}
-
 JointMotion load_motion(const std::filesystem::path& path, const LoadOptions& o) {
   if (to_lower(path.extension().string()) == ".npy") {
-    JointArrayOptions a{o.layout, o.source_fps, o.up, o.metres_per_unit, o.sample};
+    JointArrayOptions a{o.layout, o.array_fps, o.up, o.metres_per_unit, o.sample};
     JointMotion raw = read_joint_array(path, a);
     check_positions(raw, path.string());
     check_frames(raw, path, o);

@@ -19,8 +19,10 @@ struct LoadOptions {
   double fps = 60;                // canonical rate (DESIGN.md)
   bool keep_first_frame = false;  // keep a bind-pose first frame (motion/clip_checks.h)
   // Joint arrays (.npy, motion/joint_arrays.h): layout name ("" : by joint
-  // count), up axis ("", "y", "z"), which motion of a batch.
+  // count), frame rate (0: the layout's), up axis ("", "y", "z"), which
+  // motion of a batch.
   std::string layout, up;
+  double array_fps = 0;
   int sample = 0;
 };
 

@@ -75,3 +75,19 @@ TEST(CliMetrics, BadInputExitsTwoAndWritesNothing) {
   EXPECT_NE(out.find("nope"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "m"));
 }
+
+TEST(CliMetrics, ScoresAHumanML3DArrayThatConvertWrote) {
+  test::ScratchDir dir;
+  auto walk = walk_bvh(dir, "walk.bvh", 1.2);
+  const std::string npy = (dir / "walk_smpl22.npy").string();
+  std::string out;
+  ASSERT_EQ(test::run_strider("convert " + walk.string() + " -o " + npy + " --write-layout smpl22", &out), 0) << out;
+  EXPECT_NE(out.find("smpl22 joint positions (T, 22, 3) at 20 fps"), std::string::npos) << out;
+  ASSERT_EQ(test::run_strider("metrics " + npy + " --truth " + walk.string() + " -o " + (dir / "m").string(), &out), 0) << out;
+  EXPECT_NE(out.find("smpl22 joints (T, J, 3), 40 frames at 20 fps"), std::string::npos) << "the decision line: " << out;
+  auto table = test::read_csv_table(dir / "m" / "metrics.csv");
+  ASSERT_TRUE(table.count("walk_smpl22")) << out;
+  EXPECT_EQ(table["walk_smpl22"].at("frames"), 118);    // 40 frames at 20 fps are 118 at 60
+  EXPECT_LT(table["walk_smpl22"].at("mpjpe_cm"), 2.0);  // 20 fps and estimated hand tips lose little
+  EXPECT_GT(table["walk_smpl22"].at("mpjpe_cm"), 0.01);
+}

@@ -124,5 +124,28 @@ TEST(JointArrays, BadArraysAreLocatedErrors) {
   EXPECT_NE(message({}, dir / "flat.npy").find("flat.npy"), std::string::npos);
 }
 
+TEST(JointArrays, WrittenArraysReadBackInEveryLayout) {
+  test::ScratchDir dir;
+  JointMotion walk = test::walking_motion(90);
+  for (const JointLayout& layout : joint_layouts()) {
+    write_joint_array(dir / "w.npy", walk, layout, 60);
+    JointArrayOptions o;
+    o.array_fps = 60;
+    JointMotion back = read_joint_array(dir / "w.npy", o);
+    ASSERT_EQ(back.frames(), walk.frames()) << layout.name;
+    for (int t = 0; t < walk.frames(); t += 11)
+      for (int j = 0; j < kJoints; ++j) {
+        // smpl22 has no hands: its tips are estimated from the forearm.
+        if (layout.name == "smpl22" && (j == kLHandTip || j == kRHandTip)) continue;
+        EXPECT_NEAR(glm::length(back.at(t, j) - walk.at(t, j)), 0, 1e-5) << layout.name << " frame " << t << " " << kJointNames[size_t(j)];
+      }
+  }
+  // At the layout's own rate: HumanML3D's 20 fps, a third of the frames.
+  write_joint_array(dir / "h.npy", walk, *find_joint_layout("smpl22"));
+  JointMotion h = read_joint_array(dir / "h.npy");
+  EXPECT_EQ(h.frames(), 30);
+  EXPECT_NEAR(glm::length(h.at(10, kHead) - walk.at(30, kHead)), 0, 1e-5);
+}
+
 }  // namespace
 }  // namespace strider
