@@ -1,6 +1,7 @@
 // One entry point for every motion file a user can hand strider:
 // .amc (with its .asf), .bvh (any rig the rig maps place), strider's own
-// motion .npz and joint-position arrays (.npy, motion/joint_arrays.h). The result is a 60 fps JointMotion in metres on y = 0 ground.
+// motion .npz and joint-position arrays (.npy, motion/joint_arrays.h). The
+// result is a 60 fps JointMotion in metres on y = 0 ground.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -14,7 +15,7 @@ namespace strider {
 struct LoadOptions {
   std::string skeleton;           // ASF for an AMC (default: the subject's ASF beside it)
   std::string joint_map;          // rig map file for rigs strider does not know
-  double source_fps = 0;          // rate of a file that stores none: AMC (0: CMU's 120), joint arrays (0: the layout's)
+  double source_fps = 120;        // AMC rate (the file stores none; CMU is 120)
   double metres_per_unit = 0;     // BVH unit override (0: joint map's, else guessed)
   double fps = 60;                // canonical rate (DESIGN.md)
   bool keep_first_frame = false;  // keep a bind-pose first frame (motion/clip_checks.h)
