@@ -243,7 +243,8 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
   shot.layout.orbit_speed = c.number(lt, "layout", "orbit_speed", 20, -360, 360);
 
   const toml::table& ot = table("output");
-  c.check_keys(ot, "output", {"frames", "exr", "strip", "sequence", "sequence_subject", "video", "gif_width"});
+  c.check_keys(ot, "output", {"frames", "exr", "strip", "sequence", "sequence_subject", "video", "gif_width", "metrics"});
+  shot.output.metrics = c.boolean(ot, "output", "metrics", false);
   shot.output.frames = c.boolean(ot, "output", "frames", true);
   shot.output.exr = c.boolean(ot, "output", "exr", false);
   shot.output.strip = c.integer(ot, "output", "strip", 8, 0, 32);

@@ -65,6 +65,7 @@ struct OutputSettings {
   int sequence_subject = 0;                  // which subject (index into subjects)
   std::vector<std::string> video = {"mp4"};  // any of "mp4", "gif"
   int gif_width = 480;
+  bool metrics = false;  // metrics.md/.csv/.json: every subject against the first truth subject
 };
 
 struct LayoutSettings {

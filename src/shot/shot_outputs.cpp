@@ -9,6 +9,7 @@
 #include "compose/video.h"
 #include "core/files.h"
 #include "core/log.h"
+#include "shot/metrics_table.h"
 #include "shot/shot_cameras.h"
 
 namespace strider {
@@ -138,6 +139,28 @@ class VideoWriter : public ShotWriter {
   }
 };
 
+// Every subject's whole motion scored as `strider metrics` scores it, against
+// the first ground-truth subject when there is one (docs/shots.md).
+class MetricsWriter : public ShotWriter {
+ public:
+  std::vector<std::filesystem::path> finish(ShotCanvas& c) override {
+    const SubjectMotion* truth = nullptr;
+    for (const SubjectMotion& s : c.prepared.subjects)
+      if (!truth && s.spec.kind == "truth") truth = &s;
+    Features truth_features;
+    if (truth) truth_features = compute_features(truth->motion);
+    std::vector<MetricsRow> rows;
+    for (const SubjectMotion& s : c.prepared.subjects) {
+      if (&s == truth) {
+        rows.push_back({"truth: " + s.spec.label, s.spec.file.string(), clip_metrics(truth_features, nullptr)});
+        continue;
+      }
+      rows.push_back({s.spec.label, s.spec.file.string(), clip_metrics(compute_features(s.motion), truth ? &truth_features : nullptr)});
+    }
+    return write_metrics_tables(c.dir, rows, truth ? truth->spec.file.string() : "", "root");
+  }
+};
+
 }  // namespace
 
 std::vector<std::unique_ptr<ShotWriter>> make_shot_writers(const ShotSpec& shot) {
@@ -148,6 +171,7 @@ std::vector<std::unique_ptr<ShotWriter>> make_shot_writers(const ShotSpec& shot)
   if (o.strip > 0) writers.push_back(std::make_unique<StripWriter>());
   if (o.sequence > 0) writers.push_back(std::make_unique<SequenceWriter>());
   if (!o.video.empty()) writers.push_back(std::make_unique<VideoWriter>());
+  if (o.metrics) writers.push_back(std::make_unique<MetricsWriter>());
   return writers;
 }
 

@@ -5,6 +5,7 @@
 //   strip     DIR/strip.png, re-traced at still quality
 //   sequence  DIR/sequence.png
 //   video     DIR/NAME.mp4 / .gif through ffmpeg, from the frames
+//   metrics   DIR/metrics.md, .csv, .json: every subject scored (shot/metrics_table.h)
 // render_shot traces the panels, hands each writer every panel and every
 // composed frame, then asks each to finish; shot.json is written last.
 #pragma once

@@ -10,6 +10,7 @@
 #include "compose/video.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "motion/joint_arrays.h"
 #include "shot/any_motion.h"
 #include "shot/shot_render.h"
 #include "shot/shot_sidecar.h"
@@ -215,4 +216,31 @@ TEST(ShotRender, AHugeEndIsTheMotionsEnd) {
   EXPECT_EQ(frames.back(), 598);
   shot.start_s = 1e9;
   EXPECT_THROW(shot_frames(shot, 600), InputError);
+}
+
+// `[output] metrics = true`: every subject scored against the shot's ground
+// truth, the same table `strider metrics` writes; a HumanML3D-style array
+// is one of the subjects.
+TEST(ShotRender, MetricsScoreEverySubjectAgainstTheTruth) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  write_joint_array(dir / "walk_a_smpl22.npy", load_any_motion(dir / "walk_a.npz"), *find_joint_layout("smpl22"));
+  RenderShotOptions o;
+  o.out_root = dir / "out";
+  ShotResult r =
+      render_shot(read_shot(dir.write("scored.toml",
+                                      "replay = \"walk_a.npz\"\n[shot]\nsize = [32, 18]\nspp = 1\nfps = 10\n"
+                                      "[[subject]]\nkind = \"truth\"\nshow = \"skeleton\"\nlabel = \"truth\"\nlock_feet = false\n"
+                                      "[[subject]]\nkind = \"motion\"\nfile = \"walk_a_smpl22.npy\"\nshow = \"skeleton\"\n"
+                                      "label = \"array\"\nlock_feet = false\n"
+                                      "[[subject]]\nkind = \"motion\"\nfile = \"walk_b.npz\"\nshow = \"skeleton\"\nlabel = \"other\"\n"
+                                      "[output]\nstrip = 0\nsequence = 0\nvideo = []\nframes = false\nmetrics = true\n")),
+                  o);
+  auto table = test::read_csv_table(r.dir / "metrics.csv");
+  ASSERT_TRUE(table.count("truth: truth") && table.count("array") && table.count("other")) << read_file(r.dir / "metrics.csv");
+  EXPECT_EQ(table["truth: truth"].count("mpjpe_cm"), 0u);
+  EXPECT_LT(table["array"].at("mpjpe_cm"), 3.0);  // the truth itself, through 20 fps and estimated hand tips
+  EXPECT_GT(table["other"].at("world_mpjpe_cm"), 5 * table["array"].at("world_mpjpe_cm"));  // slower, and turning away
+  EXPECT_GT(table["other"].at("turn_rmse_deg_s"), 20);  // walk_b turns at 0.6 rad/s, the truth walks straight
+  EXPECT_NE(read_file(r.dir / "shot.json").find("metrics.md"), std::string::npos) << "shot.json lists the tables";
 }
