@@ -46,17 +46,23 @@ BindPoseCheck check_first_frame(const JointMotion& m) {
   // must not be one too (a held calibration pose is motion of a kind).
   if (is_t_pose(m, 0) && !is_t_pose(m, 1)) {
     c.bind_pose = true;
+    c.frames = 1;
     c.reason = "a T-pose (arms straight out) that frame 1 does not continue";
     return c;
   }
-  // Far from the second frame while the rest is continuous: frame 0's jump
-  // exceeds 10 cm and four times the clip's other largest jump.
-  const double first = frame_jump(m, 0);
-  double rest = 0;
-  for (int f = 1; f + 1 < n; ++f) rest = std::max(rest, frame_jump(m, f));
-  if (first > 0.10 && first > 4 * rest) {
-    c.bind_pose = true;
-    c.reason = "a jump of " + metres(first) + " into frame 1 (the clip's other jumps are at most " + metres(rest) + ")";
+  // Far from the next frame while the rest is continuous: frame k's jump
+  // exceeds 10 cm and four times the largest jump after it.
+  for (int k = 0; k < kMaxBindFrames && k + 2 < n; ++k) {
+    const double jump = frame_jump(m, k);
+    double rest = 0;
+    for (int f = k + 1; f + 1 < n; ++f) rest = std::max(rest, frame_jump(m, f));
+    if (jump > 0.10 && jump > 4 * rest) {
+      c.bind_pose = true;
+      c.frames = k + 1;
+      c.reason = "a jump of " + metres(jump) + " into frame " + std::to_string(k + 1) + " (the clip's other jumps are at most " +
+                 metres(rest) + ")";
+      return c;
+    }
   }
   return c;
 }
@@ -71,9 +77,9 @@ std::vector<Teleport> find_teleports(const JointMotion& m, double max_speed) {
   return out;
 }
 
-void drop_first_frame(JointMotion& m) {
-  if (m.frames() == 0) return;
-  m.positions.erase(m.positions.begin(), m.positions.begin() + kJoints);
+void drop_first_frame(JointMotion& m, int frames) {
+  frames = std::clamp(frames, 0, m.frames());
+  m.positions.erase(m.positions.begin(), m.positions.begin() + std::ptrdiff_t(frames) * kJoints);
 }
 
 std::string describe_teleports(const std::string& file, const std::vector<Teleport>& t, double fps) {

@@ -23,9 +23,15 @@ constexpr double kTeleportSpeed = 12.0;  // m/s, a sprinter's peak
 
 struct BindPoseCheck {
   bool bind_pose = false;
+  int frames = 0;      // how many leading frames are not motion (1, or up to kMaxBindFrames)
   std::string reason;  // "T-pose (arms straight out)" | "jumps 2.61 m into frame 1 (the clip's other jumps ≤ 0.04 m)"
 };
-// Frame 0 of `motion` (any rate, at least 3 frames; fewer: never a bind pose).
+// A bind pose may last a few frames: CMU 16_15 holds its left arm out for
+// two 120 fps frames before the take starts.
+constexpr int kMaxBindFrames = 3;
+// The first frames of `motion` (any rate, at least 3 frames; fewer: never a
+// bind pose): a T-pose at frame 0 that frame 1 does not continue, or frame k
+// < kMaxBindFrames far from frame k + 1 while the rest is continuous.
 BindPoseCheck check_first_frame(const JointMotion& motion);
 // True when frame f's arms are straight, horizontal and opposite.
 bool is_t_pose(const JointMotion& motion, int frame);
@@ -43,7 +49,7 @@ constexpr double kMaxCoordinate = 10000.0;  // 10 km
 void check_positions(const JointMotion& motion, const std::string& where);
 
 // Removes frame 0 in place (positions only).
-void drop_first_frame(JointMotion& motion);
+void drop_first_frame(JointMotion& motion, int frames = 1);
 
 // The one line readers print: "FILE: 3 root jumps faster than 12 m/s at
 // frames 120 (2.10 m), 340 (0.55 m), ... (kept; check the file)". Empty if none.

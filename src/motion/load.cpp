@@ -88,17 +88,19 @@ void place_on_ground(JointMotion& m) {
 
 namespace {
 
-// Drops a bind-pose frame 0 (unless asked to keep it) and reports teleports,
-// on world joints at the file's rate. Returns whether frame 0 went.
-bool check_frames(JointMotion& raw, const std::filesystem::path& path, const LoadOptions& o) {
-  bool dropped = false;
+// Drops bind-pose leading frames (unless asked to keep them) and reports
+// teleports, on world joints at the file's rate. Returns how many went.
+int check_frames(JointMotion& raw, const std::filesystem::path& path, const LoadOptions& o) {
+  int dropped = 0;
   if (BindPoseCheck c = check_first_frame(raw); c.bind_pose) {
+    const std::string which = c.frames == 1 ? "frame 0" : "frames 0-" + std::to_string(c.frames - 1);
     if (o.keep_first_frame) {
-      log_info(path.string() + ": frame 0 looks like a bind pose (" + c.reason + "); kept (" + option_label("load.keep_first_frame") + ")");
+      log_info(path.string() + ": " + which + " look" + (c.frames == 1 ? "s" : "") + " like a bind pose (" + c.reason + "); kept (" +
+               option_label("load.keep_first_frame") + ")");
     } else {
-      drop_first_frame(raw);
-      dropped = true;
-      log_info(path.string() + ": dropped frame 0, " + c.reason + " (" + option_label("load.keep_first_frame") + " keeps it)");
+      drop_first_frame(raw, c.frames);
+      dropped = c.frames;
+      log_info(path.string() + ": dropped " + which + ", " + c.reason + " (" + option_label("load.keep_first_frame") + " keeps it)");
     }
   }
   std::vector<Teleport> jumps = find_teleports(raw);
@@ -129,8 +131,8 @@ JointMotion load_motion(const std::filesystem::path& path, const LoadOptions& o)
     JointMotion raw = extract_joints(lc.clip, lc.rig);
     raw.fps = lc.clip.fps;
     check_positions(raw, path.string());  // before the bind-pose check reads a 1e300 root as a jump
-    if (check_frames(raw, path, o)) {
-      const size_t per = size_t(lc.clip.skeleton.size());
+    if (const int dropped = check_frames(raw, path, o)) {
+      const std::ptrdiff_t per = std::ptrdiff_t(lc.clip.skeleton.size()) * dropped;
       lc.clip.translations.erase(lc.clip.translations.begin(), lc.clip.translations.begin() + per);
       lc.clip.rotations.erase(lc.clip.rotations.begin(), lc.clip.rotations.begin() + per);
     }

@@ -74,6 +74,29 @@ TEST(ClipChecks, FirstFrameFarFromTheRestIsABindFrame) {
   EXPECT_NE(line.find("frame 60 (0.8"), std::string::npos) << line;
 }
 
+// CMU 16_15 holds its left arm straight out for its first two 120 fps frames.
+TEST(ClipChecks, ABindPoseOfAFewFramesGoesWhole) {
+  JointMotion m = test::walking_motion(120);
+  for (int f = 0; f < 2; ++f) {
+    JointMotion t = m;
+    make_t_pose(t, f);
+    for (int j : {int(kLElbow), int(kLWrist), int(kLHandTip)}) m.at(f, j) = t.at(f, j) + Vec3(0.0, 0.0, 0.01 * f);
+  }
+  BindPoseCheck c = check_first_frame(m);
+  ASSERT_TRUE(c.bind_pose);
+  EXPECT_EQ(c.frames, 2);
+  EXPECT_NE(c.reason.find("into frame 2"), std::string::npos) << c.reason;
+  Vec3 third = m.at(2, kLWrist);
+  drop_first_frame(m, c.frames);
+  EXPECT_EQ(m.frames(), 118);
+  EXPECT_EQ(m.at(0, kLWrist), third);
+  EXPECT_FALSE(check_first_frame(m).bind_pose);
+  // No more than kMaxBindFrames: a clip whose first four frames are off is left as it is.
+  JointMotion long_bind = test::walking_motion(120);
+  for (int f = 0; f <= kMaxBindFrames; ++f)
+    for (int j : {int(kLElbow), int(kLWrist), int(kLHandTip)}) long_bind.at(f, j) += Vec3(0.5, 0.3, 0.0);
+  EXPECT_FALSE(check_first_frame(long_bind).bind_pose);
+}
 
 TEST(ClipChecks, CgspeedFilesLoseTheirTPoseFrame) {
   auto cmu = test::cmu_dir();
