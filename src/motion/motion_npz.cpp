@@ -1,5 +1,8 @@
 #include "motion/motion_npz.h"
 
+#include <system_error>
+
+#include "core/hash.h"
 #include "core/npz.h"
 
 namespace strider {
@@ -24,7 +27,16 @@ void write_motion_npz(const std::filesystem::path& path, const JointMotion& m, c
   a["joint_names"] = npy_string(names);
   a["start_position"] = npy_float64({feat.start_position.x, feat.start_position.y, feat.start_position.z}, {3});
   a["start_heading"] = npy_scalar(feat.start_heading);
-  a["source"] = npy_string(m.source);
+  // The source as an absolute path and its SHA-256, so the file still says
+  // where it came from once moved, and whether that file has changed since.
+  std::string source = m.source, digest;
+  std::error_code ec;
+  if (!source.empty() && std::filesystem::is_regular_file(source, ec)) {
+    source = std::filesystem::absolute(source, ec).lexically_normal().string();
+    digest = sha256_file(source);
+  }
+  a["source"] = npy_string(source);
+  a["source_sha256"] = npy_string(digest);
   write_npz(path, a);
 }
 

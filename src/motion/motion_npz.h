@@ -6,7 +6,8 @@
 //   parents       (21,) int32
 //   joint_names   ()  str, comma separated
 //   start_position (3,) float64, start_heading () float64: root placement of frame 0
-//   source        ()  str, the file the motion came from
+//   source        ()  str, the file the motion came from (absolute when it is a file)
+//   source_sha256 ()  str, that file's SHA-256 ("" when the source is no file)
 #pragma once
 #include <filesystem>
 
@@ -15,7 +16,6 @@
 
 namespace strider {
 
-void write_motion_npz(const std::filesystem::path& path, const JointMotion& motion,
-                      const Features& features);
+void write_motion_npz(const std::filesystem::path& path, const JointMotion& motion, const Features& features);
 
 }  // namespace strider

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "compose/picture.h"
+#include "core/hash.h"
 #include "core/npz.h"
 #include "motion/bvh.h"
 #include "motion/pose_fit.h"
@@ -73,7 +74,12 @@ TEST(Cli, FeaturesNpzHasTheDocumentedArrays) {
   EXPECT_EQ(a["joints"].shape, (std::vector<size_t>{30, 21, 3}));
   EXPECT_EQ(a["contacts"].shape, (std::vector<size_t>{30, 4}));
   EXPECT_EQ(a["fps"].to_doubles("fps")[0], 60);
-  EXPECT_EQ(a["source"].to_string("source"), bvh.string());
+  EXPECT_EQ(a["source"].to_string("source"), std::filesystem::absolute(bvh).lexically_normal().string());
+  EXPECT_EQ(a["source_sha256"].to_string("source_sha256"), sha256_file(bvh));
+  // Given relative to the working folder, the source is still recorded absolute (issue 15 item 6).
+  ASSERT_EQ(test::run_shell("cd " + dir.path().string() + " && " + test::strider_binary() + " features walk.bvh -o rel.npz", &out), 0)
+      << out;
+  EXPECT_EQ(read_npz(dir / "rel.npz")["source"].to_string("source"), std::filesystem::absolute(bvh).lexically_normal().string());
 }
 
 TEST(Cli, ConvertWritesA21JointBvh) {
