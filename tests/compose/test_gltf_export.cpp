@@ -2,7 +2,7 @@
 // 24 joints and one animation, and skinning it the way glTF viewers do
 // (global node transforms × inverse bind matrices, 4 weights) gives the
 // same vertices as strider's own skinning. With Node and the Khronos
-// validator installed (npm i gltf-validator), the file also validates.
+// validator installed (tools/strider test puts it in build/node_modules), the file also validates.
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
@@ -94,7 +94,7 @@ TEST(GltfExport, RoundTripsAndSkinsLikeStrider) {
 TEST(GltfExport, ValidatesWithTheKhronosValidatorWhenInstalled) {
   const std::string script = std::string(STRIDER_TEST_DIR) + "/../tools/gltf_validate.js";
   if (std::system("node -e \"require('gltf-validator')\" > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "Node with the gltf-validator package is not installed (npm i -g gltf-validator)";
+    GTEST_SKIP() << "Node with the gltf-validator package is not installed (tools/strider test installs it when npm is here)";
   static const BodyModel body = generate_neutral_body();
   JointMotion motion = test::walking_motion(20);
   test::ScratchDir dir;
