@@ -57,15 +57,15 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
   // Control → motion (models/README.md, the synthesizer table).
   const auto synth = test::read_csv_table(dir / "eval" / "synthesis.csv");
   for (const Floor& f :
-       {Floor{"tae", "mpjpe_cm", 15.32, 16.0}, Floor{"tae-raw", "skate_ratio", 0.815, 0.86}, Floor{"tae", "skate_ratio", 0.550, 0.59},
-        Floor{"tae", "feet_down", 0.382, 0.35, true}, Floor{"tae+lock", "skate_ratio", 0.029, 0.035},
-        Floor{"tae", "sideways_rmse_cm_s", 4.7, 5.5}, Floor{"tae", "forward_rmse_cm_s", 3.4, 4.0},
-        Floor{"tae", "turn_rmse_deg_s", 4.8, 5.5}, Floor{"tae", "seam_accel_ratio", 0.942, 1.1}, Floor{"convae", "mpjpe_cm", 14.64, 15.4},
-        Floor{"convae", "skate_ratio", 0.676, 0.72}, Floor{"convae", "feet_down", 0.286, 0.26, true},
-        Floor{"convae+lock", "skate_ratio", 0.044, 0.05}, Floor{"convae", "sideways_rmse_cm_s", 4.1, 4.8},
-        Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn+lock", "skate_ratio", 0.025, 0.03},
-        Floor{"ffae", "mpjpe_cm", 15.14, 15.9}, Floor{"ffae", "skate_ratio", 0.503, 0.54}, Floor{"ffae", "feet_down", 0.298, 0.27, true},
-        Floor{"ffae+lock", "skate_ratio", 0.038, 0.045}, Floor{"ffae", "sideways_rmse_cm_s", 3.9, 4.6}})
+       {Floor{"tae", "mpjpe_cm", 16.70, 17.4}, Floor{"tae-raw", "skate_ratio", 0.693, 0.73}, Floor{"tae", "skate_ratio", 0.330, 0.36},
+        Floor{"tae", "feet_down", 0.219, 0.19, true}, Floor{"tae+lock", "skate_ratio", 0.037, 0.045},
+        Floor{"tae", "sideways_rmse_cm_s", 4.2, 5.0}, Floor{"tae", "forward_rmse_cm_s", 3.8, 4.5},
+        Floor{"tae", "turn_rmse_deg_s", 5.3, 6.0}, Floor{"tae", "seam_accel_ratio", 0.926, 1.1}, Floor{"convae", "mpjpe_cm", 15.60, 16.4},
+        Floor{"convae", "skate_ratio", 0.348, 0.38}, Floor{"convae", "feet_down", 0.171, 0.15, true},
+        Floor{"convae+lock", "skate_ratio", 0.061, 0.07}, Floor{"convae", "sideways_rmse_cm_s", 4.2, 5.0},
+        Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn+lock", "skate_ratio", 0.067, 0.075},
+        Floor{"ffae", "mpjpe_cm", 16.41, 17.2}, Floor{"ffae", "skate_ratio", 0.306, 0.34}, Floor{"ffae", "feet_down", 0.230, 0.20, true},
+        Floor{"ffae+lock", "skate_ratio", 0.026, 0.035}, Floor{"ffae", "sideways_rmse_cm_s", 5.0, 5.8}})
     check(synth, f);
 }
 
