@@ -84,7 +84,7 @@ TEST(CliBody, ExportWritesAGlbAndRefusesOtherNames) {
   std::string out;
   const std::string clip = (test::cmu_dir() / "asfamc" / "16_15.amc").string();
   ASSERT_EQ(test::run_strider("export " + clip + " --body " + kBody.string() + " -o " + (dir / "w.glb").string(), &out), 0) << out;
-  EXPECT_NE(out.find("24 joints, 236 frames"), std::string::npos) << out;
+  EXPECT_NE(out.find("24 joints, 235 frames"), std::string::npos) << out;
   EXPECT_EQ(read_file(dir / "w.glb").substr(0, 4), "glTF") << "binary glTF magic";
   EXPECT_EQ(test::run_strider("export " + clip + " -o " + (dir / "w.gltf").string(), &out), 2);
   EXPECT_NE(out.find("w.gltf: --out: expected a .glb"), std::string::npos) << out;

@@ -93,13 +93,16 @@ TEST(GltfExport, RoundTripsAndSkinsLikeStrider) {
 
 TEST(GltfExport, ValidatesWithTheKhronosValidatorWhenInstalled) {
   const std::string script = std::string(STRIDER_TEST_DIR) + "/../tools/gltf_validate.js";
-  if (std::system("node -e \"require('gltf-validator')\" > /dev/null 2>&1") != 0)
+  // Where tools/strider test installs it (build/node_modules), and NODE_PATH's folders.
+  const std::string modules = (std::filesystem::path(test::strider_binary()).parent_path() / "node_modules").string();
+  const std::string node = "NODE_PATH=\"" + modules + "${NODE_PATH:+:$NODE_PATH}\" node";
+  if (std::system((node + " -e \"require('gltf-validator')\" > /dev/null 2>&1").c_str()) != 0)
     GTEST_SKIP() << "Node with the gltf-validator package is not installed (tools/strider test installs it when npm is here)";
   static const BodyModel body = generate_neutral_body();
   JointMotion motion = test::walking_motion(20);
   test::ScratchDir dir;
   write_body_glb(dir / "w.glb", body, fit_body(body, motion), 60, "w");
-  std::string cmd = "node " + script + " " + (dir / "w.glb").string();
+  std::string cmd = node + " " + script + " " + (dir / "w.glb").string();
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
