@@ -11,6 +11,7 @@ namespace strider {
 
 void label_options_with_cli_flags() {
   static const std::pair<const char*, const char*> kFlags[] = {
+      {"batch.allow_outside", "--allow-outside"},
       {"batch.fail_fast", "--fail-fast"},
       {"batch.shard", "--shard"},
       {"control.max_seconds", "--max-seconds"},

@@ -72,7 +72,7 @@ std::function<bool()> add_render_commands(CLI::App& app) {
   struct BatchArgs {
     std::string manifest, out, shard;
     int jobs = 1;
-    bool force = false, fail_fast = false;
+    bool force = false, fail_fast = false, allow_outside = false;
     OverrideArgs o;
   };
   auto b = std::make_shared<BatchArgs>();
@@ -89,6 +89,7 @@ std::function<bool()> add_render_commands(CLI::App& app) {
       ->check(CLI::Range(1, 64));
   bc->add_flag("--force", b->force, "render even the shots whose outputs are up to date");
   bc->add_flag("--fail-fast", b->fail_fast, "render nothing when a shot file cannot be read (default: report it, render the others)");
+  bc->add_flag("--allow-outside", b->allow_outside, "let the manifest's out, file and glob paths leave its folder and the working folder");
   add_override_options(bc, b->o);
 
   struct GoldenArgs {
@@ -156,6 +157,7 @@ std::function<bool()> add_render_commands(CLI::App& app) {
       opts.jobs = b->jobs;
       opts.force = b->force;
       opts.fail_fast = b->fail_fast;
+      opts.allow_outside = b->allow_outside;
       opts.shard = parse_shard(b->shard);
       BatchReport rep = run_batch(b->manifest, opts);
       log_info("batch: " + std::to_string(rep.rendered) + " rendered, " + std::to_string(rep.skipped) + " up to date, " +

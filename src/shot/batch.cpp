@@ -27,11 +27,21 @@ std::vector<std::filesystem::path> expand_glob(const std::filesystem::path& patt
   std::filesystem::path dir = pattern.parent_path().empty() ? "." : pattern.parent_path();
   const std::string name = pattern.filename().string();
   std::error_code ec;
+  // FNM_PERIOD: as in a shell, "*" does not match a leading dot.
   for (auto& e : std::filesystem::directory_iterator(dir, ec))
-    if (e.is_regular_file(ec) && fnmatch(name.c_str(), e.path().filename().c_str(), 0) == 0)
+    if (e.is_regular_file(ec) && fnmatch(name.c_str(), e.path().filename().c_str(), FNM_PERIOD) == 0)
       out.push_back(pattern.parent_path() / e.path().filename());
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// `p` lies in `root` or below it, both with symbolic links resolved.
+bool inside(const std::filesystem::path& p, const std::filesystem::path& root) {
+  std::error_code ec;
+  const std::filesystem::path a = std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec);
+  const std::filesystem::path r = std::filesystem::weakly_canonical(std::filesystem::absolute(root, ec), ec);
+  auto [rend, aend] = std::mismatch(r.begin(), r.end(), a.begin(), a.end());
+  return rend == r.end() || (std::next(rend) == r.end() && rend->empty());  // "dir/" ends in an empty part
 }
 
 }  // namespace
@@ -46,12 +56,24 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& manifest, std::filesystem::path* out_root) {
+std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& manifest, std::filesystem::path* out_root,
+                                                  bool allow_outside) {
   const toml::table t = parse_toml(read_file(manifest), manifest.string());
   const TomlFields c{manifest.string(), manifest.parent_path()};
   auto resolve = [&](const std::string& p) { return c.resolve(p); };
+  const std::filesystem::path folder = manifest.parent_path().empty() ? "." : manifest.parent_path();
+  auto contain = [&](const std::filesystem::path& p, int line, const std::string& field) {
+    if (allow_outside || inside(p, folder) || inside(p, std::filesystem::current_path())) return;
+    fail(Where{manifest.string(), line, field}, "resolves to " + p.lexically_normal().string() +
+                                                    ", outside the manifest's folder and the working folder (" +
+                                                    option_label("batch.allow_outside") + " permits it)");
+  };
   c.check_keys(t, "", {"out", "shot"});
-  if (t.get("out") && out_root) *out_root = resolve(c.text(t, "", "out", ""));
+  if (t.get("out")) {
+    const std::filesystem::path out = resolve(c.text(t, "", "out", ""));
+    contain(out, int(t.get("out")->source().begin.line), "out");
+    if (out_root) *out_root = out;
+  }
   const toml::array* shots = t.get("shot") ? t.get("shot")->as_array() : nullptr;
   if (!shots || !shots->is_array_of_tables() || shots->empty())
     fail(Where{manifest.string(), 0, "shot"}, "expected [[shot]] tables with file = \"...\" or glob = \"...\"");
@@ -67,12 +89,15 @@ std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& m
     std::vector<std::filesystem::path> found;
     if (file) {
       found.push_back(resolve(*file));
+      contain(found.back(), line, where + ".file");
       std::error_code ec;
       if (!std::filesystem::is_regular_file(found.back(), ec))
         fail(Where{manifest.string(), line, where + ".file"}, "no such shot file: " + found.back().string());
     } else {
+      contain(resolve(*glob).parent_path(), line, where + ".glob");
       found = expand_glob(resolve(*glob));
       if (found.empty()) fail(Where{manifest.string(), line, where + ".glob"}, "matches no file: " + resolve(*glob).string());
+      for (const std::filesystem::path& f : found) contain(f, line, where + ".glob");  // a link out of the folder
     }
     for (auto& f : found)
       if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
@@ -89,7 +114,7 @@ std::vector<std::filesystem::path> shard_slice(const std::vector<std::filesystem
 
 BatchReport run_batch(const std::filesystem::path& manifest, const BatchOptions& o) {
   std::filesystem::path manifest_out = "renders/batch";
-  const std::vector<std::filesystem::path> all = manifest_shots(manifest, &manifest_out);
+  const std::vector<std::filesystem::path> all = manifest_shots(manifest, &manifest_out, o.allow_outside);
   BatchReport report;
   report.out_root = o.out_root.empty() ? manifest_out : o.out_root;
   // Read every shot first (also the other shards': names must be unique

@@ -31,7 +31,8 @@ struct BatchOptions {
   Shard shard;
   int jobs = 1;
   bool force = false;
-  bool fail_fast = false;  // a shot file that cannot be read stops the batch before anything renders
+  bool fail_fast = false;      // a shot file that cannot be read stops the batch before anything renders
+  bool allow_outside = false;  // the manifest's paths may leave its folder and the working folder
 };
 
 struct BatchReport {
@@ -39,8 +40,13 @@ struct BatchReport {
   std::filesystem::path out_root, index;
 };
 
-// The manifest's shot files in batch order (before sharding).
-std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& manifest, std::filesystem::path* out_root = nullptr);
+// The manifest's shot files in batch order (before sharding). Its `out`,
+// `file` and `glob` paths must resolve inside the manifest's folder or the
+// working folder (symbolic links followed), unless `allow_outside`: a
+// manifest from elsewhere cannot make strider read or write across the
+// machine. A glob matches hidden files only when its pattern starts with '.'.
+std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& manifest, std::filesystem::path* out_root = nullptr,
+                                                  bool allow_outside = false);
 // The shots of one shard, from the full list.
 std::vector<std::filesystem::path> shard_slice(const std::vector<std::filesystem::path>& shots, const Shard& shard);
 

@@ -157,8 +157,9 @@ TEST(Batch, ShippedScenesShardedEqualUnsharded) {
   BatchOptions o;
   o.overrides.width = 32, o.overrides.height = 18, o.overrides.spp = 1, o.overrides.fps = 5, o.overrides.seconds = 0.4;
   o.out_root = dir / "whole";
+  o.allow_outside = true;  // its glob is ../*.toml, and the tests run in the build folder, not the repository's root
   BatchReport whole = run_batch(manifest, o);
-  EXPECT_EQ(whole.rendered, int(manifest_shots(manifest).size()));
+  EXPECT_EQ(whole.rendered, int(manifest_shots(manifest, nullptr, true).size()));
   o.out_root = dir / "sharded";
   o.shard = {1, 2};
   BatchReport one = run_batch(manifest, o);
@@ -249,4 +250,36 @@ TEST(Batch, IndexCsvQuotesNamesAndLineBreaksAreRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("shot.name: expected a plain folder name"), std::string::npos) << e.what();
   }
+}
+
+// Containment (issue 13): a manifest's paths stay in its folder or the
+// working folder unless the user says otherwise; globs skip hidden files.
+TEST(Batch, ManifestPathsStayInsideTheirFolder) {
+  test::ScratchDir dir;
+  std::filesystem::create_directories(dir / "inner" / "shots");
+  dir.write("inner/shots/a.toml", test::tiny_shot("a"));
+  dir.write("inner/shots/.hidden.toml", test::tiny_shot("hidden"));
+  dir.write("outside.toml", test::tiny_shot("outside"));
+  auto message = [&](const std::string& text, bool allow = false) {
+    try {
+      manifest_shots(dir.write("inner/m.toml", text), nullptr, allow);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(message("[[shot]]\nglob = \"shots/*.toml\"\n"), "(no error)");
+  EXPECT_EQ(manifest_shots(dir / "inner" / "m.toml").size(), 1u) << "the hidden .hidden.toml is not matched by *";
+  EXPECT_EQ(message("[[shot]]\nglob = \"shots/.*.toml\"\n"), "(no error)") << "a dot pattern matches it";
+  EXPECT_NE(message("out = \"../../x\"\n[[shot]]\nfile = \"shots/a.toml\"\n").find("m.toml:1: out: resolves to"), std::string::npos)
+      << message("out = \"../../x\"\n[[shot]]\nfile = \"shots/a.toml\"\n");
+  EXPECT_NE(message("[[shot]]\nfile = \"../outside.toml\"\n").find("shot[0].file: resolves to"), std::string::npos);
+  EXPECT_NE(message("[[shot]]\nglob = \"/etc/*\"\n").find("outside the manifest's folder and the working folder"), std::string::npos)
+      << message("[[shot]]\nglob = \"/etc/*\"\n");
+  EXPECT_NE(message("[[shot]]\nglob = \"/etc/*\"\n").find("allow_outside"), std::string::npos) << "it names the way out";
+  EXPECT_EQ(message("[[shot]]\nfile = \"../outside.toml\"\n", true), "(no error)");
+  // A link inside the folder that points out of it is outside too.
+  std::filesystem::create_symlink(dir / "outside.toml", dir / "inner" / "shots" / "link.toml");
+  EXPECT_NE(message("[[shot]]\nglob = \"shots/*.toml\"\n").find("shot[0].glob: resolves to"), std::string::npos)
+      << message("[[shot]]\nglob = \"shots/*.toml\"\n");
 }
