@@ -19,6 +19,21 @@ namespace {
 
 using Ctx = TomlFields;
 
+// The one table of each setting's names: the parser reads them, shot.json writes them.
+const std::vector<std::pair<const char*, PanelCamera>> kCameraNames = {
+    {"follow", PanelCamera::Follow}, {"fixed", PanelCamera::Fixed}, {"orbit", PanelCamera::Orbit}};
+const std::vector<std::pair<const char*, LayoutMode>> kLayoutNames = {
+    {"columns", LayoutMode::Columns}, {"rows", LayoutMode::Rows}, {"world", LayoutMode::World}};
+const std::vector<std::pair<const char*, ShowMode>> kShowNames = {
+    {"mesh", ShowMode::Mesh}, {"skeleton", ShowMode::Skeleton}, {"both", ShowMode::Both}};
+
+template <typename E>
+std::string name_in(const std::vector<std::pair<const char*, E>>& names, E e) {
+  for (auto& [name, value] : names)
+    if (value == e) return name;
+  return "?";
+}
+
 // One of `choices`, by name.
 template <typename E>
 E choice(const Ctx& c, const toml::table& t, const std::string& part, const char* key, E fallback,
@@ -101,8 +116,7 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
   s.label = c.text(t, part, "label", s.label);
   for (const char* key : {"colour", "color"})
     if (const toml::node* n = t.get(key)) s.colour = colour_of(c, *n, part + "." + key);
-  s.show =
-      choice(c, t, part, "show", ShowMode::Mesh, {{"mesh", ShowMode::Mesh}, {"skeleton", ShowMode::Skeleton}, {"both", ShowMode::Both}});
+  s.show = choice(c, t, part, "show", ShowMode::Mesh, kShowNames);
   if (t.get("body")) s.body = c.resolve(c.text(t, part, "body", ""));
   if (const toml::node* n = t.get("betas")) {
     const toml::array* a = n->as_array();
@@ -123,9 +137,7 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
   if (s.kind == "motion" && s.file.empty()) c.error(t, part + ".file", "missing: a motion subject needs a file");
   s.lock_feet = c.boolean(t, part, "lock_feet", true);
   s.constrain = c.boolean(t, part, "constrain", true);
-  if (t.get("camera"))
-    s.camera = choice(c, t, part, "camera", PanelCamera::Follow,
-                      {{"follow", PanelCamera::Follow}, {"fixed", PanelCamera::Fixed}, {"orbit", PanelCamera::Orbit}});
+  if (t.get("camera")) s.camera = choice(c, t, part, "camera", PanelCamera::Follow, kCameraNames);
   return s;
 }
 
@@ -235,10 +247,8 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
 
   const toml::table& lt = table("layout");
   c.check_keys(lt, "layout", {"mode", "camera", "spacing", "orbit_speed"});
-  shot.layout.mode = choice(c, lt, "layout", "mode", LayoutMode::Columns,
-                            {{"columns", LayoutMode::Columns}, {"rows", LayoutMode::Rows}, {"world", LayoutMode::World}});
-  shot.layout.camera = choice(c, lt, "layout", "camera", PanelCamera::Follow,
-                              {{"follow", PanelCamera::Follow}, {"fixed", PanelCamera::Fixed}, {"orbit", PanelCamera::Orbit}});
+  shot.layout.mode = choice(c, lt, "layout", "mode", LayoutMode::Columns, kLayoutNames);
+  shot.layout.camera = choice(c, lt, "layout", "camera", PanelCamera::Follow, kCameraNames);
   shot.layout.spacing = c.number(lt, "layout", "spacing", 1.5, 0, 100);
   shot.layout.orbit_speed = c.number(lt, "layout", "orbit_speed", 20, -360, 360);
 
@@ -268,5 +278,9 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
   }
   return shot;
 }
+
+std::string camera_name(PanelCamera c) { return name_in(kCameraNames, c); }
+std::string layout_name(LayoutMode m) { return name_in(kLayoutNames, m); }
+std::string show_name(ShowMode m) { return name_in(kShowNames, m); }
 
 }  // namespace strider

@@ -26,6 +26,10 @@ namespace strider {
 enum class ShowMode { Mesh, Skeleton, Both };
 enum class PanelCamera { Follow, Fixed, Orbit };
 enum class LayoutMode { Columns, Rows, World };
+// The names shot files use for them ("follow", "columns", "mesh", ...).
+std::string camera_name(PanelCamera camera);
+std::string layout_name(LayoutMode mode);
+std::string show_name(ShowMode show);
 
 // A subject's kind: "truth" (a captured clip, by default the replayed one),
 // "motion" (any motion file), or a synthesizer (synth/synthesizer.h: a

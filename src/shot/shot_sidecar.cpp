@@ -44,8 +44,8 @@ nlohmann::json settings_json(const ShotSpec& s) {
   j["fps"] = s.quality.fps;
   j["start"] = s.start_s;
   j["end"] = s.end_s;
-  j["layout"] = int(s.layout.mode);
-  j["camera"] = int(s.layout.camera);
+  j["layout"] = layout_name(s.layout.mode);  // by name, as the shot file says it
+  j["camera"] = camera_name(s.layout.camera);
   j["frames"] = s.output.frames;
   j["exr"] = s.output.exr;
   j["strip"] = s.output.strip;

@@ -244,3 +244,18 @@ TEST(ShotRender, MetricsScoreEverySubjectAgainstTheTruth) {
   EXPECT_GT(table["other"].at("turn_rmse_deg_s"), 20);  // walk_b turns at 0.6 rad/s, the truth walks straight
   EXPECT_NE(read_file(r.dir / "shot.json").find("metrics.md"), std::string::npos) << "shot.json lists the tables";
 }
+
+// shot.json names its settings as the shot file does (issue 15 item 6).
+TEST(ShotRender, SidecarNamesLayoutAndCameraByName) {
+  test::ScratchDir dir;
+  test::write_walks(dir);
+  RenderShotOptions o;
+  o.out_root = dir / "out";
+  ShotResult r = render_shot(
+      read_shot(dir.write("named.toml", test::tiny_shot("named", "frames = false\n") + "[layout]\nmode = \"rows\"\ncamera = \"fixed\"\n")),
+      o);
+  std::ifstream in(r.dir / "shot.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["settings"]["layout"], "rows");
+  EXPECT_EQ(j["settings"]["camera"], "fixed");
+}
