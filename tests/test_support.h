@@ -5,7 +5,20 @@
 #include <map>
 #include <string>
 
+#include "core/error.h"
+
 namespace strider::test {
+
+// The message of the InputError `f` throws, or "(no error)".
+template <class F>
+std::string input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
 
 // A fresh empty folder under the system temp dir, removed at exit of the test.
 class ScratchDir {

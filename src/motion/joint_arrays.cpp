@@ -8,6 +8,7 @@
 #include "core/log.h"
 #include "core/npz.h"
 #include "core/option_label.h"
+#include "core/text.h"
 
 namespace strider {
 
@@ -69,12 +70,6 @@ std::array<int, kJoints> identity21() {
 }
 
 constexpr double kForearmToTip = 0.4;  // hand tip past the wrist, as a share of the forearm (smpl22)
-
-std::string number(double v, const char* f = "%.3g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 }  // namespace
 
@@ -184,10 +179,10 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
       if (off < best) best = off, unit = u;
     }
     if (!(leg > 0) || best > std::log(3.0))
-      fail(Where{file}, "a leg (hip to knee to ankle) of " + number(leg) +
+      fail(Where{file}, "a leg (hip to knee to ankle) of " + format_number(leg, "%.3g") +
                             " file units fits neither metres, centimetres nor millimetres (" + option_label("load.metres_per_unit") +
                             " gives the unit)");
-    unit_why = "leg " + number(leg * unit, "%.2f") + " m";
+    unit_why = "leg " + format_number(leg * unit, "%.2f") + " m";
   }
   const double fps = o.array_fps > 0 ? o.array_fps : layout->fps;
   if (!(fps > 0 && fps <= 1000)) fail(Where{"", 0, "load.array_fps"}, "expected a frame rate in (0, 1000]");
@@ -216,10 +211,10 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
   const std::string unit_name = unit == 1.0     ? "metres"
                                 : unit == 0.01  ? "centimetres"
                                 : unit == 0.001 ? "millimetres"
-                                                : number(unit) + " m per unit";
+                                                : format_number(unit, "%.3g") + " m per unit";
   log_info(file + ": " + layout->name + " joints " + layout_of_shape +
            (samples > 1 ? ", sample " + std::to_string(o.sample) + " of " + std::to_string(samples) : "") + ", " + std::to_string(frames) +
-           " frames at " + number(fps) + " fps (" +
+           " frames at " + format_number(fps, "%.3g") + " fps (" +
            (o.array_fps > 0 ? "given" : "the layout's; " + option_label("load.array_fps") + " sets it") + "), " + (up == "z" ? "Z" : "Y") +
            " up (" + up_why + "), " + unit_name + " (" + unit_why + ")");
   return m;

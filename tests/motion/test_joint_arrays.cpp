@@ -95,12 +95,7 @@ TEST(JointArrays, BadArraysAreLocatedErrors) {
   JointMotion walk = test::walking_motion(40);
   auto path = write_smpl22(dir, walk, Order::TJ3, 1.0, false);
   auto message = [&](const JointArrayOptions& o, const std::filesystem::path& p) {
-    try {
-      read_joint_array(p, o);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
+    return test::input_error_of([&] { read_joint_array(p, o); });
   };
   JointArrayOptions o;
   o.layout = "smpl24";

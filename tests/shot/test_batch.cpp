@@ -261,12 +261,7 @@ TEST(Batch, ManifestPathsStayInsideTheirFolder) {
   dir.write("inner/shots/.hidden.toml", test::tiny_shot("hidden"));
   dir.write("outside.toml", test::tiny_shot("outside"));
   auto message = [&](const std::string& text, bool allow = false) {
-    try {
-      manifest_shots(dir.write("inner/m.toml", text), nullptr, allow);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
+    return test::input_error_of([&] { manifest_shots(dir.write("inner/m.toml", text), nullptr, allow); });
   };
   EXPECT_EQ(message("[[shot]]\nglob = \"shots/*.toml\"\n"), "(no error)");
   EXPECT_EQ(manifest_shots(dir / "inner" / "m.toml").size(), 1u) << "the hidden .hidden.toml is not matched by *";
