@@ -1,5 +1,6 @@
 #include "synth/mapper_training.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -28,8 +29,20 @@ using Clock = std::chrono::steady_clock;
 struct MapperData {
   MatrixF inputs, targets;
   int windows = 0, length = 240;
+  std::vector<int> valid;                      // per window: frames of real motion; the padding after them carries no loss
   std::vector<ConstraintTargets> constraints;  // per window, when the loss has them
 };
+
+// Which rows of a batch of windows order[first..first + n) are real motion.
+// A run of 68 frames fills a 240-frame window with 172 copies of its last
+// pose under a running request; counted, they taught the mapper that a run
+// stands still, and its runs hovered (docs/synthesis.md).
+std::vector<uint8_t> real_rows(const MapperData& d, const std::vector<int>& order, size_t first, int n) {
+  std::vector<uint8_t> mask(size_t(n) * size_t(d.length), 0);
+  for (int b = 0; b < n; ++b)
+    for (int t = 0; t < d.valid[size_t(order[first + size_t(b)])]; ++t) mask[size_t(b) * size_t(d.length) + size_t(t)] = 1;
+  return mask;
+}
 
 // The refinement's targets for one raw window: its control, the contacts it
 // is fed (square waves) and the captured window's bone lengths.
@@ -48,6 +61,8 @@ MapperData mapper_data(const std::vector<DatasetClip>& clips, const std::vector<
   WindowSet truth = make_windows(clips, ids), fed = make_windows(regenerated, ids);
   MapperData d;
   d.windows = truth.count() * (mirror ? 2 : 1);
+  d.valid = truth.valid;
+  if (mirror) d.valid.insert(d.valid.end(), truth.valid.begin(), truth.valid.end());
   d.targets.resize(Eigen::Index(d.windows) * truth.length, kFeatures);
   MatrixF in(d.targets.rows(), kFeatures);
   d.targets.topRows(truth.data.rows()) = truth.data;
@@ -98,19 +113,23 @@ LossParts validation_loss(const ControlMapper& mapper, const Autoencoder& ae, co
   if (d.windows == 0) return l;
   std::vector<int> order(size_t(d.windows));
   std::iota(order.begin(), order.end(), 0);
-  MatrixF x, target, z, y;
+  MatrixF x, target, z, y, dy;
   ControlMapper::Work mapper_work;
   std::unique_ptr<Autoencoder::Workspace> decoder_work = ae.make_workspace();
+  double rows = 0;
   for (size_t first = 0; first < order.size(); first += size_t(t.batch)) {
     int n = int(std::min<size_t>(size_t(t.batch), order.size() - first));
     gather_windows(d.inputs, d.length, order, first, n, x);
     gather_windows(d.targets, d.length, order, first, n, target);
     mapper.forward(x, n, z, mapper_work);
     ae.decode(z, n, y, *decoder_work, nullptr);
-    l.mse += double((y - target).squaredNorm());
+    std::vector<uint8_t> mask = real_rows(d, order, first, n);
+    const double counted = double(std::count(mask.begin(), mask.end(), uint8_t(1)));
+    l.mse += double(nn::masked_mse_loss(y, target, mask, dy)) * counted;
+    rows += counted;
     if (!d.constraints.empty()) l.constraint += constraint_loss(y, order, first, n, d, norm, t.constraint_weights, 0, nullptr);
   }
-  l.mse /= double(d.targets.size());
+  l.mse /= std::max(rows, 1.0);
   l.constraint /= double(d.windows);
   return l;
 }
@@ -159,7 +178,7 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
     gather_windows(train.targets, train.length, order, first, n, target);
     mapper.forward(x, n, z, mapper_work);
     ae.model->decode(z, n, y, *decoder_work, nullptr);  // frozen: inference mode
-    double loss = nn::mse_loss(y, target, dy);
+    double loss = nn::masked_mse_loss(y, target, real_rows(train, order, first, n), dy);
     if (constrained) {
       double c = constraint_loss(y, order, first, n, train, ae.norm, t.constraint_weights, t.constraint_loss / n, &dy) / n;
       sum_constraint += c;

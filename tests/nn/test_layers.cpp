@@ -2,9 +2,9 @@
 
 #include "nn/activations.h"
 #include "nn/adam.h"
+#include "nn/gradcheck.h"
 #include "nn/linear.h"
 #include "nn/loss.h"
-#include "nn/gradcheck.h"
 
 using namespace strider;
 using test::MatrixD;
@@ -73,6 +73,21 @@ TEST(NnActivations, GradientsMatchFiniteDifferences) {
   nn::gelu_forward(one, out);
   EXPECT_NEAR(out(0, 2), 0.8413447460685429, 1e-12);  // 1·Φ(1)
   EXPECT_NEAR(out(0, 0), -0.15865525393145707, 1e-12);
+}
+
+TEST(NnLoss, MaskedMseCountsOnlyTheMaskedRows) {
+  MatrixD y = test::random_matrix(5, 3, 5), t = test::random_matrix(5, 3, 6), dy, scratch;
+  const std::vector<uint8_t> mask = {1, 0, 1, 1, 0};
+  double v = nn::masked_mse_loss(y, t, mask, dy);
+  double expect = 0;
+  for (int r : {0, 2, 3}) expect += (y.row(r) - t.row(r)).squaredNorm();
+  EXPECT_NEAR(v, expect / 9, 1e-15);  // 3 rows of 3
+  EXPECT_LT(test::relative_error(dy, test::numeric_gradient(y, [&] { return nn::masked_mse_loss(y, t, mask, scratch); })), 1e-8);
+  EXPECT_EQ(dy.row(1).norm() + dy.row(4).norm(), 0.0);
+  // All rows counted, it is the plain MSE; none counted, nothing.
+  EXPECT_NEAR(nn::masked_mse_loss(y, t, std::vector<uint8_t>(5, 1), dy), nn::mse_loss(y, t, scratch), 1e-15);
+  EXPECT_EQ(nn::masked_mse_loss(y, t, std::vector<uint8_t>(5, 0), dy), 0.0);
+  EXPECT_EQ(dy.norm(), 0.0);
 }
 
 TEST(NnLoss, GradientsMatchFiniteDifferences) {
