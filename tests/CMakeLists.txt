@@ -4,7 +4,9 @@ include(GoogleTest)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 add_executable(strider_tests ${test_sources} test_support.cpp)
 target_include_directories(strider_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strider_tests PRIVATE strider_shot strider_nn GTest::gtest GTest::gtest_main)
+# OpenEXR itself (under OpenImageIO) reads the EXR headers back, as a compositor would.
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
+target_link_libraries(strider_tests PRIVATE strider_shot strider_nn PkgConfig::OPENEXR GTest::gtest GTest::gtest_main)
 target_compile_definitions(strider_tests PRIVATE
   STRIDER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STRIDER_BINARY="$<TARGET_FILE:strider>")

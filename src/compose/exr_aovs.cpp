@@ -9,10 +9,10 @@
 
 namespace strider {
 
-void write_exr_aovs(const std::filesystem::path& path, const Image& beauty, const AovImage& aovs) {
+void write_exr_aovs(const std::filesystem::path& path, const Image& beauty, const AovImage& aovs, const Camera& camera) {
   if (beauty.width != aovs.width || beauty.height != aovs.height)
-    fail({path.string()}, "AOVs are " + std::to_string(aovs.width) + "x" + std::to_string(aovs.height) +
-                              " but the beauty pass is " + std::to_string(beauty.width) + "x" + std::to_string(beauty.height));
+    fail({path.string()}, "AOVs are " + std::to_string(aovs.width) + "x" + std::to_string(aovs.height) + " but the beauty pass is " +
+                              std::to_string(beauty.width) + "x" + std::to_string(beauty.height));
   const std::vector<std::string> names = {"R", "G", "B", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B", "id"};
   const size_t nc = names.size(), n = size_t(beauty.width) * size_t(beauty.height);
   std::vector<float> px(n * nc);
@@ -36,6 +36,11 @@ void write_exr_aovs(const std::filesystem::path& path, const Image& beauty, cons
   spec.attribute("Software", "strider");
   // No write time in the header: the same frame must be the same bytes (goldens, batch shards).
   spec.attribute("DateTime", "");
+  // By their OpenEXR names: OpenImageIO passes them through as m44f.
+  const ExrCameraMatrices m = exr_camera_matrices(camera, beauty.width, beauty.height);
+  spec.attribute("worldToCamera", OIIO::TypeMatrix44, m.world_to_camera.data());
+  spec.attribute("worldToNDC", OIIO::TypeMatrix44, m.world_to_ndc.data());
+  spec.attribute("strider:verticalFov", camera.vfov_deg);
   if (!writer->open(out.temp().string(), spec) || !writer->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !writer->close())
     fail({path.string()}, "cannot write EXR: " + writer->geterror());
   out.commit();
@@ -55,6 +60,14 @@ ExrChannels read_exr_channels(const std::filesystem::path& path) {
   e.width = spec.width;
   e.height = spec.height;
   e.names = spec.channelnames;
+  for (const OIIO::ParamValue& p : spec.extra_attribs) {
+    if (p.type() == OIIO::TypeMatrix44) {
+      const float* v = static_cast<const float*>(p.data());
+      e.matrices[p.name().string()] = std::vector<float>(v, v + 16);
+    } else if (p.type() == OIIO::TypeFloat) {
+      e.floats[p.name().string()] = p.get_float();
+    }
+  }
   e.pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, e.pixels.data()))
     fail({path.string()}, "cannot decode image: " + in->geterror());

@@ -21,6 +21,31 @@ Ray CameraRays::at(float px, float py) const {
   return {eye, glm::normalize(forward + sx * right + sy * up)};
 }
 
+ExrCameraMatrices exr_camera_matrices(const Camera& c, int width, int height) {
+  const CameraRays rays(c, width, height);
+  const glm::vec3 r = glm::normalize(rays.right), u = glm::normalize(rays.up), f = rays.forward;
+  const float sx = glm::length(rays.right), sy = glm::length(rays.up);  // tan(fov/2) · aspect, tan(fov/2)
+  ExrCameraMatrices m;
+  // Columns are the camera axes: p · M = (r·(p − eye), u·(p − eye), f·(p − eye)).
+  const glm::vec3 axes[3] = {r, u, f};
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 3; ++i) m.world_to_camera[size_t(4 * i + k)] = axes[k][i];
+    m.world_to_camera[size_t(12 + k)] = -glm::dot(axes[k], c.eye);
+  }
+  m.world_to_camera[15] = 1;
+  // Camera (x, y, z) → (x / (2 sx) + z / 2, −y / (2 sy) + z / 2, z, z): after
+  // the divide by w = z, ((x / (z sx) + 1) / 2, (1 − y / (z sy)) / 2), which
+  // inverts CameraRays::at.
+  const float proj[16] = {0.5f / sx, 0, 0, 0, 0, -0.5f / sy, 0, 0, 0.5f, 0.5f, 1, 1, 0, 0, 0, 0};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      float v = 0;
+      for (int k = 0; k < 4; ++k) v += m.world_to_camera[size_t(4 * i + k)] * proj[4 * k + j];
+      m.world_to_ndc[size_t(4 * i + j)] = v;
+    }
+  return m;
+}
+
 Camera frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect) {
   Camera c;
   glm::vec3 centre = 0.5f * (lo + hi);
@@ -35,8 +60,8 @@ Camera frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect) {
   return c;
 }
 
-std::vector<Camera> follow_cameras(const std::vector<glm::vec3>& targets, double fps, float distance,
-                                   float height, float azimuth_deg, float smoothing_s) {
+std::vector<Camera> follow_cameras(const std::vector<glm::vec3>& targets, double fps, float distance, float height, float azimuth_deg,
+                                   float smoothing_s) {
   std::vector<Camera> out;
   if (targets.empty()) return out;
   // Critically damped spring (Kelly's closed form), per axis, starting at rest on the target.

@@ -2,6 +2,7 @@
 // camera that frames the whole motion, and a follow camera that tracks the
 // character with a critically damped spring (no jitter from the gait).
 #pragma once
+#include <array>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -26,6 +27,18 @@ struct CameraRays {
   float inv_width, inv_height;
 };
 
+// The camera as OpenEXR's standard attributes state it, for compositors to
+// reproject Z and normals (Nuke, Blender). Imath's convention: row vectors,
+// p' = p · M, stored row-major (m[4 * row + col]), translation in row 3.
+//   worldToCamera: to a left-handed camera space, +x right and +y up in the
+//     image, +z along the view (points in front have z > 0)
+//   worldToNDC: then to the image plane, (0, 0) the top-left and (1, 1) the
+//     bottom-right corner, after dividing by w (z is to be discarded)
+// A point the ray through pixel (px, py) hits lands at (px / W, py / H).
+struct ExrCameraMatrices {
+  std::array<float, 16> world_to_camera{}, world_to_ndc{};
+};
+ExrCameraMatrices exr_camera_matrices(const Camera& camera, int width, int height);
 
 // A camera looking at the box [lo, hi] (metres) from a 3/4 front view so the
 // whole box fits the frame at the given aspect.
@@ -34,8 +47,7 @@ Camera frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect);
 // One camera per frame following `targets` (e.g. the hips each frame) from
 // a fixed offset, smoothed with a critically damped spring of the given
 // time constant (seconds). Deterministic: depends only on the inputs.
-std::vector<Camera> follow_cameras(const std::vector<glm::vec3>& targets, double fps,
-                                   float distance = 3.4f, float height = 0.8f,
+std::vector<Camera> follow_cameras(const std::vector<glm::vec3>& targets, double fps, float distance = 3.4f, float height = 0.8f,
                                    float azimuth_deg = 30, float smoothing_s = 0.5f);
 
 }  // namespace strider

@@ -100,6 +100,11 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
   r.frames = int(frames.size());
   for (const SubjectMotion& s : prepared.subjects) r.fits.push_back({s.fit.mean_error_m, s.fit.max_error_m});
   r.panels = int(panels.size());
+  for (const Panel& p : panels) {
+    ShotResult::PanelCameras c{p.label, p.slug, {}};
+    for (int f : frames) c.frames.push_back(p.cameras[size_t(f)]);
+    r.cameras.push_back(std::move(c));
+  }
 
   RenderSettings settings;
   settings.width = shot.quality.width;

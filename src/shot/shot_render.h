@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "render/camera.h"
 #include "shot/shot_file.h"
 #include "shot/shot_subjects.h"
 
@@ -45,6 +46,11 @@ struct ShotResult {
     double mean_m = 0, max_m = 0;  // fitted body joints against the motion's (0 without a body)
   };
   std::vector<Fit> fits;  // per subject
+  struct PanelCameras {
+    std::string label, slug;     // the panel's label and its EXR folder
+    std::vector<Camera> frames;  // the camera of each rendered frame
+  };
+  std::vector<PanelCameras> cameras;  // per panel, for shot.json
 };
 
 ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& options = {});

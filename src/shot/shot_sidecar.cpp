@@ -125,6 +125,22 @@ void write_shot_json(const std::filesystem::path& path, const ShotSpec& shot, co
   j["subjects"] = subjects;
   j["frames"] = r.frames;
   j["panels"] = r.panels;
+  // Each panel's camera per rendered frame (frame k of frames/ and exr/),
+  // so Z and normals can be reprojected; the EXR headers carry the same as
+  // worldToCamera / worldToNDC.
+  nlohmann::json cameras = nlohmann::json::array();
+  auto xyz = [](const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+  for (const ShotResult::PanelCameras& c : r.cameras) {
+    nlohmann::json eye = nlohmann::json::array(), target = nlohmann::json::array(), up = nlohmann::json::array();
+    for (const Camera& cam : c.frames) eye.push_back(xyz(cam.eye)), target.push_back(xyz(cam.target)), up.push_back(xyz(cam.up));
+    cameras.push_back({{"panel", c.label},
+                       {"exr", "exr/" + c.slug},
+                       {"vertical_fov_deg", c.frames.empty() ? 0.f : c.frames.front().vfov_deg},
+                       {"eye", eye},
+                       {"target", target},
+                       {"up", up}});
+  }
+  j["cameras"] = cameras;
   nlohmann::json outputs = nlohmann::json::array();
   for (const auto& p : r.outputs) outputs.push_back(p.string());
   j["outputs"] = outputs;

@@ -87,7 +87,7 @@ TEST(GoldenShots, AovMosaicShowsEveryChannel) {
       for (int c = 0; c < 3; ++c) a.normal[i * 3 + c] = right ? -n[c] : n[c], a.albedo[i * 3 + c] = right ? 0 : albedo[c];
       a.id[i] = right ? 0 : 3;
     }
-  write_exr_aovs(dir / "known.exr", beauty, a);
+  write_exr_aovs(dir / "known.exr", beauty, a, Camera{});
   Picture k = aov_mosaic(dir / "known.exr");
   ASSERT_EQ(k.width, 5 * w);
   ASSERT_EQ(k.height, h);

@@ -101,6 +101,22 @@ TEST(ShotRender, ExrCarriesDepthNormalAlbedoAndBodyIds) {
   EXPECT_GT(ids[2], 0);  // the skeleton
   // The top row looks at the sky at this camera height: sky depth and zero albedo.
   EXPECT_FLOAT_EQ(e.at(0, 0, "Z"), AovImage::kSkyDepth);
+  // The camera that traced frame 4, in the EXR header and in shot.json alike.
+  ASSERT_EQ(r.cameras.size(), 1u);
+  ASSERT_EQ(int(r.cameras[0].frames.size()), r.frames);
+  const Camera& cam = r.cameras[0].frames[4];
+  const ExrCameraMatrices m = exr_camera_matrices(cam, e.width, e.height);
+  const std::vector<float> to_cam(m.world_to_camera.begin(), m.world_to_camera.end()),
+      to_ndc(m.world_to_ndc.begin(), m.world_to_ndc.end());
+  EXPECT_EQ(e.matrices.at("worldToCamera"), to_cam);
+  EXPECT_EQ(e.matrices.at("worldToNDC"), to_ndc);
+  nlohmann::json j = nlohmann::json::parse(read_file(r.dir / "shot.json"));
+  ASSERT_EQ(j["cameras"].size(), 1u);
+  EXPECT_EQ(j["cameras"][0]["exr"], "exr/00_world");
+  ASSERT_EQ(j["cameras"][0]["eye"].size(), size_t(r.frames));
+  EXPECT_FLOAT_EQ(j["cameras"][0]["eye"][4][1].get<float>(), cam.eye.y);
+  EXPECT_FLOAT_EQ(j["cameras"][0]["target"][4][0].get<float>(), cam.target.x);
+  EXPECT_FLOAT_EQ(j["cameras"][0]["vertical_fov_deg"].get<float>(), cam.vfov_deg);
 }
 
 TEST(ShotRender, VideoThroughFfmpeg) {
