@@ -113,6 +113,6 @@ TEST(GltfExport, OpensInBlenderWhenInstalled) {
   test::ScratchDir dir;
   write_body_glb(dir / "w.glb", body, fit_body(body, motion), 60, "w");
   const std::string cmd = "blender -b --factory-startup --python-exit-code 3 --python " + std::string(STRIDER_TEST_DIR) +
-                          "/../tools/blender_check.py -- " + (dir / "w.glb").string() + " > blender.log 2>&1";
+                          "/../tools/blender_check.py -- " + (dir / "w.glb").string() + " --frames 120 > blender.log 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd << " (see blender.log in the build folder)";
 }

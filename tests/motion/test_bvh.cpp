@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "core/error.h"
 #include "motion/bvh.h"
 #include "motion/pose_fit.h"
@@ -121,4 +123,16 @@ TEST(Bvh, BadInput) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("ch.bvh:9: CHANNELS: unknown channel 'qrotation'"), std::string::npos) << e.what();
   }
+}
+
+// The route the docs give for Blender: tools/blender_import.py (Debian 12's
+// Blender 3.4 BVH importer cannot open a file by itself), checked by
+// tools/blender_check.py: 60 fps, the clip's frames, upright, walking.
+TEST(Bvh, OpensInBlenderWhenInstalled) {
+  if (std::system("command -v blender > /dev/null 2>&1") != 0) GTEST_SKIP() << "Blender is not installed";
+  test::ScratchDir dir;
+  write_bvh(dir / "walk.bvh", joints_to_clip(test::walking_motion(150, 1.3, 0.2)));
+  const std::string cmd = "blender -b --factory-startup --python-exit-code 3 --python " + std::string(STRIDER_TEST_DIR) +
+                          "/../tools/blender_check.py -- " + (dir / "walk.bvh").string() + " --frames 150 > blender_bvh.log 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd << " (see blender_bvh.log in the build folder)";
 }
