@@ -219,9 +219,11 @@ int main(int argc, char** argv) {
       BodyFit fit = fit_body(body, m);
       GltfExportInfo info = write_body_glb(export_out, body, fit, m.fps, m.name.empty() ? "strider" : m.name);
       char buf[256];
-      std::snprintf(buf, sizeof buf, "wrote %s: %d vertices, %d joints, %d frames (%.1f s); fit error mean %.1f mm, max %.1f mm",
+      std::snprintf(buf, sizeof buf,
+                    "wrote %s: %d vertices, %d joints, %d frames (%.1f s); fit error mean %.1f mm, max %.1f mm; planted soles put on "
+                    "the floor (moved at most %.1f mm)",
                     export_out.c_str(), info.vertices, info.joints, info.frames, info.seconds, fit.mean_error_m * 1000,
-                    fit.max_error_m * 1000);
+                    fit.max_error_m * 1000, fit.floor_shift_max_m * 1000);
       log_info(buf);
     } else if (*feat_cmd) {
       JointMotion m = load_any_motion(feat_args);

@@ -49,7 +49,8 @@ struct BodyFit {
   std::vector<double> betas;
   std::vector<BodyPose> poses;  // per frame
   MarkerOffsets offsets = zero_offsets();
-  double mean_error_m = 0, max_error_m = 0;  // fitted markers vs their 21-joint targets
+  double mean_error_m = 0, max_error_m = 0;  // fitted markers vs their 21-joint targets, before the soles go down
+  double floor_shift_max_m = 0;              // largest vertical move that put the planted soles on the floor
 };
 // Shape, then poses; with `markers`, three rounds of estimating the offsets
 // (the mean target in each joint's frame, over the sequence) and refining
@@ -57,14 +58,16 @@ struct BodyFit {
 // Temporal smoothing after the per-frame fits: a Gaussian of `smooth_sigma`
 // frames over every local rotation (and the translation), then
 // `refine_after_smoothing` LM steps per frame back onto the targets.
+// Last, the planted soles are put on the floor (body/sole_contact.h).
 struct FitOptions {
   double smooth_sigma = 1.5;
   int refine_after_smoothing = 2;
+  bool soles_on_floor = true;
 };
 
 // `fixed_betas`, when given, replaces the shape fit (a user-chosen body shape).
-BodyFit fit_body(const BodyModel& body, const JointMotion& motion, bool markers = true,
-                 const std::vector<double>* fixed_betas = nullptr, const FitOptions& options = {});
+BodyFit fit_body(const BodyModel& body, const JointMotion& motion, bool markers = true, const std::vector<double>* fixed_betas = nullptr,
+                 const FitOptions& options = {});
 
 // The smoothing fit_body applies (exposed for tests).
 void smooth_poses(std::vector<BodyPose>& poses, double sigma);
