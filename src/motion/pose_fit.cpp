@@ -100,18 +100,23 @@ Clip joints_to_clip(const JointMotion& m) {
     }
   }
   std::vector<Quat> global(kNodeCount);
+  std::vector<Vec3> placed(kNodeCount);  // where the skeleton puts each node this frame
   for (int f = 0; f < n; ++f) {
     clip.add_rest_frame();
     clip.translation(f, 0) = m.at(f, kHips);
     for (int i = 0; i < kNodeCount; ++i) {
       const Node& node = kNodes[i];
       Quat parent = node.parent >= 0 ? global[node.parent] : Quat(1, 0, 0, 0);
+      placed[i] = i == 0 ? m.at(f, kHips) : placed[node.parent] + parent * s.offsets[size_t(i)];
       Quat g = parent;
       if (i == 0) {
         g = pelvis_frame(m, f);
       } else if (node.aims >= 0) {
-        int from_joint = node.joint >= 0 ? node.joint : kNodes[node.parent].joint;
-        Vec3 want = m.at(f, node.aims) - m.at(f, from_joint);
+        // Aimed from where the skeleton put this node, not from the source
+        // joint: a bone of the wrong length then misses its target by that
+        // difference alone, instead of passing every parent's miss down the
+        // chain (docs/synthesis.md: the ConvAE demo fell from 128.6 to 98.7 mm at most).
+        Vec3 want = m.at(f, node.aims) - placed[i];
         Vec3 have = parent * rest[node.aims];
         if (glm::length(want) > 1e-9 && glm::length(have) > 1e-9)
           g = rotation_between(glm::normalize(have), glm::normalize(want)) * parent;

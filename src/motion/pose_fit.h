@@ -4,8 +4,9 @@
 // RightShoulder) so that every one of the 21 joints is aimed by exactly one
 // rotation. Bone lengths are the clip's mean lengths; rest pose is a T-pose
 // facing +Z. Each rotation is the shortest swing from the parent's frame onto
-// the target bone direction, so directions are exact and the only residual is
-// bone-length variation of the source (reported by fit_error).
+// the direction from where the skeleton put the joint to its child's target,
+// so each joint misses by its own bone's length difference (the source's
+// bone-length variation, reported by fit_error), not by its parents' too.
 #pragma once
 #include "motion/clip.h"
 #include "motion/joints.h"
