@@ -5,8 +5,8 @@
 // rotation. Bone lengths are the clip's mean lengths; rest pose is a T-pose
 // facing +Z. Each rotation is the shortest swing from the parent's frame onto
 // the direction from where the skeleton put the joint to its child's target,
-// so each joint misses by its own bone's length difference (the source's
-// bone-length variation, reported by fit_error), not by its parents' too.
+// so where the chain bends a joint does not inherit its parent's miss; what
+// remains is the source's bone-length variation (reported by fit_error).
 #pragma once
 #include "motion/clip.h"
 #include "motion/joints.h"

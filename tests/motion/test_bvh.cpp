@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "motion/bvh.h"
 #include "motion/pose_fit.h"
+#include "motion/rig_map.h"
 #include "motion/synthetic.h"
 #include "test_support.h"
 
@@ -12,12 +13,11 @@ using namespace strider;
 
 namespace {
 
-std::string two_joint_bvh(const std::string& root_channels, const std::string& child_channels,
-                          const std::string& rows, const std::string& nl = "\n") {
-  std::string s = "HIERARCHY" + nl + "ROOT Hips" + nl + "{" + nl + "  OFFSET 0 0 0" + nl + "  CHANNELS " +
-                  root_channels + nl + "  JOINT Knee" + nl + "  {" + nl + "    OFFSET 0 -10 0" + nl +
-                  "    CHANNELS " + child_channels + nl + "    End Site" + nl + "    {" + nl +
-                  "      OFFSET 0 -10 0" + nl + "    }" + nl + "  }" + nl + "}" + nl + "MOTION" + nl;
+std::string two_joint_bvh(const std::string& root_channels, const std::string& child_channels, const std::string& rows,
+                          const std::string& nl = "\n") {
+  std::string s = "HIERARCHY" + nl + "ROOT Hips" + nl + "{" + nl + "  OFFSET 0 0 0" + nl + "  CHANNELS " + root_channels + nl +
+                  "  JOINT Knee" + nl + "  {" + nl + "    OFFSET 0 -10 0" + nl + "    CHANNELS " + child_channels + nl + "    End Site" +
+                  nl + "    {" + nl + "      OFFSET 0 -10 0" + nl + "    }" + nl + "  }" + nl + "}" + nl + "MOTION" + nl;
   return s + rows;
 }
 
@@ -28,8 +28,7 @@ double qdist(const Quat& a, const Quat& b) { return 1 - std::abs(glm::dot(a, b))
 TEST(Bvh, ReadsHierarchyMotionAndCrlf) {
   test::ScratchDir dir;
   std::string nl = "\r\n";
-  std::string rows = "Frames: 2" + nl + "Frame Time: 0.0333333" + nl + "0 100 0 0 0 0 0 0 0" + nl +
-                     "5 100 0 90 0 0 90 0 0" + nl;
+  std::string rows = "Frames: 2" + nl + "Frame Time: 0.0333333" + nl + "0 100 0 0 0 0 0 0 0" + nl + "5 100 0 90 0 0 90 0 0" + nl;
   Clip c = read_bvh(dir.write("a.bvh", two_joint_bvh("6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
                                                      "3 Xrotation Yrotation Zrotation", rows, nl)));
   ASSERT_EQ(c.frames(), 2);
@@ -47,8 +46,8 @@ TEST(Bvh, ReadsHierarchyMotionAndCrlf) {
 TEST(Bvh, ChannelOrderIsRespected) {
   test::ScratchDir dir;
   std::string rows = "Frames: 1\nFrame Time: 0.0166667\n1 2 3 30 40 50 10 20 30\n";
-  Clip zxy = read_bvh(dir.write("z.bvh", two_joint_bvh("6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
-                                                       "3 Yrotation Zrotation Xrotation", rows)));
+  Clip zxy = read_bvh(dir.write(
+      "z.bvh", two_joint_bvh("6 Xposition Yposition Zposition Zrotation Xrotation Yrotation", "3 Yrotation Zrotation Xrotation", rows)));
   EXPECT_EQ(zxy.fps, 60);
   Quat root = euler_to_quat("ZXY", glm::radians(Vec3(30, 40, 50)));
   Quat knee = euler_to_quat("YZX", glm::radians(Vec3(10, 20, 30)));
@@ -56,8 +55,8 @@ TEST(Bvh, ChannelOrderIsRespected) {
   EXPECT_LT(qdist(zxy.rotation(0, 1), knee), 1e-12);
   // Channels may interleave positions and rotations in any order.
   rows = "Frames: 1\nFrame Time: 0.0166667\n30 1 40 2 50 3 10 20 30\n";
-  Clip mixed = read_bvh(dir.write("m.bvh", two_joint_bvh("6 Zrotation Xposition Xrotation Yposition Yrotation Zposition",
-                                                         "3 Yrotation Zrotation Xrotation", rows)));
+  Clip mixed = read_bvh(dir.write(
+      "m.bvh", two_joint_bvh("6 Zrotation Xposition Xrotation Yposition Yrotation Zposition", "3 Yrotation Zrotation Xrotation", rows)));
   EXPECT_LT(qdist(mixed.rotation(0, 0), root), 1e-12);
   EXPECT_LT(glm::length(mixed.translation(0, 0) - Vec3(1, 2, 3)), 1e-12);
 }
@@ -123,6 +122,31 @@ TEST(Bvh, BadInput) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("ch.bvh:9: CHANNELS: unknown channel 'qrotation'"), std::string::npos) << e.what();
   }
+}
+
+// A stretching shin (as a decoder's bones stretch) costs the ankle its
+// length difference. The foot is aimed from where the skeleton put the
+// ankle, and it stands across the shin, so the toe misses by much less; aimed
+// from the source's ankle, as before, the toe missed by the ankle's miss.
+TEST(Bvh, AStretchedBoneIsNotHandedDownWhereTheChainBends) {
+  // A walk on a rigid skeleton (the synthetic walk's own bones vary): its BVH's joints.
+  const Clip rigid = joints_to_clip(test::walking_motion(120, 1.3, 0.2));
+  JointMotion m = extract_joints(rigid, detect_rig(rigid.skeleton, ""));
+  for (int f = 0; f < m.frames(); ++f) {
+    const Vec3 stretch = (m.at(f, kLAnkle) - m.at(f, kLKnee)) * (f % 2 ? 0.12 : -0.12);
+    for (int j : {kLAnkle, kLToe}) m.positions[size_t(f) * kJoints + size_t(j)] += stretch;
+  }
+  const Clip clip = joints_to_clip(m);
+  const JointMotion got = extract_joints(clip, detect_rig(clip.skeleton, ""));
+  double ankle = 0, toe = 0, other = 0;
+  for (int f = 0; f < m.frames(); ++f) {
+    ankle += glm::length(got.at(f, kLAnkle) - m.at(f, kLAnkle));
+    toe += glm::length(got.at(f, kLToe) - m.at(f, kLToe));
+    other = std::max(other, double(glm::length(got.at(f, kRToe) - m.at(f, kRToe))));
+  }
+  EXPECT_GT(ankle / m.frames(), 0.03) << "the shin's stretch shows at the ankle";
+  EXPECT_LT(toe, 0.5 * ankle) << "and is not handed down to the toe";
+  EXPECT_LT(other, 1e-6) << "the other leg keeps its bones";
 }
 
 // The route the docs give for Blender: tools/blender_import.py (Debian 12's
