@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -13,6 +14,14 @@
 #include "core/error.h"
 
 namespace strider {
+
+bool path_inside(const fs::path& p, const fs::path& root) {
+  std::error_code ec;
+  const fs::path a = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  const fs::path r = fs::weakly_canonical(fs::absolute(root, ec), ec);
+  auto [rend, aend] = std::mismatch(r.begin(), r.end(), a.begin(), a.end());
+  return rend == r.end() || (std::next(rend) == r.end() && rend->empty());  // "dir/" ends in an empty part
+}
 
 void require_regular_file(const fs::path& path) {
   std::error_code ec;

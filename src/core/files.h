@@ -17,6 +17,10 @@ namespace fs = std::filesystem;
 void require_regular_file(const fs::path& path);
 std::string read_file(const fs::path& path);  // after require_regular_file
 
+// `p` lies in `root` or below it, both made absolute with symbolic links
+// resolved (what does not exist yet is taken as written).
+bool path_inside(const fs::path& p, const fs::path& root);
+
 // A temporary path beside `target` that keeps its extension (image writers
 // choose the format by extension): "dir/.name.tmp-PID-N.ext".
 fs::path temp_path_for(const fs::path& target);

@@ -12,7 +12,11 @@
 namespace strider {
 namespace {
 
-RigMap make(const char* name, std::array<std::string, kJoints> s, double units = 0) { return RigMap{name, std::move(s), units}; }
+RigMap make(const char* name, std::array<std::string, kJoints> s, double units = 0) {
+  RigMap r{name, std::move(s)};
+  r.metres_per_unit = units;  // by name: an aggregate initializer put it into `lines` once that field came before it
+  return r;
+}
 
 // Resolves "Name" / "Name:end" to (joint index, is_end); joint -1 if absent.
 std::pair<int, bool> resolve(const Skeleton& s, const std::string& source) {

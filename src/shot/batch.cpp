@@ -35,15 +35,6 @@ std::vector<std::filesystem::path> expand_glob(const std::filesystem::path& patt
   return out;
 }
 
-// `p` lies in `root` or below it, both with symbolic links resolved.
-bool inside(const std::filesystem::path& p, const std::filesystem::path& root) {
-  std::error_code ec;
-  const std::filesystem::path a = std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec);
-  const std::filesystem::path r = std::filesystem::weakly_canonical(std::filesystem::absolute(root, ec), ec);
-  auto [rend, aend] = std::mismatch(r.begin(), r.end(), a.begin(), a.end());
-  return rend == r.end() || (std::next(rend) == r.end() && rend->empty());  // "dir/" ends in an empty part
-}
-
 }  // namespace
 
 Shard parse_shard(const std::string& text) {
@@ -63,7 +54,7 @@ std::vector<std::filesystem::path> manifest_shots(const std::filesystem::path& m
   auto resolve = [&](const std::string& p) { return c.resolve(p); };
   const std::filesystem::path folder = manifest.parent_path().empty() ? "." : manifest.parent_path();
   auto contain = [&](const std::filesystem::path& p, int line, const std::string& field) {
-    if (allow_outside || inside(p, folder) || inside(p, std::filesystem::current_path())) return;
+    if (allow_outside || path_inside(p, folder) || path_inside(p, std::filesystem::current_path())) return;
     fail(Where{manifest.string(), line, field}, "resolves to " + p.lexically_normal().string() +
                                                     ", outside the manifest's folder and the working folder (" +
                                                     option_label("batch.allow_outside") + " permits it)");

@@ -1,6 +1,7 @@
 #include "synth/control_mapper_file.h"
 
 #include "core/error.h"
+#include "core/files.h"
 #include "core/safetensors.h"
 #include "synth/weights_file.h"
 
@@ -51,6 +52,13 @@ MapperFile load_control_mapper(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(f.autoencoder, ec) && std::filesystem::exists(folder / stored.filename(), ec))
     f.autoencoder = folder / stored.filename();
+  // Containment (issue 13): a weights file names no file outside its own
+  // folder or the working folder. A copy beside the mapper always works.
+  if (!path_inside(f.autoencoder, folder) && !path_inside(f.autoencoder, std::filesystem::current_path()))
+    fail(Where{ctx, 0, "__metadata__.autoencoder"},
+         "'" + stored.generic_string() + "' resolves to " + f.autoencoder.string() +
+             ", outside the mapper's folder and the working folder; put the autoencoder beside the mapper as " +
+             stored.filename().string());
   return f;
 }
 

@@ -31,16 +31,16 @@ TEST(ShotSidecar, HashesTheAutoencoderTheMapperNames) {
   c.hidden = {4};
   ControlMapper mapper(c);
   mapper.init(1);
-  write_file_atomic(dir / "elsewhere" / "mine.safetensors", "an autoencoder");
+  write_file_atomic(dir / "models" / "own" / "mine.safetensors", "an autoencoder");
   write_file_atomic(dir / "models" / "tae.safetensors", "not the one used");
-  save_control_mapper(dir / "models" / "tae_mapper.safetensors", mapper, dir / "elsewhere" / "mine.safetensors", {});
+  save_control_mapper(dir / "models" / "tae_mapper.safetensors", mapper, dir / "models" / "own" / "mine.safetensors", {});
   ShotSpec shot =
       read_shot(dir.write("s.toml", "[[segment]]\nduration = 1.0\nforward = 1.0\n[[subject]]\nkind = \"tae\"\nshow = \"skeleton\"\n"));
   ShotPaths paths{dir / "models", dir / "data"};
   std::vector<std::filesystem::path> files = shot_model_files(shot, paths);
   EXPECT_TRUE(has(files, dir / "models" / "footsteps.safetensors"));
   EXPECT_TRUE(has(files, dir / "models" / "tae_mapper.safetensors"));
-  EXPECT_TRUE(has(files, dir / "elsewhere" / "mine.safetensors"));
+  EXPECT_TRUE(has(files, dir / "models" / "own" / "mine.safetensors"));
   EXPECT_FALSE(has(files, dir / "models" / "tae.safetensors"));
   EXPECT_EQ(files.size(), 3u);
 }

@@ -150,10 +150,19 @@ TEST(ControlMapper, WeightsFileRoundTripsAndNamesItsAutoencoder) {
   c.latent_sigma = 4;
   ControlMapper m(c);
   m.init(11);
-  save_control_mapper(dir / "sub" / "map.safetensors", m, dir / "tae.safetensors", {{"note", "test"}});
+  save_control_mapper(dir / "sub" / "map.safetensors", m, dir / "sub" / "ae" / "tae.safetensors", {{"note", "test"}});
   MapperFile f = load_control_mapper(dir / "sub" / "map.safetensors");
   EXPECT_EQ(f.mapper.config_json(), m.config_json());
-  EXPECT_EQ(std::filesystem::weakly_canonical(f.autoencoder), std::filesystem::weakly_canonical(dir / "tae.safetensors"));
+  EXPECT_EQ(std::filesystem::weakly_canonical(f.autoencoder), std::filesystem::weakly_canonical(dir / "sub" / "ae" / "tae.safetensors"));
+  // Containment (issue 13): an autoencoder outside the mapper's folder (and
+  // the working folder) is refused by field; a copy beside the mapper loads.
+  save_control_mapper(dir / "sub" / "map.safetensors", m, dir / "tae.safetensors", {{"note", "test"}});
+  write_file_atomic(dir / "tae.safetensors", "x");
+  EXPECT_NE(test::input_error_of([&] { load_control_mapper(dir / "sub" / "map.safetensors"); }).find("__metadata__.autoencoder"),
+            std::string::npos);
+  write_file_atomic(dir / "sub" / "tae.safetensors", "x");
+  std::filesystem::remove(dir / "tae.safetensors");
+  EXPECT_EQ(load_control_mapper(dir / "sub" / "map.safetensors").autoencoder, dir / "sub" / "tae.safetensors");
   EXPECT_EQ(f.info["note"], "test");
   MatrixF x = random_rows(240, kMapperChannels, 2), a, b;
   ControlMapper::Work work;
