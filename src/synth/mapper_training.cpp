@@ -33,13 +33,15 @@ struct MapperData {
   std::vector<ConstraintTargets> constraints;  // per window, when the loss has them
 };
 
-// Which rows of a batch of windows order[first..first + n) are real motion.
-// A run of 68 frames fills a 240-frame window with 172 copies of its last
-// pose under a running request; counted, they taught the mapper that a run
-// stands still, and its runs hovered (docs/synthesis.md).
-std::vector<uint8_t> real_rows(const MapperData& d, const std::vector<int>& order, size_t first, int n) {
-  std::vector<uint8_t> mask(size_t(n) * size_t(d.length), 0);
-  for (int b = 0; b < n; ++b)
+// Which rows of a batch of windows order[first..first + n) carry loss: all,
+// or with `mask_padding` only the real motion. A run of 68 frames fills a
+// 240-frame window with 172 copies of its last pose under a running request;
+// counted, they might teach the mapper that a run stands still. Masked, the
+// validation walks measured worse and the runs hovered as much
+// (docs/synthesis.md, Decisions), so the shipped mappers count every row.
+std::vector<uint8_t> loss_rows(const MapperData& d, const std::vector<int>& order, size_t first, int n, bool mask_padding) {
+  std::vector<uint8_t> mask(size_t(n) * size_t(d.length), mask_padding ? 0 : 1);
+  for (int b = 0; mask_padding && b < n; ++b)
     for (int t = 0; t < d.valid[size_t(order[first + size_t(b)])]; ++t) mask[size_t(b) * size_t(d.length) + size_t(t)] = 1;
   return mask;
 }
@@ -113,7 +115,7 @@ LossParts validation_loss(const ControlMapper& mapper, const Autoencoder& ae, co
   if (d.windows == 0) return l;
   std::vector<int> order(size_t(d.windows));
   std::iota(order.begin(), order.end(), 0);
-  MatrixF x, target, z, y, dy;
+  MatrixF x, target, z, y;
   ControlMapper::Work mapper_work;
   std::unique_ptr<Autoencoder::Workspace> decoder_work = ae.make_workspace();
   double rows = 0;
@@ -123,13 +125,17 @@ LossParts validation_loss(const ControlMapper& mapper, const Autoencoder& ae, co
     gather_windows(d.targets, d.length, order, first, n, target);
     mapper.forward(x, n, z, mapper_work);
     ae.decode(z, n, y, *decoder_work, nullptr);
-    std::vector<uint8_t> mask = real_rows(d, order, first, n);
-    const double counted = double(std::count(mask.begin(), mask.end(), uint8_t(1)));
-    l.mse += double(nn::masked_mse_loss(y, target, mask, dy)) * counted;
-    rows += counted;
+    // The sum of squared errors over the counted rows (all of them without
+    // --mask-padding, as the shipped mappers were chosen).
+    const std::vector<uint8_t> mask = loss_rows(d, order, first, n, t.mask_padding);
+    MatrixF diff = y - target;
+    for (Eigen::Index r = 0; r < diff.rows(); ++r)
+      if (!mask[size_t(r)]) diff.row(r).setZero();
+    l.mse += double(diff.squaredNorm());
+    rows += double(std::count(mask.begin(), mask.end(), uint8_t(1)));
     if (!d.constraints.empty()) l.constraint += constraint_loss(y, order, first, n, d, norm, t.constraint_weights, 0, nullptr);
   }
-  l.mse /= std::max(rows, 1.0);
+  l.mse /= std::max(rows, 1.0) * double(d.targets.cols());
   l.constraint /= double(d.windows);
   return l;
 }
@@ -178,7 +184,7 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
     gather_windows(train.targets, train.length, order, first, n, target);
     mapper.forward(x, n, z, mapper_work);
     ae.model->decode(z, n, y, *decoder_work, nullptr);  // frozen: inference mode
-    double loss = nn::masked_mse_loss(y, target, real_rows(train, order, first, n), dy);
+    double loss = nn::masked_mse_loss(y, target, loss_rows(train, order, first, n, t.mask_padding), dy);
     if (constrained) {
       double c = constraint_loss(y, order, first, n, train, ae.norm, t.constraint_weights, t.constraint_loss / n, &dy) / n;
       sum_constraint += c;

@@ -32,7 +32,8 @@ struct MapperTraining {
   ConstraintWeights constraint_weights;
   uint64_t seed = 1;
   bool mirror = true;
-  nlohmann::json info;  // copied into the weights file
+  bool mask_padding = false;  // --mask-padding: no loss on the rows that pad a short clip's window
+  nlohmann::json info;        // copied into the weights file
 };
 
 struct MapperTrainResult : TrainingOutcome {
