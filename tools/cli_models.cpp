@@ -46,6 +46,7 @@ struct TrainArgs {
   double l2 = 1e-4, mapper_sigma = 4, constraint_loss = 0;
   std::vector<std::string> constraint_weights;
   bool no_mirror = false, resume = false, reversed_walks = false, mask_padding = false;
+  int run_repeats = 1;
   // The model kinds' config fields as given on the command line (model_registry.h):
   // key → text, and the option each came from.
   std::map<std::string, std::string> field_text;
@@ -172,6 +173,7 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
   t.latent_sigma = a.mapper_sigma;
   t.constraint_loss = a.constraint_loss;
   t.mask_padding = a.mask_padding;
+  t.run_repeats = a.run_repeats;
   for (const std::string& item : a.constraint_weights)
     if (!set_constraint_weight(t.constraint_weights, item))
       fail(Where{"", 0, "--constraint-weight"}, "expected TERM=WEIGHT (a number >= 0), got '" + item + "'");
@@ -190,6 +192,7 @@ void run_train_mapper(const TrainArgs& a, const std::string& command) {
             {"l2", t.weight_decay},
             {"constraint_loss", t.constraint_loss},
             {"mask_padding", t.mask_padding},
+            {"run_repeats", t.run_repeats},
             {"constraint_weights", a.constraint_weights},
             {"threads", thread_count()}};
   t.info.update(describe_split(clips, split, a.data));
@@ -456,6 +459,9 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   map->add_flag("--mask-padding", a->mask_padding,
                 "no loss on the frames that pad a short clip's window (its last pose repeated); measured and not shipped "
                 "(docs/synthesis.md)");
+  map->add_option("--run-repeats", a->run_repeats, "train on each run (median forward speed > 2 m/s) this many times (docs/synthesis.md)")
+      ->default_val(a->run_repeats)
+      ->check(CLI::Range(1, 100));
   map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")->default_val(a->l2)->check(kNonNegative);
   auto e = std::make_shared<EvalArgs>();
   auto* ev = app.add_subcommand("eval", "score the autoencoders (Table 4.2) and control → motion on held-out clips: tables, CSV, figures");

@@ -15,6 +15,7 @@
 #include "synth/control_mapper_file.h"
 #include "synth/footsteps.h"
 #include "synth/model_file.h"
+#include "synth/time_reversal.h"
 #include "synth/training_loop.h"
 #include "synth/training_run.h"
 
@@ -147,7 +148,17 @@ MapperTrainResult train_control_mapper(const std::vector<DatasetClip>& clips, co
   std::vector<DatasetClip> regenerated = clips;
   for (auto& c : regenerated) set_feature_contacts(c.features, regenerated_contacts(c.features));
   const bool constrained = t.constraint_loss > 0;
-  MapperData train = mapper_data(clips, regenerated, clips_with_role(clips, split, "train"), ae.norm, t.mirror, constrained);
+  std::vector<int> train_ids = clips_with_role(clips, split, "train");
+  if (t.run_repeats > 1) {
+    // Runs are 22 short clips, 2 % of the windows: seen more often, does the mapper learn them?
+    const size_t n = train_ids.size();
+    for (size_t i = 0; i < n; ++i)
+      if (median_forward_speed(clips[size_t(train_ids[i])].features) > 2.0)
+        for (int k = 1; k < t.run_repeats; ++k) train_ids.push_back(train_ids[i]);
+    log_info("repeating the " + std::to_string((train_ids.size() - n) / size_t(t.run_repeats - 1)) + " training runs " +
+             std::to_string(t.run_repeats) + " times (--run-repeats)");
+  }
+  MapperData train = mapper_data(clips, regenerated, train_ids, ae.norm, t.mirror, constrained);
   MapperData val = mapper_data(clips, regenerated, clips_with_role(clips, split, "validation"), ae.norm, false, true);
   if (train.windows == 0) fail(Where{"", 0, "train.data"}, "no training windows for the control mapper");
 

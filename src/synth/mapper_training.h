@@ -33,6 +33,7 @@ struct MapperTraining {
   uint64_t seed = 1;
   bool mirror = true;
   bool mask_padding = false;  // --mask-padding: no loss on the rows that pad a short clip's window
+  int run_repeats = 1;        // --run-repeats: each training run (median forward speed > 2 m/s) this many times
   nlohmann::json info;        // copied into the weights file
 };
 
