@@ -459,7 +459,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   map->add_flag("--mask-padding", a->mask_padding,
                 "no loss on the frames that pad a short clip's window (its last pose repeated); measured and not shipped "
                 "(docs/synthesis.md)");
-  map->add_option("--run-repeats", a->run_repeats, "train on each run (median forward speed > 2 m/s) this many times (docs/synthesis.md)")
+  map->add_option("--run-repeats", a->run_repeats, "train on each run (median forward speed > 2 m/s) this many times; measured and not shipped (docs/synthesis.md)")
       ->default_val(a->run_repeats)
       ->check(CLI::Range(1, 100));
   map->add_option("--l2", a->l2, "weight decay (thesis 1e-4); the learning rate defaults to 1e-4")->default_val(a->l2)->check(kNonNegative);
