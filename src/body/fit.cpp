@@ -1,18 +1,19 @@
 #include "body/fit.h"
 
+#include "core/math.h"
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
 
 #include "body/sole_contact.h"
 #include "core/error.h"
-#include "core/math.h"
 
 namespace strider {
 
-const std::array<int, kJoints> kSmplOf21 = {kPelvis,  kLHipS,   kLKneeS, kLAnkleS,    kLFoot,   kRHipS,   kRKneeS,
-                                            kRAnkleS, kRFoot,   kSpine1, kSpine3,     kNeckS,   kHeadS,   kLShoulderS,
-                                            kLElbowS, kLWristS, -1,      kRShoulderS, kRElbowS, kRWristS, -1};
+const std::array<int, kJoints> kSmplOf21 = {kPelvis, kLHipS, kLKneeS, kLAnkleS, kLFoot, kRHipS, kRKneeS,
+                                            kRAnkleS, kRFoot, kSpine1, kSpine3, kNeckS, kHeadS, kLShoulderS,
+                                            kLElbowS, kLWristS, -1, kRShoulderS, kRElbowS, kRWristS, -1};
 
 Eigen::Vector3d joint21_of(const PosedBody& p, int t) {
   const int j = kSmplOf21[size_t(t)];
@@ -32,28 +33,20 @@ V3 target(const JointMotion& m, int frame, int j) {
 }
 
 // Bones with a target at both ends: (SMPL a, SMPL b, 21 a, 21 b).
-struct Bone {
-  int sa, sb, ta, tb;
-};
-const Bone kBones[] = {{kLHipS, kLKneeS, kLHip, kLKnee},
-                       {kLKneeS, kLAnkleS, kLKnee, kLAnkle},
-                       {kLAnkleS, kLFoot, kLAnkle, kLToe},
-                       {kRHipS, kRKneeS, kRHip, kRKnee},
-                       {kRKneeS, kRAnkleS, kRKnee, kRAnkle},
-                       {kRAnkleS, kRFoot, kRAnkle, kRToe},
-                       {kLShoulderS, kLElbowS, kLShoulder, kLElbow},
-                       {kLElbowS, kLWristS, kLElbow, kLWrist},
-                       {kRShoulderS, kRElbowS, kRShoulder, kRElbow},
-                       {kRElbowS, kRWristS, kRElbow, kRWrist},
-                       {kLHipS, kRHipS, kLHip, kRHip},
-                       {kLShoulderS, kRShoulderS, kLShoulder, kRShoulder},
-                       {kPelvis, kSpine1, kHips, kLowerBack},
-                       {kSpine1, kSpine3, kLowerBack, kSpine},
-                       {kSpine3, kNeckS, kSpine, kNeck},
-                       {kNeckS, kHeadS, kNeck, kHead}};
+struct Bone { int sa, sb, ta, tb; };
+const Bone kBones[] = {
+    {kLHipS, kLKneeS, kLHip, kLKnee},        {kLKneeS, kLAnkleS, kLKnee, kLAnkle},  {kLAnkleS, kLFoot, kLAnkle, kLToe},
+    {kRHipS, kRKneeS, kRHip, kRKnee},        {kRKneeS, kRAnkleS, kRKnee, kRAnkle},  {kRAnkleS, kRFoot, kRAnkle, kRToe},
+    {kLShoulderS, kLElbowS, kLShoulder, kLElbow}, {kLElbowS, kLWristS, kLElbow, kLWrist},
+    {kRShoulderS, kRElbowS, kRShoulder, kRElbow}, {kRElbowS, kRWristS, kRElbow, kRWrist},
+    {kLHipS, kRHipS, kLHip, kRHip},          {kLShoulderS, kRShoulderS, kLShoulder, kRShoulder},
+    {kPelvis, kSpine1, kHips, kLowerBack},   {kSpine1, kSpine3, kLowerBack, kSpine},
+    {kSpine3, kNeckS, kSpine, kNeck},        {kNeckS, kHeadS, kNeck, kHead}};
 
 // Rotation taking unit vector a onto unit vector b by the shortest arc.
-M3 swing(const V3& a, const V3& b) { return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix(); }
+M3 swing(const V3& a, const V3& b) {
+  return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix();
+}
 
 // An orthonormal frame from a primary direction (y) and a secondary one (x), as columns x, y, z.
 M3 frame_of(const V3& x_hint, const V3& y) {
@@ -169,21 +162,10 @@ BodyPose fit_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, 
     int child = -1;
     V3 aim;
     switch (j) {
-      case kSpine1:
-        child = kSpine3;
-        aim = T(kSpine);
-        break;  // spine1 and spine2 turn as one toward spine3
-      case kSpine2:
-        child = -1;
-        break;
-      case kSpine3:
-        child = kNeckS;
-        aim = T(kNeck);
-        break;
-      case kLHand:
-      case kRHand:
-        child = -1;
-        break;
+      case kSpine1: child = kSpine3; aim = T(kSpine); break;  // spine1 and spine2 turn as one toward spine3
+      case kSpine2: child = -1; break;
+      case kSpine3: child = kNeckS; aim = T(kNeck); break;
+      case kLHand: case kRHand: child = -1; break;
       default:
         for (int c = j + 1; c < kSmplJoints; ++c)
           if (b.parents[size_t(c)] == j && of[size_t(c)] >= 0) {
@@ -242,8 +224,8 @@ MarkerOffsets zero_offsets() {
   return o;
 }
 
-void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, int frame, BodyPose& pose, const MarkerOffsets& offsets,
-                 int iterations) {
+void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, int frame, BodyPose& pose,
+                 const MarkerOffsets& offsets, int iterations) {
   // Levenberg–Marquardt on R_j ← R_j·exp([δ_j]) and the translation, with
   // residuals the fitted joints minus their targets (hand tips excepted).
   // The damping keeps what the targets do not decide (twists) where the
@@ -258,8 +240,7 @@ void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, i
     r.resize(R);
     for (size_t i = 0; i < pairs.size(); ++i) {
       const int j = pairs[i].first, t = pairs[i].second;
-      r.segment<3>(3 * Eigen::Index(i)) =
-          posed.joints[size_t(j)] + posed.global_rotations[size_t(j)] * offsets[size_t(t)] - target(m, frame, t);
+      r.segment<3>(3 * Eigen::Index(i)) = posed.joints[size_t(j)] + posed.global_rotations[size_t(j)] * offsets[size_t(t)] - target(m, frame, t);
     }
   };
   auto apply = [&](const BodyPose& p, const Eigen::VectorXd& d) {

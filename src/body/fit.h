@@ -66,8 +66,8 @@ struct FitOptions {
 };
 
 // `fixed_betas`, when given, replaces the shape fit (a user-chosen body shape).
-BodyFit fit_body(const BodyModel& body, const JointMotion& motion, bool markers = true, const std::vector<double>* fixed_betas = nullptr,
-                 const FitOptions& options = {});
+BodyFit fit_body(const BodyModel& body, const JointMotion& motion, bool markers = true,
+                 const std::vector<double>* fixed_betas = nullptr, const FitOptions& options = {});
 
 // The smoothing fit_body applies (exposed for tests).
 void smooth_poses(std::vector<BodyPose>& poses, double sigma);

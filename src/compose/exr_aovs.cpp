@@ -11,8 +11,8 @@ namespace strider {
 
 void write_exr_aovs(const std::filesystem::path& path, const Image& beauty, const AovImage& aovs, const Camera& camera) {
   if (beauty.width != aovs.width || beauty.height != aovs.height)
-    fail({path.string()}, "AOVs are " + std::to_string(aovs.width) + "x" + std::to_string(aovs.height) + " but the beauty pass is " +
-                              std::to_string(beauty.width) + "x" + std::to_string(beauty.height));
+    fail({path.string()}, "AOVs are " + std::to_string(aovs.width) + "x" + std::to_string(aovs.height) +
+                              " but the beauty pass is " + std::to_string(beauty.width) + "x" + std::to_string(beauty.height));
   const std::vector<std::string> names = {"R", "G", "B", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B", "id"};
   const size_t nc = names.size(), n = size_t(beauty.width) * size_t(beauty.height);
   std::vector<float> px(n * nc);

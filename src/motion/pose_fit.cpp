@@ -57,33 +57,14 @@ Quat pelvis_frame(const JointMotion& m, int f) {
 // T-pose rest direction of the bone ending at `joint` (from its 21-parent).
 Vec3 rest_direction(int joint) {
   switch (joint) {
-    case kLKnee:
-    case kLAnkle:
-    case kRKnee:
-    case kRAnkle:
-      return {0, -1, 0};
-    case kLToe:
-    case kRToe:
-      return glm::normalize(Vec3(0, -0.3, 1));
-    case kLowerBack:
-    case kSpine:
-    case kNeck:
-    case kHead:
-      return {0, 1, 0};
-    case kLShoulder:
-      return glm::normalize(Vec3(1, -0.3, 0));
-    case kRShoulder:
-      return glm::normalize(Vec3(-1, -0.3, 0));
-    case kLElbow:
-    case kLWrist:
-    case kLHandTip:
-      return {1, 0, 0};
-    case kRElbow:
-    case kRWrist:
-    case kRHandTip:
-      return {-1, 0, 0};
-    default:
-      return {0, 1, 0};
+    case kLKnee: case kLAnkle: case kRKnee: case kRAnkle: return {0, -1, 0};
+    case kLToe: case kRToe: return glm::normalize(Vec3(0, -0.3, 1));
+    case kLowerBack: case kSpine: case kNeck: case kHead: return {0, 1, 0};
+    case kLShoulder: return glm::normalize(Vec3(1, -0.3, 0));
+    case kRShoulder: return glm::normalize(Vec3(-1, -0.3, 0));
+    case kLElbow: case kLWrist: case kLHandTip: return {1, 0, 0};
+    case kRElbow: case kRWrist: case kRHandTip: return {-1, 0, 0};
+    default: return {0, 1, 0};
   }
 }
 
@@ -133,10 +114,12 @@ Clip joints_to_clip(const JointMotion& m) {
       } else if (node.aims >= 0) {
         // Aimed from where the skeleton put this node, not from the source
         // joint: where the chain bends, a parent's miss is then mostly taken
-        // back instead of handed down to every joint below it (docs/synthesis.md: the ConvAE demo fell from 128.6 to 98.7 mm at most).
+        // back instead of handed down to every joint below it
+        // (docs/synthesis.md: the ConvAE demo fell from 128.6 to 98.7 mm at most).
         Vec3 want = m.at(f, node.aims) - placed[i];
         Vec3 have = parent * rest[node.aims];
-        if (glm::length(want) > 1e-9 && glm::length(have) > 1e-9) g = rotation_between(glm::normalize(have), glm::normalize(want)) * parent;
+        if (glm::length(want) > 1e-9 && glm::length(have) > 1e-9)
+          g = rotation_between(glm::normalize(have), glm::normalize(want)) * parent;
       }
       global[i] = g;
       clip.rotation(f, i) = glm::normalize(glm::inverse(parent) * g);

@@ -60,8 +60,8 @@ Camera frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect) {
   return c;
 }
 
-std::vector<Camera> follow_cameras(const std::vector<glm::vec3>& targets, double fps, float distance, float height, float azimuth_deg,
-                                   float smoothing_s) {
+std::vector<Camera> follow_cameras(const std::vector<glm::vec3>& targets, double fps, float distance,
+                                   float height, float azimuth_deg, float smoothing_s) {
   std::vector<Camera> out;
   if (targets.empty()) return out;
   // Critically damped spring (Kelly's closed form), per axis, starting at rest on the target.

@@ -27,6 +27,7 @@ struct CameraRays {
   float inv_width, inv_height;
 };
 
+
 // The camera as OpenEXR's standard attributes state it, for compositors to
 // reproject Z and normals (Nuke, Blender). Imath's convention: row vectors,
 // p' = p · M, stored row-major (m[4 * row + col]), translation in row 3.
@@ -47,7 +48,8 @@ Camera frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect);
 // One camera per frame following `targets` (e.g. the hips each frame) from
 // a fixed offset, smoothed with a critically damped spring of the given
 // time constant (seconds). Deterministic: depends only on the inputs.
-std::vector<Camera> follow_cameras(const std::vector<glm::vec3>& targets, double fps, float distance = 3.4f, float height = 0.8f,
+std::vector<Camera> follow_cameras(const std::vector<glm::vec3>& targets, double fps,
+                                   float distance = 3.4f, float height = 0.8f,
                                    float azimuth_deg = 30, float smoothing_s = 0.5f);
 
 }  // namespace strider

@@ -55,9 +55,9 @@ class ExrWriter : public ShotWriter {
   bool wants_aovs() const override { return true; }
   bool wants_frames() const override { return true; }
   void panel(const ShotCanvas& c, size_t index, int panel, const Image& image, const AovImage* aovs) override {
-    const std::filesystem::path folder = c.dir / "exr" / c.panels[size_t(panel)].slug;
-    ensure_directory(folder);
     const Panel& p = c.panels[size_t(panel)];
+    const std::filesystem::path folder = c.dir / "exr" / p.slug;
+    ensure_directory(folder);
     write_exr_aovs(folder / numbered("frame_%05zu.exr", index), image, *aovs, p.cameras[size_t(c.frames[index])]);
   }
   std::vector<std::filesystem::path> finish(ShotCanvas&) override { return {"exr"}; }

@@ -13,11 +13,12 @@ using namespace strider;
 
 namespace {
 
-std::string two_joint_bvh(const std::string& root_channels, const std::string& child_channels, const std::string& rows,
-                          const std::string& nl = "\n") {
-  std::string s = "HIERARCHY" + nl + "ROOT Hips" + nl + "{" + nl + "  OFFSET 0 0 0" + nl + "  CHANNELS " + root_channels + nl +
-                  "  JOINT Knee" + nl + "  {" + nl + "    OFFSET 0 -10 0" + nl + "    CHANNELS " + child_channels + nl + "    End Site" +
-                  nl + "    {" + nl + "      OFFSET 0 -10 0" + nl + "    }" + nl + "  }" + nl + "}" + nl + "MOTION" + nl;
+std::string two_joint_bvh(const std::string& root_channels, const std::string& child_channels,
+                          const std::string& rows, const std::string& nl = "\n") {
+  std::string s = "HIERARCHY" + nl + "ROOT Hips" + nl + "{" + nl + "  OFFSET 0 0 0" + nl + "  CHANNELS " +
+                  root_channels + nl + "  JOINT Knee" + nl + "  {" + nl + "    OFFSET 0 -10 0" + nl +
+                  "    CHANNELS " + child_channels + nl + "    End Site" + nl + "    {" + nl +
+                  "      OFFSET 0 -10 0" + nl + "    }" + nl + "  }" + nl + "}" + nl + "MOTION" + nl;
   return s + rows;
 }
 
@@ -28,7 +29,8 @@ double qdist(const Quat& a, const Quat& b) { return 1 - std::abs(glm::dot(a, b))
 TEST(Bvh, ReadsHierarchyMotionAndCrlf) {
   test::ScratchDir dir;
   std::string nl = "\r\n";
-  std::string rows = "Frames: 2" + nl + "Frame Time: 0.0333333" + nl + "0 100 0 0 0 0 0 0 0" + nl + "5 100 0 90 0 0 90 0 0" + nl;
+  std::string rows = "Frames: 2" + nl + "Frame Time: 0.0333333" + nl + "0 100 0 0 0 0 0 0 0" + nl +
+                     "5 100 0 90 0 0 90 0 0" + nl;
   Clip c = read_bvh(dir.write("a.bvh", two_joint_bvh("6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
                                                      "3 Xrotation Yrotation Zrotation", rows, nl)));
   ASSERT_EQ(c.frames(), 2);
@@ -46,8 +48,8 @@ TEST(Bvh, ReadsHierarchyMotionAndCrlf) {
 TEST(Bvh, ChannelOrderIsRespected) {
   test::ScratchDir dir;
   std::string rows = "Frames: 1\nFrame Time: 0.0166667\n1 2 3 30 40 50 10 20 30\n";
-  Clip zxy = read_bvh(dir.write(
-      "z.bvh", two_joint_bvh("6 Xposition Yposition Zposition Zrotation Xrotation Yrotation", "3 Yrotation Zrotation Xrotation", rows)));
+  Clip zxy = read_bvh(dir.write("z.bvh", two_joint_bvh("6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
+                                                       "3 Yrotation Zrotation Xrotation", rows)));
   EXPECT_EQ(zxy.fps, 60);
   Quat root = euler_to_quat("ZXY", glm::radians(Vec3(30, 40, 50)));
   Quat knee = euler_to_quat("YZX", glm::radians(Vec3(10, 20, 30)));
@@ -55,8 +57,8 @@ TEST(Bvh, ChannelOrderIsRespected) {
   EXPECT_LT(qdist(zxy.rotation(0, 1), knee), 1e-12);
   // Channels may interleave positions and rotations in any order.
   rows = "Frames: 1\nFrame Time: 0.0166667\n30 1 40 2 50 3 10 20 30\n";
-  Clip mixed = read_bvh(dir.write(
-      "m.bvh", two_joint_bvh("6 Zrotation Xposition Xrotation Yposition Yrotation Zposition", "3 Yrotation Zrotation Xrotation", rows)));
+  Clip mixed = read_bvh(dir.write("m.bvh", two_joint_bvh("6 Zrotation Xposition Xrotation Yposition Yrotation Zposition",
+                                                         "3 Yrotation Zrotation Xrotation", rows)));
   EXPECT_LT(qdist(mixed.rotation(0, 0), root), 1e-12);
   EXPECT_LT(glm::length(mixed.translation(0, 0) - Vec3(1, 2, 3)), 1e-12);
 }
