@@ -9,6 +9,7 @@
 #include "motion/replay_control.h"
 #include "shot/control_report.h"
 #include "synth/control_range.h"
+#include "tools/cli_flags.h"
 
 namespace strider::cli {
 
@@ -20,7 +21,7 @@ std::function<bool()> add_control_command(CLI::App& app) {
   auto* c = app.add_subcommand("control", "read a control script (docs/control.md): summary, plot of the signals, CSV");
   c->add_option("SCRIPT", a->script, "control script (.toml)")->required();
   c->add_option("--plot", a->plot, "write a PNG of forward/sideways speed, turn rate and the ground path");
-  c->add_option("-o,--out", a->csv, "write the per-frame signal as CSV");
+  c->add_option("-o,--out", a->csv, "write the per-frame signal as CSV")->check(output_extension({".csv"}));
   c->add_option("--model", a->models,
                 "warn where the script leaves the control range this model was trained on "
                 "(\"\" to skip)")

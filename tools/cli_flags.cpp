@@ -1,7 +1,10 @@
 #include "tools/cli_flags.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <utility>
 
@@ -56,6 +59,20 @@ CLI::Validator finite_at_least(double least, bool strict, const char* name) {
 
 const CLI::Validator kPositive = finite_at_least(0, true, "NUMBER > 0");
 const CLI::Validator kNonNegative = finite_at_least(0, false, "NUMBER >= 0");
+
+CLI::Validator output_extension(const std::vector<std::string>& extensions) {
+  std::string names;
+  for (size_t i = 0; i < extensions.size(); ++i)
+    names += (i == 0 ? "" : i + 1 == extensions.size() ? " or " : ", ") + extensions[i];
+  return CLI::Validator(
+      [extensions, names](std::string& value) -> std::string {
+        std::string ext = std::filesystem::path(value).extension().string();
+        for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        if (std::find(extensions.begin(), extensions.end(), ext) != extensions.end()) return "";
+        return "expected a " + names + " file name, found '" + value + "'";
+      },
+      "FILE" + names);
+}
 
 void add_clip_reading_options(CLI::App* cmd, LoadOptions& load) {
   cmd->add_option("--skeleton", load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");

@@ -14,6 +14,10 @@ void label_options_with_cli_flags();
 // through and print a 300-digit bound).
 extern const CLI::Validator kPositive, kNonNegative;
 
+// An output file name ending in one of `extensions` (".bvh", ".npy"), any
+// case: a wrong one is a usage error before anything is read or written.
+CLI::Validator output_extension(const std::vector<std::string>& extensions);
+
 // How to read a clip: --skeleton, --joint-map, --source-fps, --units,
 // --keep-first-frame (every command that reads motion files).
 void add_clip_reading_options(CLI::App* cmd, LoadOptions& load);

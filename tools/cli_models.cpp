@@ -383,6 +383,16 @@ void run_model_info(const std::filesystem::path& path) {
   if (format.rfind("strider-", 0) != 0)
     fail(Where{path.string(), 0, "__metadata__.format"},
          "not a strider weights file (expected strider-model-1, strider-controlmapper-1 or strider-footstepnet-1)");
+  // Loaded as strider loads it: a description of a file that cannot be used would hide why.
+  if (format == kModelFileFormat)
+    load_model(path);
+  else if (format == kMapperFileFormat)
+    load_control_mapper(path);
+  else if (format == kFootstepFileFormat)
+    load_footstep_net(path);
+  else
+    fail(Where{path.string(), 0, "__metadata__.format"}, "unknown strider weights format '" + format + "' (expected " +
+                                                              kModelFileFormat + ", " + kMapperFileFormat + " or " + kFootstepFileFormat + ")");
   int64_t parameters = 0;
   for (const auto& [name, t] : st.tensors)
     if (name.rfind("norm.", 0) != 0) parameters += t.count();

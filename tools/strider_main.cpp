@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
   std::string feat_out;
   auto* feat_cmd = app.add_subcommand("features", "export the 73-value features, world joints and contacts as .npz");
   add_motion_args(feat_cmd, feat_args);
-  feat_cmd->add_option("-o,--out", feat_out, "output .npz")->required();
+  feat_cmd->add_option("-o,--out", feat_out, "output .npz")->required()->check(output_extension({".npz"}));
 
   MotionArgs conv_args;
   std::string conv_out;
@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
       "convert", "write a clip as a 21-joint CMU-style BVH (metres, 60 fps) or as joint positions in a research layout (.npy)");
   add_motion_args(conv_cmd, conv_args);
   conv_cmd->add_option("-o,--out", conv_out, "output .bvh, or .npy: a (T, J, 3) float32 array of joint positions (metres, Y up)")
+      ->check(output_extension({".bvh", ".npy"}))
       ->required();
   conv_cmd->add_option("--write-layout", conv_layout, "joint layout of a .npy output: cmu21, smpl22 (HumanML3D order), smpl24")
       ->default_val(conv_layout)

@@ -60,7 +60,7 @@ void push_seconds(const Ctx& c, const toml::node& where, const std::string& part
                   const std::function<ControlFrame(double)>& at) {
   if (!(s.seconds() + seconds <= g_max_seconds + 1e-9))
     c.error(where, part,
-            "the control reaches " + format_number(s.seconds() + seconds, "%.0f") + " s here, beyond the limit of " +
+            "the control reaches " + format_number(s.seconds() + seconds, s.seconds() + seconds < 1e9 ? "%.0f" : "%.3g") + " s here, beyond the limit of " +
                 format_number(g_max_seconds, "%g") + " s (" + option_label("control.max_seconds") + " raises it)");
   int n = int(std::lround(seconds * kFps));
   for (int i = 0; i < n; ++i) s.frames.push_back(at(i / kFps));
@@ -196,6 +196,15 @@ void add_path(const Ctx& c, const toml::table& t, const std::string& part, Contr
   }
 }
 
+// A file a script names must be there and be a file; the error points at
+// the script's line (the reader's own errors point into the file).
+void require_named_file(const Ctx& c, const toml::node& where, const std::string& field, const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) c.error(where, field, "no such file: " + file.string());
+  if (!std::filesystem::is_regular_file(status)) c.error(where, field, file.string() + " is not a regular file");
+}
+
 void add_trace(const Ctx& c, const toml::table& t, const std::string& part, ControlSignal& s) {
   check_keys(c, t, part, {"file", "mode", "max_forward", "max_backward", "max_sideways", "max_turn", "deadzone", "radius"});
   std::filesystem::path file = text(c, t, t, part, "file");
@@ -205,6 +214,7 @@ void add_trace(const Ctx& c, const toml::table& t, const std::string& part, Cont
   double max_forward = number(c, t, part, "max_forward", 2.0, 0, 15), max_backward = number(c, t, part, "max_backward", 1.0, 0, 15);
   double max_sideways = number(c, t, part, "max_sideways", 1.0, 0, 15), max_turn = number(c, t, part, "max_turn", 90, 0, 1080);
   double deadzone = number(c, t, part, "deadzone", 0.1, 0, 0.9), radius = number(c, t, part, "radius", 1.0, 1e-6, 1e6);
+  require_named_file(c, *t.get("file"), part + ".file", file);
   // CSV: time (s), stick_x (right +), stick_y (forward +), turn (left +); a header line is optional.
   LineReader lines(read_file(file), file.string());
   std::vector<double> times;
@@ -219,6 +229,11 @@ void add_trace(const Ctx& c, const toml::table& t, const std::string& part, Cont
     if (!times.empty() && time <= times.back()) fail(lines.where("time"), "times must increase");
     double sx = parse_double(cols[1], lines.where("stick_x")), sy = parse_double(cols[2], lines.where("stick_y"));
     double turn = parse_double(cols[3], lines.where("turn"));
+    // A gamepad reports each axis in [-1, 1] (a square gate reaches |(1, 1)|
+    // on the diagonal, normalized below); beyond is not a stick.
+    if (mode == "gamepad")
+      for (auto [value, name] : {std::pair{sx, "stick_x"}, std::pair{sy, "stick_y"}, std::pair{turn, "turn"}})
+        if (std::abs(value) > 1 + 1e-3) fail(lines.where(name), "expected a stick value in [-1, 1], found " + format_number(value, "%g"));
     if (mode == "touch") sx /= radius, sy /= radius, turn /= radius;  // offsets from the circle's centre
     double mag = std::hypot(sx, sy);
     if (mag > 1) sx /= mag, sy /= mag, mag = 1;
@@ -244,6 +259,7 @@ void add_replay(const Ctx& c, const toml::node& where, const std::string& clip_t
   std::filesystem::path clip = clip_text;
   if (clip.is_relative()) clip = c.base / clip;
   if (!replay) c.error(where, "replay", "replaying a clip is not available here");
+  require_named_file(c, where, "replay", clip);
   ControlSignal r = replay(clip, c.line(where));
   if (s.frames.empty()) s.start_x = r.start_x, s.start_z = r.start_z, s.start_heading = r.start_heading;
   s.frames.insert(s.frames.end(), r.frames.begin(), r.frames.end());

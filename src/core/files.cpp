@@ -17,7 +17,8 @@ namespace strider {
 
 bool path_inside(const fs::path& p, const fs::path& root) {
   std::error_code ec;
-  const fs::path a = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  // An empty path is the working folder (the parent_path() of a bare name).
+  const fs::path a = fs::weakly_canonical(fs::absolute(p.empty() ? fs::path(".") : p, ec), ec);
   const fs::path r = fs::weakly_canonical(fs::absolute(root, ec), ec);
   auto [rend, aend] = std::mismatch(r.begin(), r.end(), a.begin(), a.end());
   return rend == r.end() || (std::next(rend) == r.end() && rend->empty());  // "dir/" ends in an empty part

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "core/files.h"
 
 namespace strider {
@@ -114,7 +115,7 @@ SafeTensors read_safetensors(const std::filesystem::path& path) {
   try {
     header = nlohmann::json::parse(raw.begin() + 8, raw.begin() + 8 + std::ptrdiff_t(n));
   } catch (const std::exception& e) {
-    fail(Where{ctx, 0, "header"}, std::string("invalid JSON: ") + e.what());
+    fail(Where{ctx, 0, "header"}, "invalid JSON: " + json_message(e));
   }
   if (!header.is_object()) fail(Where{ctx, 0, "header"}, "expected a JSON object");
   const uint64_t data_size = raw.size() - 8 - n;
@@ -145,7 +146,7 @@ SafeTensors read_safetensors(const std::filesystem::path& path) {
       covered += off[1] - off[0];
       file.tensors[name] = std::move(t);
     } catch (const nlohmann::json::exception& e) {
-      fail(Where{ctx, 0, name}, std::string("expected dtype, shape and data_offsets: ") + e.what());
+      fail(Where{ctx, 0, name}, "expected dtype, shape and data_offsets: " + json_message(e));
     }
   }
   if (covered != data_size) fail(Where{ctx, 0, "data"}, "tensors do not tile the data section (overlap or gaps)");

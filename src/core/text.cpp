@@ -145,4 +145,10 @@ std::string printable(const std::string& text, size_t max_chars) {
   return out;
 }
 
+std::string json_message(const std::exception& e) {
+  std::string m = e.what();
+  if (m.rfind("[json.exception.", 0) == 0 && m.find("] ") != std::string::npos) m = m.substr(m.find("] ") + 2);
+  return m;
+}
+
 }  // namespace strider

@@ -2,6 +2,7 @@
 // LF or CRLF line endings, 1-based line numbers for error messages, and
 // strict number parsing that rejects NaN, infinity and trailing garbage.
 #pragma once
+#include <exception>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,6 +32,9 @@ std::string_view trim(std::string_view s);
 std::string to_lower(std::string_view s);
 // One number through a printf format ("%.3f"), for tables and reports.
 std::string format_number(double v, const char* printf_format = "%.3f");
+// nlohmann::json's what() without its "[json.exception.parse_error.101] "
+// prefix: users read what went wrong, not the library's error number.
+std::string json_message(const std::exception& e);
 
 // Parse a finite number or fail at `where` naming what was expected.
 double parse_double(std::string_view token, const Where& where);

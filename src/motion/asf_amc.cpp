@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
+#include <set>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -74,6 +76,8 @@ AsfBone parse_bone(LineReader& in, bool degrees) {
       if (t.size() < 2) fail(in.where("length"), "expected a number");
       b.length = parse_double(t[1], in.where("length"));
       if (b.length < 0) fail(in.where("length"), "bone length must not be negative");
+      // 10^6 units is kilometres in any unit a skeleton uses: a typo, not a bone.
+      if (b.length > 1e6) fail(in.where("length"), "absurd bone length " + format_number(b.length, "%g") + " (expected at most 10^6 units)");
     } else if (key == "axis") {
       Vec3 a = parse_vec3(t, 1, in.where("axis"));
       b.axis = degrees ? Vec3(deg_to_rad(a.x), deg_to_rad(a.y), deg_to_rad(a.z)) : a;
@@ -121,6 +125,7 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
   std::string_view line;
   std::string section;
   std::map<std::string, std::string> parent_of;
+  std::map<std::string, int> hierarchy_line;  // where each child was given its parent
   std::vector<AsfBone> bones;
   bool saw_root = false, saw_bonedata = false;
   while (in.next(line)) {
@@ -145,7 +150,14 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
       }
     } else if (section == ":root") {
       if (key == "order") {
-        for (size_t i = 1; i < t.size(); ++i) asf.root_order.push_back(upper(t[i]));
+        for (size_t i = 1; i < t.size(); ++i) {
+          const std::string ch = upper(t[i]);
+          const bool known = ch.size() == 2 && (ch[0] == 'T' || ch[0] == 'R') && ch[1] >= 'X' && ch[1] <= 'Z';
+          if (!known) fail(in.where("root order"), "unknown channel '" + ch + "' (expected TX, TY, TZ, RX, RY, RZ)");
+          if (std::find(asf.root_order.begin(), asf.root_order.end(), ch) != asf.root_order.end())
+            fail(in.where("root order"), "channel '" + ch + "' appears twice");
+          asf.root_order.push_back(ch);
+        }
       } else if (key == "axis" && t.size() >= 2) {
         asf.root_axis_order = axis_order(t[1], in.where("root axis"));
       } else if (key == "position") {
@@ -166,15 +178,23 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
       for (size_t i = 1; i < t.size(); ++i) {
         std::string child(t[i]);
         if (parent_of.count(child)) fail(in.where("hierarchy"), "bone '" + child + "' has two parents");
+        if (child == "root" || child == t[0]) fail(in.where("hierarchy"), "bone '" + child + "' cannot be a child here");
         parent_of[child] = std::string(t[0]);
+        hierarchy_line[child] = in.line_number();
       }
     }
   }
   if (!saw_root) fail({asf.file}, "not an ASF skeleton: no ':root' section");
   if (!saw_bonedata || bones.empty()) fail({asf.file}, "not an ASF skeleton: no ':bonedata' bones");
   if (asf.root_order.empty()) asf.root_order = {"TX", "TY", "TZ", "RX", "RY", "RZ"};
-  // Order bones parents-first so the clip's joints satisfy parents[j] < j.
-  std::vector<std::string> placed = {"root"};
+  std::set<std::string> names = {"root"};
+  for (const AsfBone& b : bones) names.insert(b.name);
+  for (const auto& [child, parent] : parent_of)
+    for (const std::string& name : {child, parent})
+      if (!names.count(name)) fail({asf.file, hierarchy_line[child], "hierarchy"}, "bone '" + name + "' is not in :bonedata");
+  // Order bones parents-first so the clip's joints satisfy parents[j] < j
+  // (a round per level of the tree: quadratic at worst, in at most 4,096 bones).
+  std::set<std::string> placed = {"root"};
   std::vector<bool> used(bones.size(), false);
   for (size_t round = 0; round < bones.size(); ++round) {
     bool progress = false;
@@ -182,10 +202,10 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
       if (used[i]) continue;
       auto it = parent_of.find(bones[i].name);
       if (it == parent_of.end()) fail({asf.file, 0, ":hierarchy"}, "bone '" + bones[i].name + "' is not in the hierarchy");
-      if (std::find(placed.begin(), placed.end(), it->second) == placed.end()) continue;
+      if (!placed.count(it->second)) continue;
       bones[i].parent = it->second;
       asf.bones.push_back(bones[i]);
-      placed.push_back(bones[i].name);
+      placed.insert(bones[i].name);
       used[i] = true;
       progress = true;
     }
@@ -273,7 +293,12 @@ Clip read_amc(const std::filesystem::path& path, const AsfSkeleton& asf, double 
     seen[j] = true;
     std::vector<double> v;
     for (size_t i = 1; i < t.size(); ++i) v.push_back(parse_double(t[i], in.where(name)));
-    auto angle = [&](double a) { return degrees ? deg_to_rad(a) : a; };
+    // 10^5 degrees is hundreds of turns: no capture writes that, a corrupt file does.
+    const double max_angle = degrees ? 1e5 : deg_to_rad(1e5);
+    auto angle = [&](double a) {
+      if (std::abs(a) > max_angle) fail(in.where(name), "absurd angle " + format_number(a, "%g") + (degrees ? " (expected at most 10^5 degrees)" : " (expected at most 1745 radians)"));
+      return degrees ? deg_to_rad(a) : a;
+    };
     if (j == 0) {
       if (v.size() != asf.root_order.size())
         fail(in.where("root"), "expected " + std::to_string(asf.root_order.size()) + " values, found " + std::to_string(v.size()));

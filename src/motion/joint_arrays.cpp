@@ -117,6 +117,8 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
     for (size_t d : s) shape += (shape.empty() ? "" : ", ") + std::to_string(d);
     fail(Where{file}, "joint positions of shape (" + shape + "); expected (T, J, 3), (J, 3, T), (N, J, 3, T) or (N, T, J, 3)");
   }
+  if (samples == 1 && o.sample != 0)
+    fail(Where{file, 0, "load.sample"}, "sample " + std::to_string(o.sample) + ": the array " + layout_of_shape + " holds one motion (a batch is (N, J, 3, T) or (N, T, J, 3))");
   if (frames < 2) fail(Where{file}, "joint positions with " + std::to_string(frames) + " frame(s); expected at least 2");
 
   const JointLayout* layout = nullptr;

@@ -71,10 +71,13 @@ RigMap read_joint_map(const std::filesystem::path& path) {
     int line = int(node.source().begin.line);
     if (key == "units") {
       auto v = node.value<double>();
-      if (!v || !(*v > 0)) fail({path.string(), line, "units"}, "expected metres per file unit (> 0)");
+      // Above 1000 m a unit the 10 km check on every joint would blame the clip, not this map.
+      if (!v || !(*v > 0 && *v <= 1000)) fail({path.string(), line, "units"}, "expected metres per file unit in (0, 1000]");
       rig.metres_per_unit = *v;
     } else if (key == "name") {
-      if (auto v = node.value<std::string>()) rig.name = *v;
+      auto v = node.value<std::string>();
+      if (!v) fail({path.string(), line, "name"}, "expected a string");
+      rig.name = *v;
     } else if (key != "joints") {
       fail({path.string(), line, std::string(key.str())}, "unknown key (expected units, name, [joints])");
     }

@@ -66,7 +66,7 @@ Colour colour_of(const Ctx& c, const toml::node& n, const std::string& key) {
   Colour out;
   for (int i = 0; i < 3; ++i) {
     auto v = (*a)[size_t(i)].value<double>();
-    if (!v || *v < 0 || *v > 1) c.error(n, key, "expected [r, g, b] with each in [0, 1]");
+    if (!v || !(*v >= 0 && *v <= 1)) c.error(n, key, "expected [r, g, b] with each in [0, 1]");  // NaN too
     out[i] = float(*v);
   }
   return out;
@@ -114,10 +114,17 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
   SubjectSpec s = default_subject(choice(c, t, part, "kind", std::string("tae"), kinds));
   s.line = c.line(t);
   s.label = c.text(t, part, "label", s.label);
+  // A label is drawn into every frame and written to index.csv and shot.json.
+  if (std::any_of(s.label.begin(), s.label.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; }))
+    c.error(*t.get("label"), part + ".label", "expected printable text (no control characters)");
   for (const char* key : {"colour", "color"})
     if (const toml::node* n = t.get(key)) s.colour = colour_of(c, *n, part + "." + key);
   s.show = choice(c, t, part, "show", ShowMode::Mesh, kShowNames);
-  if (t.get("body")) s.body = c.resolve(c.text(t, part, "body", ""));
+  if (t.get("body")) {
+    s.body = c.resolve(c.text(t, part, "body", ""));
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(s.body, ec)) c.error(*t.get("body"), part + ".body", "no such body file: " + s.body.string());
+  }
   if (const toml::node* n = t.get("betas")) {
     const toml::array* a = n->as_array();
     if (!a || a->empty() || a->size() > 300) c.error(*n, part + ".betas", "expected a list of numbers (shape coefficients)");

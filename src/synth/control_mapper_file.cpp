@@ -8,7 +8,7 @@
 namespace strider {
 
 namespace {
-constexpr const char* kFormat = "strider-controlmapper-1";
+constexpr const char* kFormat = kMapperFileFormat;
 
 }  // namespace
 

@@ -13,6 +13,9 @@
 
 namespace strider {
 
+// The `format` metadata of these files.
+inline constexpr const char* kMapperFileFormat = "strider-controlmapper-1";
+
 struct MapperFile {
   ControlMapper mapper{ControlMapperConfig{}};
   std::filesystem::path autoencoder;  // resolved against the mapper's folder

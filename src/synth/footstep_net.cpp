@@ -18,7 +18,7 @@
 namespace strider {
 
 namespace {
-constexpr const char* kFormat = "strider-footstepnet-1";
+constexpr const char* kFormat = kFootstepFileFormat;
 constexpr int kWindow = 240, kStride = 120;
 
 // Stacks per-clip rows into windows of kWindow frames (tails padded with the last row).

@@ -15,6 +15,9 @@
 
 namespace strider {
 
+// The `format` metadata of these files.
+inline constexpr const char* kFootstepFileFormat = "strider-footstepnet-1";
+
 struct FootstepNetConfig {
   int hidden = 64, width1 = 5, width2 = 3;
 };

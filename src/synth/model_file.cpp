@@ -10,7 +10,7 @@ namespace strider {
 
 namespace {
 
-constexpr const char* kFormat = "strider-model-1";
+constexpr const char* kFormat = kModelFileFormat;
 
 SafeTensors pack(Autoencoder& model, const Normalization& norm, const nlohmann::json& info) {
   SafeTensors st = weights_tensors(kFormat, model.params(), model.config(), info);

@@ -14,6 +14,9 @@
 
 namespace strider {
 
+// The `format` metadata of these files.
+inline constexpr const char* kModelFileFormat = "strider-model-1";
+
 struct ModelFile {
   std::unique_ptr<Autoencoder> model;
   Normalization norm;

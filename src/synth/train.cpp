@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "core/files.h"
 #include "core/log.h"
 #include "motion/features.h"
@@ -86,7 +87,7 @@ TrainResult train_autoencoder(const TrainOptions& o, const WindowSet& train, con
       log_rows = st.at("log");
       if (!log_rows.is_array() || resumed.epoch < 0 || resumed.stale < 0) throw std::invalid_argument("out of range");
     } catch (const std::exception& e) {  // a checkpoint edited or damaged by hand
-      fail(Where{ckpt.string(), 0, "__metadata__.state"}, std::string("expected the training state strider writes: ") + e.what());
+      fail(Where{ckpt.string(), 0, "__metadata__.state"}, "expected the training state strider writes: " + json_message(e));
     }
     log_info("resuming " + ckpt.string() + " after epoch " + std::to_string(resumed.epoch));
   }

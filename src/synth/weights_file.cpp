@@ -1,6 +1,7 @@
 #include "synth/weights_file.h"
 
 #include "core/error.h"
+#include "core/text.h"
 
 namespace strider {
 
@@ -27,7 +28,7 @@ nlohmann::json metadata_json(const SafeTensors& st, const std::string& key, cons
   try {
     return nlohmann::json::parse(st.meta(key, ctx));
   } catch (const nlohmann::json::exception& e) {
-    fail(Where{ctx, 0, "__metadata__." + key}, std::string("invalid JSON: ") + e.what());
+    fail(Where{ctx, 0, "__metadata__." + key}, "invalid JSON: " + json_message(e));
   }
 }
 

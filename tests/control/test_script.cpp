@@ -106,9 +106,20 @@ TEST(ControlScript, ReplayGivesTheClipsOwnControl) {
     EXPECT_EQ(p.filename(), "clip.amc");
     return c;
   };
-  EXPECT_EQ(parse("replay = \"clip.amc\"\n", loader).size(), c.size());
-  EXPECT_EQ(parse("[[segment]]\nduration = 1\n[[replay]]\nclip = \"clip.amc\"\n", loader).size(), 60 + c.size());
+  // The script checks that the clip is a file (a located error otherwise);
+  // reading it is the loader's.
+  test::ScratchDir dir;
+  dir.write("clip.amc", "");
+  auto parse_here = [&](const std::string& toml) { return parse_control_script(toml, "script.toml", dir.path(), loader); };
+  EXPECT_EQ(parse_here("replay = \"clip.amc\"\n").size(), c.size());
+  EXPECT_EQ(parse_here("[[segment]]\nduration = 1\n[[replay]]\nclip = \"clip.amc\"\n").size(), 60 + c.size());
   EXPECT_EQ(calls, 2);
+  try {
+    parse("replay = \"nothere.amc\"\n", loader);
+    ADD_FAILURE() << "a missing clip was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "script.toml:1: replay: no such file: ./nothere.amc");
+  }
 }
 
 TEST(ControlScript, PartsOfDifferentKindsPlayInFileOrder) {
