@@ -22,3 +22,12 @@ set_tests_properties(NumpyCrossCheck.MotionNpz PROPERTIES SKIP_RETURN_CODE 77 TI
 add_test(NAME TorchCrossCheck.LayersAndModels
   COMMAND sh -c "$<TARGET_FILE:strider-bench> nn-dump torch_dump && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/torch_check.py check torch_dump")
 set_tests_properties(TorchCrossCheck.LayersAndModels PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Kill trials (issue 13): renders and batches killed with SIGKILL at random
+# moments, rerun, compared byte for byte with an uninterrupted run; the
+# script runs 20 and more by hand (docs/reliability.md "Faults").
+foreach(mode render batch)
+  add_test(NAME KillTrials.${mode}
+    COMMAND ${CMAKE_COMMAND} -E env STRIDER_BINARY=$<TARGET_FILE:strider> bash ${CMAKE_SOURCE_DIR}/tools/kill_trials.sh 3 ${mode})
+  set_tests_properties(KillTrials.${mode} PROPERTIES TIMEOUT 600)
+endforeach()

@@ -1,45 +1,62 @@
 #include "compose/video.h"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/files.h"
 
-extern char** environ;
-
 namespace strider {
 
-std::filesystem::path find_ffmpeg() {
+std::filesystem::path find_program(const std::string& name) {
+  if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? std::filesystem::path(name) : std::filesystem::path();
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path ? path : "/usr/bin:/bin");
   std::string dir;
   while (std::getline(dirs, dir, ':')) {
-    std::filesystem::path p = std::filesystem::path(dir.empty() ? "." : dir) / "ffmpeg";
+    std::filesystem::path p = std::filesystem::path(dir.empty() ? "." : dir) / name;
     if (access(p.c_str(), X_OK) == 0) return p;
   }
   return {};
 }
 
+std::filesystem::path find_ffmpeg() { return find_program("ffmpeg"); }
+
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& log) {
+  const std::filesystem::path program = find_program(argv.at(0));
+  if (program.empty()) return 127;
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid;
-  int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return 127;
+  // Everything the child needs is made before fork: a forked copy of a
+  // threaded process may only call async-signal-safe functions until exec.
+  const int in = open("/dev/null", O_RDONLY | O_CLOEXEC);
+  const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const pid_t parent = getpid();
+  const pid_t pid = in < 0 || out < 0 ? -1 : fork();
+  if (pid == 0) {
+    // The child dies with strider, so a killed render leaves no ffmpeg
+    // behind (issue 13). The signal comes when the spawning thread ends; it
+    // waits for the child below, so that is when strider itself dies.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);  // strider died before prctl took effect
+    dup2(in, 0);
+    dup2(out, 1);
+    dup2(out, 2);
+    execv(program.c_str(), args.data());
+    _exit(127);
+  }
+  if (in >= 0) close(in);
+  if (out >= 0) close(out);
+  if (pid < 0) return 127;
   int status = 0;
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) return 127;

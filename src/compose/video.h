@@ -1,5 +1,6 @@
-// Videos from numbered PNG frames through ffmpeg, spawned without a shell
-// (posix_spawnp with an argument vector: no quoting, no injection). MP4 is
+// Videos from numbered PNG frames through ffmpeg, run without a shell
+// (fork and execv with an argument vector: no quoting, no injection), and
+// killed with strider if strider dies first. MP4 is
 // H.264 in yuv420p with +faststart, which every player and browser opens;
 // GIF uses a per-clip palette (palettegen/paletteuse). Written to a
 // temporary name and renamed into place; on failure the error carries the
@@ -22,11 +23,15 @@ struct VideoOptions {
 // starting at frame 0. The format follows `out`'s extension: .mp4 or .gif.
 void encode_video(const std::string& frame_pattern, const std::filesystem::path& out, const VideoOptions& options = {});
 
+// `name` looked up on PATH (a name with a '/' is taken as it is), or empty.
+std::filesystem::path find_program(const std::string& name);
 // ffmpeg on PATH (what encode_video runs), or empty.
 std::filesystem::path find_ffmpeg();
 
 // Runs `argv` (argv[0] looked up on PATH) without a shell, its output to
-// `log`; returns the exit status (127 when it cannot start).
+// `log`; returns the exit status (127 when it cannot start). The child gets
+// SIGKILL if strider dies while it runs (PR_SET_PDEATHSIG), and stays in
+// strider's process group, so `kill -- -PGID` and Ctrl-C reach both.
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& log);
 
 }  // namespace strider

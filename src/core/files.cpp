@@ -2,14 +2,18 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/types.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 
@@ -53,6 +57,22 @@ fs::path temp_path_for(const fs::path& target) {
   std::string name =
       "." + target.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + target.extension().string();
   return dir / name;
+}
+
+int remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    // ".name.tmp-PID-N.ext", maybe with a writer's own suffix (ffmpeg's ".log").
+    const std::string name = it->path().filename().string();
+    const size_t at = name.find(".tmp-");
+    if (name.empty() || name[0] != '.' || at == std::string::npos) continue;
+    const long pid = std::strtol(name.c_str() + at + 5, nullptr, 10);
+    if (pid > 0 && (kill(pid_t(pid), 0) == 0 || errno != ESRCH)) continue;  // alive (or not ours to judge)
+    stale.push_back(it->path());
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+  return int(stale.size());
 }
 
 AtomicOutput::AtomicOutput(fs::path target) : target_(std::move(target)) {

@@ -25,6 +25,11 @@ bool path_inside(const fs::path& p, const fs::path& root);
 // choose the format by extension): "dir/.name.tmp-PID-N.ext".
 fs::path temp_path_for(const fs::path& target);
 
+// Removes, anywhere under `dir`, the temporaries of temp_path_for() whose
+// writing process has died (a killed run's leftovers); those of a live
+// process stay. Returns how many went.
+int remove_stale_temporaries(const fs::path& dir);
+
 // Owns a temporary file until commit() renames it onto the target. If the
 // object dies uncommitted (an exception), the temporary is removed.
 class AtomicOutput {

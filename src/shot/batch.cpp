@@ -201,6 +201,12 @@ std::filesystem::path write_batch_index(const std::filesystem::path& root) {
   FileLock lock(root / ".index.lock");
   std::vector<std::filesystem::path> dirs;
   std::error_code ec;
+  // Under the lock no other process writes the index: any temporary of it is
+  // a killed batch's (on any node sharing the folder).
+  for (auto& e : std::filesystem::directory_iterator(root, ec))
+    if (e.path().filename().string().rfind(".index.tmp-", 0) == 0) dirs.push_back(e.path());
+  for (const auto& stale : dirs) std::filesystem::remove(stale, ec);
+  dirs.clear();
   for (auto& e : std::filesystem::directory_iterator(root, ec))
     if (e.is_directory(ec) && std::filesystem::exists(e.path() / "shot.json", ec)) dirs.push_back(e.path());
   std::sort(dirs.begin(), dirs.end());

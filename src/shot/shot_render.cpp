@@ -119,6 +119,7 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
   // A killed run's scratch frames go now.
   std::filesystem::remove(r.dir / "shot.json");
   std::filesystem::remove_all(r.dir / kScratchFrames);
+  remove_stale_temporaries(r.dir);  // a killed run's half-written files (".name.tmp-PID-N.ext")
   std::vector<std::unique_ptr<ShotWriter>> writers = make_shot_writers(shot);
   std::vector<std::unique_ptr<EmbreeScene>> scenes(panels.size());
   // Video without kept frames: the frames go to a scratch folder, removed afterwards.
