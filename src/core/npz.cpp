@@ -19,7 +19,10 @@ size_t dtype_itemsize(const std::string& dtype, const std::string& context) {
   for (size_t i = 2; i < dtype.size(); ++i) {
     if (!std::isdigit((unsigned char)dtype[i])) fail({context}, "unsupported dtype '" + dtype + "'");
     n = n * 10 + size_t(dtype[i] - '0');
+    if (n > (1u << 20)) fail({context}, "unsupported dtype '" + dtype + "': items of over 1 MB");
   }
+  // A zero-size item ('<U0', '|V0') holds nothing: no array strider reads is made of them.
+  if (n == 0) fail({context}, "unsupported dtype '" + dtype + "': items of zero bytes");
   if (kind == 'U') return 4 * n;
   return n;
 }
