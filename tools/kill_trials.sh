@@ -27,20 +27,7 @@ else
   args=(-q batch batch.toml --models "$root/models" --force --out)
 fi
 run() { "$strider" "${args[@]}" "$1"; }  # into folder $1
-# What a finished folder holds: every file's SHA-256, shot.json without timings_s.
-digest() {
-  (cd "$1" && find . -type f | LC_ALL=C sort | while read -r f; do
-    if [[ "$(basename "$f")" == shot.json ]]; then
-      printf '%s  %s\n' "$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("timings_s",None); print(json.dumps(d,sort_keys=True))' "$f" | sha256sum | cut -d' ' -f1)" "$f"
-    elif [[ "$(basename "$f")" == index.csv ]]; then  # the batch index holds times too
-      printf '%s  %s\n' "$(cut -d, -f1-4,13 "$f" | sha256sum | cut -d' ' -f1)" "$f"
-    elif [[ "$(basename "$f")" == index.html ]]; then
-      printf '%s  %s\n' "$(sed -E 's/ [0-9]+ s<\/p>/ s<\/p>/' "$f" | sha256sum | cut -d' ' -f1)" "$f"
-    else
-      sha256sum "$f"
-    fi
-  done)
-}
+digest() { "$root/tools/output_digest.sh" "$1"; }  # every file, timings left out
 t0=$(date +%s.%N)
 run "$work/ref"
 t1=$(date +%s.%N)
