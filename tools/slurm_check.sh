@@ -10,6 +10,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 tools/strider --help >/dev/null  # builds when needed, before any task does
 eval "$(tools/slurm_local.sh start)"
+# The daemons stop with this check (STRIDER_SLURM_KEEP=1 leaves them up).
+[[ -n "${STRIDER_SLURM_KEEP:-}" ]] || trap 'tools/slurm_local.sh stop' EXIT
 work="$root/build/slurm-check"
 rm -rf "$work" && mkdir -p "$work"
 quick=(--seconds 1 --size 64x36 --spp 1 --fps 10)
