@@ -35,7 +35,12 @@ class Tokens {
     std::string_view t = expect(word);
     if (to_lower(t) != to_lower(word)) fail(where(), std::string("expected '") + word + "', found '" + std::string(t) + "'");
   }
-  double number(const char* field) { return parse_double(expect("a number"), where(field)); }
+  double number(const char* field) {
+    // The token first: where() must name the line it came from (argument
+    // order is unspecified; gcc and clang differed here).
+    const std::string_view t = expect("a number");
+    return parse_double(t, where(field));
+  }
   // The remaining tokens of the current line (used for "Frame Time:" and data rows).
   std::vector<std::string_view> rest_of_line() {
     std::vector<std::string_view> out(line_tokens_.begin() + long(pos_), line_tokens_.end());
