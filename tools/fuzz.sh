@@ -8,7 +8,9 @@
 # corpus grows in build-asan/fuzz/corpus/TARGET from tests/fuzz/seeds/TARGET;
 # findings (crash-*, leak-*, timeout-*, oom-*) land in
 # build-asan/fuzz/findings/TARGET/. Prints executions and findings per target;
-# exits 1 when anything was found. A finding becomes a regression test: add
+# exits 1 when anything was found. For CI, STRIDER_FUZZ_RUNS=N and
+# STRIDER_FUZZ_SEED=S make a run repeatable: N inputs from seed S, starting
+# from the seeds and regressions alone (a fresh corpus), SECONDS a cap. A finding becomes a regression test: add
 # the input to tests/fuzz/regressions/TARGET/ (tools/fuzz.sh replays those
 # first, and the unit suite does too).
 set -euo pipefail
@@ -63,6 +65,12 @@ cmake --build "$build" -j "$jobs" --target "${names[@]}" >"$build/fuzz-build.log
 status=0
 for t in "${chosen[@]}"; do
   corpus="$build/fuzz/corpus/$t" findings="$build/fuzz/findings/$t" log="$build/fuzz/$t.log"
+  repeatable=()
+  if [[ -n "${STRIDER_FUZZ_RUNS:-}" ]]; then
+    corpus="$build/fuzz/repeatable-corpus/$t"
+    rm -rf "$corpus"
+    repeatable=(-runs="$STRIDER_FUZZ_RUNS" -seed="${STRIDER_FUZZ_SEED:-1}")
+  fi
   mkdir -p "$corpus" "$findings"
   regressions=()
   [[ -d "$root/tests/fuzz/regressions/$t" ]] && regressions=("$root/tests/fuzz/regressions/$t")
@@ -72,12 +80,13 @@ for t in "${chosen[@]}"; do
   (cd "$build/fuzz" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$build/tests/fuzz/fuzz_$t" "$corpus" "$root/tests/fuzz/seeds/$t" "${regressions[@]}" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -close_fd_mask=1 \
-    -artifact_prefix="$findings/" -print_final_stats=1) >"$log" 2>&1 || true
+    -artifact_prefix="$findings/" -print_final_stats=1 "${repeatable[@]}") >"$log" 2>&1 || true
   found=$(($(find "$findings" -type f | wc -l) - before))
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n 1)
   size=$(find "$corpus" -type f | wc -l)
-  printf '%-12s %10s executions in %s s (%s/s), corpus %s, findings %d\n' "$t" "${runs:-0}" "$seconds" "${rate:-0}" "$size" "$found"
+  took=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -n 1)
+  printf '%-12s %10s executions in %s s (%s/s), corpus %s, findings %d\n' "$t" "${runs:-0}" "${took:-$seconds}" "${rate:-0}" "$size" "$found"
   if ((found)) || [[ -z "$runs" ]]; then
     status=1
     grep -E "ERROR|SUMMARY|terminate|what\(\)|runtime error" "$log" | head -n 8 | sed 's/^/    /'
