@@ -175,10 +175,14 @@ NpyArray decode_npy(const std::vector<uint8_t>& b, const std::string& context) {
   if (header_value(header, "fortran_order", context) != "False")
     fail({context}, "Fortran-order arrays are not supported; save with np.ascontiguousarray");
   std::string shape = header_value(header, "shape", context);
+
   std::string dims = shape.substr(1, shape.size() - 2);  // named: the tokens view into it
   // Each dimension non-negative and their product no more values than the
   // bytes present: checked step by step, so a product that would overflow fails too.
-  const size_t itemsize = dtype_itemsize(a.dtype, context), available = b.size() - std::min(b.size(), offset + header_len);
+  // Objects ('|O', numpy.save with allow_pickle) are a pickle, read only by
+  // core/pickle.h's restricted reader; each takes at least a byte of it.
+  const bool objects = a.dtype == "|O";
+  const size_t itemsize = objects ? 1 : dtype_itemsize(a.dtype, context), available = b.size() - std::min(b.size(), offset + header_len);
   size_t values = 1;
   for (auto tok : split_tokens(dims, true)) {
     const long long d = parse_int(tok, {context, 0, "shape"});
@@ -188,8 +192,12 @@ NpyArray decode_npy(const std::vector<uint8_t>& b, const std::string& context) {
     values *= size_t(d);
     a.shape.push_back(size_t(d));
   }
-  size_t need = values * itemsize;
   size_t data_offset = offset + header_len;
+  if (objects) {
+    a.bytes.assign(b.begin() + long(data_offset), b.end());
+    return a;
+  }
+  size_t need = values * itemsize;
   if (b.size() - data_offset < need) fail({context}, "array data is truncated: expected " + std::to_string(need) + " bytes");
   a.bytes.assign(b.begin() + long(data_offset), b.begin() + long(data_offset + need));
   return a;

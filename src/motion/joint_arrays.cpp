@@ -1,5 +1,6 @@
 #include "motion/joint_arrays.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -7,6 +8,7 @@
 #include "core/files.h"
 #include "core/log.h"
 #include "core/npz.h"
+#include "core/pickle.h"
 #include "core/option_label.h"
 #include "core/text.h"
 
@@ -88,12 +90,47 @@ const JointLayout* find_joint_layout(const std::string& name) {
   return nullptr;
 }
 
+namespace {
+
+struct MdmSample {
+  std::string text;   // its prompt
+  size_t frames = 0;  // its valid frames (0: all)
+};
+
+// MDM's results.npy: a 0-d object array holding a dict of 'motion' (N, J, 3,
+// T), 'text' (N prompts) and 'lengths' (N valid frame counts), read through
+// the restricted unpickler (core/pickle.h), which never runs code.
+NpyArray mdm_motion(const NpyArray& objects, const std::string& file, int sample, MdmSample& out) {
+  const Pickle pickle = read_pickle(objects.bytes, file);
+  PyRef root = pickle.root;
+  if (root->kind == PyValue::Kind::Array && root->items.size() == 1) root = root->items[0];
+  if (root->kind != PyValue::Kind::Dict)
+    fail(Where{file}, "a NumPy object array that is not a dict; strider reads MDM's results.npy ({'motion', 'text', 'lengths'})");
+  const PyRef motion = root->get("motion");
+  if (!motion || motion->kind != PyValue::Kind::Array || motion->array.dtype == "|O")
+    fail(Where{file, 0, "motion"}, "expected a numeric array of joint positions (MDM: (N, 22, 3, T))");
+  const size_t s = size_t(std::max(sample, 0));
+  if (const PyRef text = root->get("text"); text && text->kind == PyValue::Kind::List && s < text->items.size() &&
+                                             text->items[s]->kind == PyValue::Kind::Str)
+    out.text = text->items[s]->text;
+  if (const PyRef lengths = root->get("lengths"); lengths && lengths->kind == PyValue::Kind::Array) {
+    const std::vector<double> n = lengths->array.to_doubles(file + ": lengths");
+    if (s < n.size()) {
+      if (!(n[s] >= 0 && n[s] <= 1e7)) fail(Where{file, 0, "lengths"}, "expected frame counts");
+      out.frames = size_t(n[s]);
+    }
+  }
+  return motion->array;
+}
+
+}  // namespace
+
 JointMotion read_joint_array(const std::filesystem::path& path, const JointArrayOptions& o) {
   const std::string file = path.string();
   const std::string bytes = read_file(path);
   NpyArray a = decode_npy(std::vector<uint8_t>(bytes.begin(), bytes.end()), file);
-  if (a.dtype.find('O') != std::string::npos)
-    fail(Where{file}, "a NumPy object array (pickled Python objects, like MDM's results.npy): save its 'motion' array with numpy.save");
+  MdmSample mdm;
+  if (a.dtype == "|O") a = mdm_motion(a, file, o.sample, mdm);
   const std::vector<size_t>& s = a.shape;
   // Element (t, j, k) is at t·ts + j·js + k·ks (after the sample's offset).
   size_t frames = 0, joints = 0, ts = 0, js = 0, ks = 0, offset = 0, samples = 1;
@@ -119,6 +156,12 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
   }
   if (samples == 1 && o.sample != 0)
     fail(Where{file, 0, "load.sample"}, "sample " + std::to_string(o.sample) + ": the array " + layout_of_shape + " holds one motion (a batch is (N, J, 3, T) or (N, T, J, 3))");
+  if (mdm.frames > 0) {  // MDM pads every sample to the longest; `lengths` says how much is motion
+    if (mdm.frames < 2 || mdm.frames > frames)
+      fail(Where{file, 0, "lengths"}, "sample " + std::to_string(o.sample) + " has length " + std::to_string(mdm.frames) +
+                                          " (expected 2 to the array's " + std::to_string(frames) + " frames)");
+    frames = mdm.frames;
+  }
   if (frames < 2) fail(Where{file}, "joint positions with " + std::to_string(frames) + " frame(s); expected at least 2");
 
   const JointLayout* layout = nullptr;
@@ -190,7 +233,7 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
   if (!(fps > 0 && fps <= 1000)) fail(Where{"", 0, "load.array_fps"}, "expected a frame rate in (0, 1000]");
 
   JointMotion m;
-  m.name = path.stem().string();
+  m.name = mdm.text.empty() ? path.stem().string() : mdm.text;
   m.source = file;
   m.fps = fps;
   m.positions.resize(frames * kJoints);
@@ -214,7 +257,7 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
                                 : unit == 0.01  ? "centimetres"
                                 : unit == 0.001 ? "millimetres"
                                                 : format_number(unit, "%.3g") + " m per unit";
-  log_info(file + ": " + layout->name + " joints " + layout_of_shape +
+  log_info(file + ": " + (mdm.text.empty() ? "" : "MDM sample '" + mdm.text + "', ") + layout->name + " joints " + layout_of_shape +
            (samples > 1 ? ", sample " + std::to_string(o.sample) + " of " + std::to_string(samples) : "") + ", " + std::to_string(frames) +
            " frames at " + format_number(fps, "%.3g") + " fps (" +
            (o.array_fps > 0 ? "given" : "the layout's; " + option_label("load.array_fps") + " sets it") + "), " + (up == "z" ? "Z" : "Y") +

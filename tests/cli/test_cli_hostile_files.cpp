@@ -108,6 +108,13 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
   flat += "}\nMOTION\nFrames: 1\nFrame Time: 0.0166667\n0 0 0 0 0 0\n";
   const std::string many_joints = dir.write("many.bvh", flat).string();
 
+  // An object array whose pickle would call os.system: refused at the global, nothing runs.
+  NpyArray evil;
+  evil.dtype = "|O";
+  const std::string call = "cposix\nsystem\n(S'touch " + (dir / "ran").string() + "'\ntR.";
+  evil.bytes.assign(call.begin(), call.end());
+  write_file_atomic(dir / "evil.npy", encode_npy(evil));
+
   struct Case {
     std::string args, expect;
   };
@@ -128,6 +135,8 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
       {"control " + nul_trace + " -o " + out + "/c.csv", "nul.csv:2: stick_y: expected a number, found '1\\x00x\\x1b[2J'"},
       {"features " + many_joints + " -o " + out + "/f.npz", "many.bvh:32768: JOINT: more than 4096 joints"},
       {"synth " + long_trace + " --hop 0 -o " + out + "/s.npz", "--hop: expected a finite number > 0, found '0'"},
+      {"features " + (dir / "evil.npy").string() + " -o " + out + "/f.npz",
+       "evil.npy: pickle byte 0: refers to 'posix system': only numpy's array reconstructors are read, nothing that could run code"},
       {"--max-seconds 0 control " + long_trace + " -o " + out + "/c.csv", "--max-seconds: expected a finite number > 0"},
   };
   for (const Case& c : cases) {
@@ -139,4 +148,5 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
     EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.args << " wrote something";
     std::filesystem::remove_all(dir / "out");
   }
+  EXPECT_FALSE(std::filesystem::exists(dir / "ran")) << "a pickle ran code";
 }

@@ -131,6 +131,15 @@ head["__metadata__"]["info"] = "{}"
 text = json.dumps(head, separators=(",", ":")).encode()
 put("weights", "mapper_header.safetensors", struct.pack("<Q", len(text)) + text)
 put("safetensors", "convae.safetensors", open(os.path.join(tmp, "convae.safetensors"), "rb").read())
+# --- pickles (core/pickle.h): MDM's results as numpy.save writes them, and plain data ---
+import pickle
+mdm = open(os.path.join(root, "scenes", "examples", "mdm_results.npy"), "rb").read()
+put("joint_array", "mdm_results.npy", mdm)
+data = {"text": ["a person walks", "a person runs"], "lengths": [79, 39], "fps": 20.0, "ok": True, "none": None,
+        "pair": (1, b"\x00\x01"), "big": 2 ** 40}
+for protocol in (2, 3, 4, 5):
+    put("pickle", "data_protocol%d.pkl" % protocol, pickle.dumps(data, protocol=protocol))
+
 # --- body .npz: strider's own body on its coarsest grid ---
 run("body", "generate", "--cell", "0.05", "-o", os.path.join(tmp, "body.npz"))
 put("body_npz", "coarse.npz", open(os.path.join(tmp, "body.npz"), "rb").read())

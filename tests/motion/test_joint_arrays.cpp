@@ -142,5 +142,27 @@ TEST(JointArrays, WrittenArraysReadBackInEveryLayout) {
   EXPECT_NEAR(glm::length(h.at(10, kHead) - walk.at(30, kHead)), 0, 1e-5);
 }
 
+// MDM's results.npy (scenes/examples/mdm_results.npy, numpy's pickle of its
+// results dict): each sample by --sample, cut to its `lengths`, named by its prompt.
+TEST(JointArrays, ReadsMdmResultsWithTheirPromptsAndLengths) {
+  const std::filesystem::path mdm = std::filesystem::path(STRIDER_SOURCE_DIR) / "scenes" / "examples" / "mdm_results.npy";
+  JointArrayOptions o;
+  const JointMotion first = read_joint_array(mdm, o);
+  o.sample = 1;
+  const JointMotion second = read_joint_array(mdm, o);
+  EXPECT_EQ(first.frames(), 79);
+  EXPECT_EQ(second.frames(), 39);  // its length, not the padded 79
+  EXPECT_EQ(first.fps, 20);        // smpl22's rate
+  EXPECT_EQ(second.name, "the same walk, two seconds shorter");
+  for (int t = 0; t < 39; t += 7) EXPECT_EQ(first.at(t, kHead), second.at(t, kHead)) << t;
+  o.sample = 2;
+  try {
+    read_joint_array(mdm, o);
+    ADD_FAILURE() << "sample 2 of 2 was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sample 2 of a batch of 2 (expected 0 to 1)"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace strider
