@@ -12,7 +12,7 @@ STRIDER_FUZZ_BUILD_ONLY=1 "$root/tools/fuzz.sh" all 1
 jobs="$(nproc 2>/dev/null || echo 2)"
 echo "check_sanitized: building the unit suite with ASan + UBSan ..." >&2
 cmake --build "$build" -j "$jobs" >"$build/build.log" 2>&1 ||
-  { grep -E "error" "$build/build.log" | head -n 20 >&2; echo "check_sanitized: build failed (log: $build/build.log)" >&2; exit 2; }
+  { grep -E "error|Stop" "$build/build.log" | head -n 20 >&2 || true; echo "check_sanitized: build failed (log: $build/build.log)" >&2; exit 2; }
 echo "check_sanitized: the unit suite under ASan + UBSan ..." >&2
 # Leaks are findings; a UBSan report stops the test (-fno-sanitize-recover).
 export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1"

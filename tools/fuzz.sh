@@ -57,8 +57,9 @@ fi
 jobs="$(nproc 2>/dev/null || echo 2)"
 names=()
 for t in "${chosen[@]}"; do names+=("fuzz_$t"); done
-cmake --build "$build" -j "$jobs" --target "${names[@]}" >"$build/fuzz-build.log" 2>&1 ||
-  { grep -E "error" "$build/fuzz-build.log" | head -n 20 >&2; echo "fuzz.sh: build failed (log: $build/fuzz-build.log)" >&2; exit 2; }
+# Configure again first: a new tests/fuzz/fuzz_*.cpp is a new target.
+{ cmake "$build" && cmake --build "$build" -j "$jobs" --target "${names[@]}"; } >"$build/fuzz-build.log" 2>&1 ||
+  { grep -E "error|Stop" "$build/fuzz-build.log" | head -n 20 >&2 || true; echo "fuzz.sh: build failed (log: $build/fuzz-build.log)" >&2; exit 2; }
 
 [[ -n "${STRIDER_FUZZ_BUILD_ONLY:-}" ]] && exit 0  # tools/check_sanitized.sh: build, fuzz later
 
