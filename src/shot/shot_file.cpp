@@ -104,7 +104,7 @@ SubjectSpec default_subject(const std::string& kind) {
 }
 
 SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& part) {
-  c.check_keys(t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "lock_feet", "constrain", "camera"});
+  c.check_keys(t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "sample", "lock_feet", "constrain", "camera"});
   const std::vector<std::string> names = subject_kinds();
   std::string list;
   for (const std::string& k : names) list += (list.empty() ? "" : ", ") + k;
@@ -113,6 +113,7 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
   for (const std::string& k : names) kinds.push_back({k.c_str(), k});
   SubjectSpec s = default_subject(choice(c, t, part, "kind", std::string("tae"), kinds));
   s.line = c.line(t);
+  s.label_given = t.get("label") != nullptr;
   s.label = c.text(t, part, "label", s.label);
   // A label is drawn into every frame and written to index.csv and shot.json.
   if (std::any_of(s.label.begin(), s.label.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; }))
@@ -142,6 +143,10 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
     if (!std::filesystem::is_regular_file(s.file, ec)) c.error(*t.get("file"), part + ".file", "no such motion file: " + s.file.string());
   }
   if (s.kind == "motion" && s.file.empty()) c.error(t, part + ".file", "missing: a motion subject needs a file");
+  if (t.get("sample")) {
+    if (!shows_clip(s.kind)) c.error(*t.get("sample"), part + ".sample", "only truth and motion subjects read a file's samples");
+    s.sample = c.integer(t, part, "sample", 0, 0, 1000000);
+  }
   s.lock_feet = c.boolean(t, part, "lock_feet", true);
   s.constrain = c.boolean(t, part, "constrain", true);
   if (t.get("camera")) s.camera = choice(c, t, part, "camera", PanelCamera::Follow, kCameraNames);

@@ -40,6 +40,8 @@ std::vector<std::string> subject_kinds();  // truth, the synthesizers, motion
 struct SubjectSpec {
   std::string kind = "tae";
   std::string label;                // panel and strip label
+  bool label_given = false;         // false: a motion subject takes its motion's name (an MDM prompt, else the file's stem)
+  int sample = 0;                   // truth and motion: which motion of a batch array (MDM's results.npy)
   Colour colour{0.7f, 0.5f, 0.4f};  // linear albedo
   ShowMode show = ShowMode::Mesh;
   std::filesystem::path body;                 // body .npz (default: smpl/strider_neutral.npz)

@@ -16,6 +16,15 @@
 namespace strider {
 namespace {
 
+// A motion's name as a panel label: an MDM prompt can hold any text, and a
+// label is drawn in every frame, so control characters become spaces and a
+// long one is cut.
+std::string panel_label_of(const std::string& name) {
+  std::string label;
+  for (char ch : name) label += static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f ? ' ' : ch;
+  return label.size() > 60 ? label.substr(0, 57) + "..." : label;
+}
+
 std::filesystem::path beside_or_source(const std::filesystem::path& here, const std::filesystem::path& in_source) {
   std::error_code ec;
   if (std::filesystem::exists(here, ec)) return here;
@@ -76,7 +85,10 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
     auto t0 = std::chrono::steady_clock::now();
     const std::string& kind = spec.kind;
     if (shows_clip(kind)) {
-      s.motion = spec.motion ? *spec.motion : load_any_motion(spec.file);
+      LoadOptions lo;
+      lo.sample = spec.sample;
+      s.motion = spec.motion ? *spec.motion : load_any_motion(spec.file, lo);
+      if (kind == "motion" && !spec.label_given && !s.motion.name.empty()) s.spec.label = panel_label_of(s.motion.name);
       if (std::abs(s.motion.fps - 60) > 1e-6) fail({spec.file.string()}, "expected a 60 fps motion");
     } else {
       std::shared_ptr<const Synthesizer> synth = cached_synthesizer(kind, paths);

@@ -99,3 +99,22 @@ TEST(CliRender, SameBytesOnOneAndTwoThreads) {
   }
   EXPECT_GE(compared, 10 + 2 * 10 + 2) << "frames, EXRs of both panels, strip and sequence";
 }
+
+// MDM's results.npy as shot subjects: `sample` picks one, and a subject
+// without a label is labelled with its sample's prompt (docs/bring-your-own.md).
+TEST(CliRender, MdmSamplesAreSubjectsLabelledWithTheirPrompts) {
+  test::ScratchDir dir;
+  const std::string mdm = (std::filesystem::path(STRIDER_SOURCE_DIR) / "scenes" / "examples" / "mdm_results.npy").string();
+  const auto shot = dir.write("mdm.toml", "[[segment]]\nduration = 1\nforward = 1\n[shot]\nsize = [48, 32]\nspp = 1\nfps = 5\n"
+                                          "[[subject]]\nkind = \"motion\"\nfile = \"" + mdm + "\"\nsample = 1\n"
+                                          "[[subject]]\nkind = \"motion\"\nfile = \"" + mdm + "\"\nlabel = \"mine\"\n"
+                                          "[output]\nvideo = []\nstrip = 0\nsequence = 0\nframes = false\nmetrics = true\n");
+  std::string out;
+  ASSERT_EQ(test::run_strider("render -q " + shot.string() + " -o " + (dir / "out").string(), &out), 0) << out;
+  const std::string table = read_file(dir / "out" / "mdm" / "metrics.md");
+  EXPECT_NE(table.find("| the same walk, two seconds shorter | 115 |"), std::string::npos) << table;  // sample 1: 39 frames at 20 fps
+  EXPECT_NE(table.find("| mine | 235 |"), std::string::npos) << table;
+  dir.write("bad.toml", "[[segment]]\nduration = 1\n[[subject]]\nkind = \"tae\"\nsample = 1\n");
+  EXPECT_EQ(test::run_strider("render " + (dir / "bad.toml").string() + " -o " + (dir / "out2").string(), &out), 2);
+  EXPECT_NE(out.find("bad.toml:5: subject[0].sample: only truth and motion subjects read a file's samples"), std::string::npos) << out;
+}
