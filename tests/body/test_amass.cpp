@@ -79,3 +79,48 @@ TEST(Amass, StriderFeaturesAndViewTakeAnAmassFile) {
       << out;
   EXPECT_TRUE(std::filesystem::exists(dir / "v" / "strip.png"));
 }
+
+// The same motion with its rotations apart: AMASS's SMPL-H/SMPL-X layout
+// (root_orient + pose_body + trans, mocap_frame_rate) and SMPL-X fitting
+// tools' (global_orient + body_pose + transl) read as the one `poses` array does.
+TEST(Amass, RootAndBodyRotationsApartReadAsOnePosesArray) {
+  test::ScratchDir dir;
+  write_amass(dir / "walk_poses.npz", 61);
+  const NpzArchive whole = read_npz(dir / "walk_poses.npz");
+  const std::vector<double> poses = whole.at("poses").to_doubles("poses");
+  std::vector<double> root, body63, body69;
+  for (size_t f = 0; f < 61; ++f) {
+    root.insert(root.end(), poses.begin() + long(f * 156), poses.begin() + long(f * 156 + 3));
+    body63.insert(body63.end(), poses.begin() + long(f * 156 + 3), poses.begin() + long(f * 156 + 66));
+    body69.insert(body69.end(), poses.begin() + long(f * 156 + 3), poses.begin() + long(f * 156 + 66));
+    body69.insert(body69.end(), 6, 0.0);  // SMPL's two hand joints
+  }
+  NpzArchive smplh, smplx;
+  smplh["root_orient"] = npy_float64(root, {61, 3});
+  smplh["pose_body"] = npy_float64(body63, {61, 63});
+  smplh["trans"] = whole.at("trans");
+  smplh["mocap_frame_rate"] = npy_scalar(120);
+  write_npz(dir / "smplh.npz", smplh);
+  smplx["global_orient"] = npy_float64(root, {61, 3});
+  smplx["body_pose"] = npy_float64(body69, {61, 69});
+  smplx["transl"] = whole.at("trans");
+  smplx["fps"] = npy_scalar(120);
+  write_npz(dir / "smplx.npz", smplx);
+  const BodyModel& b = neutral();
+  const JointMotion want = amass_joints(b, read_amass(dir / "walk_poses.npz", b), "walk");
+  for (const char* name : {"smplh.npz", "smplx.npz"}) {
+    ASSERT_TRUE(is_amass_npz(dir / name)) << name;
+    const JointMotion got = amass_joints(b, read_amass(dir / name, b), name);
+    ASSERT_EQ(got.frames(), want.frames()) << name;
+    for (int f = 0; f < got.frames(); f += 10)
+      for (int j = 0; j < kJoints; ++j) EXPECT_LT(glm::length(got.at(f, j) - want.at(f, j)), 1e-9) << name << " " << f << " " << j;
+  }
+  smplx.erase("fps");
+  write_npz(dir / "no_rate.npz", smplx);
+  try {
+    read_amass(dir / "no_rate.npz", b);
+    ADD_FAILURE() << "a file with no frame rate was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mocap_frame_rate: missing: the frame rate"), std::string::npos) << e.what();
+  }
+}
