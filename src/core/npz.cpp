@@ -248,9 +248,11 @@ NpzArchive read_npz(const std::filesystem::path& path) {
     std::string name = st.name;
     // Declared sizes are checked against the file before anything is allocated:
     // a stored entry is no larger than the file, a deflated one at most 1032
-    // times its compressed bytes (deflate's limit), and none over 8 GiB.
+    // times its compressed bytes (deflate's limit), and none over 8 GiB. The
+    // compressed bytes are themselves declared: no more than the file holds.
     const bool stored = (st.valid & ZIP_STAT_COMP_METHOD) && st.comp_method == ZIP_CM_STORE;
-    const uint64_t bound = stored ? file_bytes : std::min<uint64_t>(uint64_t(st.comp_size) * 1032 + 1024, uint64_t(1) << 33);
+    const uint64_t compressed = std::min<uint64_t>(uint64_t(st.comp_size), file_bytes);
+    const uint64_t bound = stored ? file_bytes : std::min<uint64_t>(compressed * 1032 + 1024, uint64_t(1) << 33);
     if (st.size > bound || st.size > (uint64_t(1) << 33)) {
       zip_discard(zip);
       fail({path.string(), 0, name}, "declares " + std::to_string(st.size) + " bytes, more than the archive can hold (" +
