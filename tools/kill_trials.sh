@@ -43,7 +43,7 @@ printf '#!/bin/sh\n[ "$1" = -version ] && { echo "ffmpeg version slow stand-in";
 chmod +x "$work/slow-ffmpeg/ffmpeg"
 PATH="$work/slow-ffmpeg:$PATH" "$strider" "${args[@]}" "$work/out" >/dev/null 2>&1 &
 pid=$!
-for ((k = 0; k < 1500; k++)); do
+while kill -0 "$pid" 2>/dev/null; do  # as long as strider runs (a sanitized build takes a minute to get there)
   pgrep -f "ffmpeg.*$work/out" >/dev/null && break
   sleep 0.02
 done

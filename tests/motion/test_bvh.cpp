@@ -159,6 +159,7 @@ TEST(Bvh, OpensInBlenderWhenInstalled) {
   test::ScratchDir dir;
   write_bvh(dir / "walk.bvh", joints_to_clip(test::walking_motion(150, 1.3, 0.2)));
   const std::string cmd = "blender -b --factory-startup --python-exit-code 3 --python " + std::string(STRIDER_TEST_DIR) +
-                          "/../tools/blender_check.py -- " + (dir / "walk.bvh").string() + " --frames 150 > blender_bvh.log 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd << " (see blender_bvh.log in the build folder)";
+                          "/../tools/blender_check.py -- " + (dir / "walk.bvh").string() + " --frames 150";
+  std::string log;  // Blender's own output, shown when the check fails
+  EXPECT_EQ(test::run_shell(cmd, &log), 0) << cmd << "\n" << (log.size() > 3000 ? log.substr(log.size() - 3000) : log);
 }
