@@ -87,7 +87,9 @@ for t in "${chosen[@]}"; do
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n 1)
   size=$(find "$corpus" -type f | wc -l)
   took=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -n 1)
-  printf '%-12s %10s executions in %s s (%s/s), corpus %s, findings %d\n' "$t" "${runs:-0}" "${took:-$seconds}" "${rate:-0}" "$size" "$found"
+  took="${took:-$seconds}"
+  if ((took == 0)); then took="<1" rate="${runs:-0}+"; fi  # libFuzzer counts whole seconds
+  printf '%-12s %10s executions in %s s (%s/s), corpus %s, findings %d\n' "$t" "${runs:-0}" "$took" "${rate:-0}" "$size" "$found"
   if ((found)) || [[ -z "$runs" ]]; then
     status=1
     grep -E "ERROR|SUMMARY|terminate|what\(\)|runtime error" "$log" | head -n 8 | sed 's/^/    /'
