@@ -78,11 +78,11 @@ void add_clip_reading_options(CLI::App* cmd, LoadOptions& load) {
   cmd->add_option("--skeleton", load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
   cmd->add_option("--joint-map", load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
   cmd->add_option("--source-fps", load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120)->check(kPositive);
-  cmd->add_option("--array-fps", load.array_fps, "frame rate of a .npy joint array (default: the layout's: cmu21 60, smpl22 20, smpl24 30)")
+  cmd->add_option("--array-fps", load.array_fps, "frame rate of a .npy joint array (default: the layout's: cmu21 60, smpl22 20, smpl24 30, h36m17/h36m32 50)")
       ->check(kPositive);
   cmd->add_option("--units", load.metres_per_unit, "metres per BVH or joint-array unit (default: guessed from the leg length)")
       ->check(kPositive);
-  cmd->add_option("--layout", load.layout, "joint layout of a .npy array: cmu21, smpl22 (HumanML3D), smpl24 (default: by joint count)");
+  cmd->add_option("--layout", load.layout, "joint layout of a .npy array: cmu21, smpl22 (HumanML3D), smpl24, h36m17, h36m32, or a TOML layout file (default: by joint count)");
   cmd->add_option("--up", load.up, "up axis of a .npy array: y or z (default: where the head is above the feet)")
       ->check(CLI::IsMember({"y", "z"}));
   cmd->add_option("--sample", load.sample, "which motion of a batch array (N, J, 3, T)")->default_val(0)->check(kNonNegative);

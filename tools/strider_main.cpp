@@ -139,10 +139,14 @@ int main(int argc, char** argv) {
   conv_cmd->add_option("-o,--out", conv_out, "output .bvh, or .npy: a (T, J, 3) float32 array of joint positions (metres, Y up)")
       ->check(output_extension({".bvh", ".npy"}))
       ->required();
-  conv_cmd->add_option("--write-layout", conv_layout, "joint layout of a .npy output: cmu21, smpl22 (HumanML3D order), smpl24")
+  conv_cmd->add_option("--write-layout", conv_layout, "joint layout of a .npy output: cmu21, smpl22 (HumanML3D order), smpl24, h36m17, h36m32")
       ->default_val(conv_layout)
-      ->check(CLI::IsMember({"cmu21", "smpl22", "smpl24"}));
-  conv_cmd->add_option("--write-fps", conv_fps, "frame rate of a .npy output (default: the layout's: cmu21 60, smpl22 20, smpl24 30)")
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names;
+        for (const JointLayout& l : joint_layouts()) names.push_back(l.name);
+        return names;
+      }()));
+  conv_cmd->add_option("--write-fps", conv_fps, "frame rate of a .npy output (default: the layout's: cmu21 60, smpl22 20, smpl24 30, h36m17/h36m32 50)")
       ->check(kPositive);
 
   MotionArgs export_args;

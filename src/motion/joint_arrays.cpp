@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/log.h"
@@ -16,81 +17,7 @@ namespace strider {
 
 namespace {
 
-// SMPL body joint order (HumanML3D's 22 are its first 22).
-enum Smpl : int {
-  kPelvis,
-  kLHipS,
-  kRHipS,
-  kSpine1,
-  kLKneeS,
-  kRKneeS,
-  kSpine2,
-  kLAnkleS,
-  kRAnkleS,
-  kSpine3,
-  kLFootS,
-  kRFootS,
-  kNeckS,
-  kLCollar,
-  kRCollar,
-  kHeadS,
-  kLShoulderS,
-  kRShoulderS,
-  kLElbowS,
-  kRElbowS,
-  kLWristS,
-  kRWristS,
-  kLHandS,
-  kRHandS
-};
-
-constexpr std::array<int, kJoints> kSmplAs21 = {kPelvis,  kLHipS,   kLKneeS, kLAnkleS,    kLFootS,  kRHipS,   kRKneeS,
-                                                kRAnkleS, kRFootS,  kSpine1, kSpine3,     kNeckS,   kHeadS,   kLShoulderS,
-                                                kLElbowS, kLWristS, -1,      kRShoulderS, kRElbowS, kRWristS, -1};
-
-std::vector<std::array<int, 2>> smpl_from21(int joints) {
-  std::vector<std::array<int, 2>> f = {{kHips, kHips},           {kLHip, kLHip},           {kRHip, kRHip},       {kLowerBack, kLowerBack},
-                                       {kLKnee, kLKnee},         {kRKnee, kRKnee},         {kLowerBack, kSpine}, {kLAnkle, kLAnkle},
-                                       {kRAnkle, kRAnkle},       {kSpine, kSpine},         {kLToe, kLToe},       {kRToe, kRToe},
-                                       {kNeck, kNeck},           {kNeck, kLShoulder},      {kNeck, kRShoulder},  {kHead, kHead},
-                                       {kLShoulder, kLShoulder}, {kRShoulder, kRShoulder}, {kLElbow, kLElbow},   {kRElbow, kRElbow},
-                                       {kLWrist, kLWrist},       {kRWrist, kRWrist},       {kLWrist, kLHandTip}, {kRWrist, kRHandTip}};
-  f.resize(size_t(joints));
-  return f;
-}
-
-std::vector<std::array<int, 2>> identity_from21() {
-  std::vector<std::array<int, 2>> f;
-  for (int j = 0; j < kJoints; ++j) f.push_back({j, j});
-  return f;
-}
-
-std::array<int, kJoints> identity21() {
-  std::array<int, kJoints> a{};
-  for (int j = 0; j < kJoints; ++j) a[size_t(j)] = j;
-  return a;
-}
-
-constexpr double kForearmToTip = 0.4;  // hand tip past the wrist, as a share of the forearm (smpl22)
-
-}  // namespace
-
-const std::vector<JointLayout>& joint_layouts() {
-  static const std::vector<JointLayout> kLayouts = {
-      {"cmu21", "strider's 21 joints (docs/motion.md)", kJoints, 60, identity21(), -1, -1, identity_from21()},
-      {"smpl22", "SMPL body joints in HumanML3D / MDM / T2M-GPT order", 22, 20, kSmplAs21, -1, -1, smpl_from21(22)},
-      {"smpl24", "the 24 SMPL joints (body and hands)", 24, 30, kSmplAs21, kLHandS, kRHandS, smpl_from21(24)},
-  };
-  return kLayouts;
-}
-
-const JointLayout* find_joint_layout(const std::string& name) {
-  for (const JointLayout& l : joint_layouts())
-    if (l.name == name) return &l;
-  return nullptr;
-}
-
-namespace {
+bool is_layout_file(const std::string& layout) { return layout.size() > 5 && to_lower(layout.substr(layout.size() - 5)) == ".toml"; }
 
 struct MdmSample {
   std::string text;   // its prompt
@@ -164,26 +91,35 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
   }
   if (frames < 2) fail(Where{file}, "joint positions with " + std::to_string(frames) + " frame(s); expected at least 2");
 
+  JointLayout from_file;
   const JointLayout* layout = nullptr;
-  std::string names;
-  for (const JointLayout& l : joint_layouts()) names += (names.empty() ? "" : ", ") + l.name + " (" + std::to_string(l.joints) + ")";
-  if (!o.layout.empty()) {
+  if (is_layout_file(o.layout)) {
+    from_file = read_joint_layout(o.layout);
+    layout = &from_file;
+  } else if (!o.layout.empty()) {
     layout = find_joint_layout(o.layout);
-    if (!layout) fail(Where{"", 0, "load.layout"}, "unknown joint layout '" + o.layout + "' (expected " + names + ")");
-    if (size_t(layout->joints) != joints)
-      fail(Where{file, 0, "load.layout"},
-           "has " + std::to_string(joints) + " joints; layout " + layout->name + " has " + std::to_string(layout->joints));
+    if (!layout)
+      fail(Where{"", 0, "load.layout"},
+           "unknown joint layout '" + printable(o.layout) + "' (expected " + joint_layout_list() + ", or a TOML layout file)");
   } else {
     for (const JointLayout& l : joint_layouts()) layout = size_t(l.joints) == joints ? &l : layout;
     if (!layout)
-      fail(Where{file},
-           std::to_string(joints) + " joints per frame fit no joint layout (" + names + "; " + option_label("load.layout") + " names one)");
+      fail(Where{file}, std::to_string(joints) + " joints per frame fit no joint layout (" + joint_layout_list() + "; " +
+                            option_label("load.layout") + " names one or a TOML layout file)");
   }
+  if (size_t(layout->joints) != joints)
+    fail(Where{file, 0, "load.layout"},
+         "has " + std::to_string(joints) + " joints; layout " + layout->name + " has " + std::to_string(layout->joints));
 
   const std::vector<double> v = a.to_doubles(file);
   auto at = [&](size_t t, int j) {
     const size_t i = offset + t * ts + size_t(j) * js;
     return Vec3(v[i], v[i + ks], v[i + 2 * ks]);
+  };
+  // One of the 21 in file coordinates (a derived toe: its ankle, for the up and unit checks).
+  auto blend = [&](size_t t, JointBlend b) {
+    if (b.a == kDerivedToe) return Vec3(0.0);
+    return at(t, b.a) + b.at * (at(t, b.b) - at(t, b.a));
   };
   for (size_t t = 0; t < frames; ++t)
     for (size_t j = 0; j < joints; ++j) {
@@ -193,9 +129,9 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
     }
 
   // Up: the axis along which the head stands farthest above the heels.
-  const int head = layout->source[kHead], la = layout->source[kLAnkle], ra = layout->source[kRAnkle];
+  const JointBlend head = layout->source[kHead], la = layout->source[kLAnkle], ra = layout->source[kRAnkle];
   Vec3 rise(0.0);
-  for (size_t t = 0; t < frames; ++t) rise += at(t, head) - 0.5 * (at(t, la) + at(t, ra));
+  for (size_t t = 0; t < frames; ++t) rise += blend(t, head) - 0.5 * (blend(t, la) + blend(t, ra));
   std::string up = o.up, up_why = "given";
   if (up.empty()) {
     up = std::abs(rise.z) > std::abs(rise.y) ? "z" : "y";
@@ -211,8 +147,8 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
   auto y_up = [&](Vec3 p) { return up == "z" ? Vec3(p.x, p.z, -p.y) : p; };
 
   double leg = 0;
-  const int hip = layout->source[kLHip], knee = layout->source[kLKnee];
-  for (size_t t = 0; t < frames; ++t) leg += glm::length(at(t, hip) - at(t, knee)) + glm::length(at(t, knee) - at(t, la));
+  const JointBlend hip = layout->source[kLHip], knee = layout->source[kLKnee];
+  for (size_t t = 0; t < frames; ++t) leg += glm::length(blend(t, hip) - blend(t, knee)) + glm::length(blend(t, knee) - blend(t, la));
   leg /= double(frames);
   double unit = o.metres_per_unit;
   std::string unit_why = "given";
@@ -238,20 +174,11 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
   m.fps = fps;
   m.positions.resize(frames * kJoints);
   for (size_t t = 0; t < frames; ++t) {
-    auto p = [&](int j) { return y_up(at(t, j)) * unit; };
-    for (int j = 0; j < kJoints; ++j) {
-      const int src = layout->source[size_t(j)];
-      if (src >= 0) {
-        m.at(int(t), j) = p(src);
-        continue;
-      }
-      const bool left = j == kLHandTip;
-      const int wrist = layout->source[left ? kLWrist : kRWrist], hand = left ? layout->l_hand : layout->r_hand;
-      if (hand >= 0)
-        m.at(int(t), j) = p(hand) + (p(hand) - p(wrist));
-      else
-        m.at(int(t), j) = p(wrist) + kForearmToTip * (p(wrist) - p(layout->source[left ? kLElbow : kRElbow]));
-    }
+    for (int j = 0; j < kJoints; ++j)
+      if (layout->source[size_t(j)].a != kDerivedToe) m.at(int(t), j) = y_up(blend(t, layout->source[size_t(j)])) * unit;
+    for (auto [toe, knee, ankle] : {std::array<int, 3>{kLToe, kLKnee, kLAnkle}, std::array<int, 3>{kRToe, kRKnee, kRAnkle}})
+      if (layout->source[size_t(toe)].a == kDerivedToe)
+        m.at(int(t), toe) = derive_toe(m.at(int(t), knee), m.at(int(t), ankle), m.at(int(t), kLHip), m.at(int(t), kRHip));
   }
   const std::string unit_name = unit == 1.0     ? "metres"
                                 : unit == 0.01  ? "centimetres"
@@ -266,12 +193,14 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
 }
 
 void write_joint_array(const std::filesystem::path& path, const JointMotion& motion, const JointLayout& layout, double fps) {
+  STRIDER_CHECK(!layout.from21.empty(), "layout " + layout.name + " is read only");
   const JointMotion m = resample_joints(motion, fps > 0 ? fps : layout.fps);
   const size_t frames = size_t(m.frames()), joints = layout.from21.size();
   std::vector<float> v(frames * joints * 3);
   for (size_t t = 0; t < frames; ++t)
     for (size_t j = 0; j < joints; ++j) {
-      const Vec3 p = 0.5 * (m.at(int(t), layout.from21[j][0]) + m.at(int(t), layout.from21[j][1]));
+      const JointBlend b = layout.from21[j];
+      const Vec3 p = m.at(int(t), b.a) + b.at * (m.at(int(t), b.b) - m.at(int(t), b.a));
       for (int k = 0; k < 3; ++k) v[(t * joints + j) * 3 + size_t(k)] = float(p[k]);
     }
   write_file_atomic(path, encode_npy(npy_float32(v, {frames, joints, 3})));

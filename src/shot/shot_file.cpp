@@ -9,6 +9,7 @@
 #include "core/files.h"
 #include "core/toml_fields.h"
 #include "motion/features.h"
+#include "motion/joint_layouts.h"
 #include "motion/replay_control.h"
 #include "shot/any_motion.h"
 #include "synth/model_registry.h"
@@ -104,7 +105,8 @@ SubjectSpec default_subject(const std::string& kind) {
 }
 
 SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& part) {
-  c.check_keys(t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "sample", "lock_feet", "constrain", "camera"});
+  c.check_keys(t, part, {"kind", "label", "colour", "color", "show", "body", "betas", "file", "sample", "layout", "array_fps", "up",
+                            "units", "lock_feet", "constrain", "camera"});
   const std::vector<std::string> names = subject_kinds();
   std::string list;
   for (const std::string& k : names) list += (list.empty() ? "" : ", ") + k;
@@ -147,6 +149,25 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
     if (!shows_clip(s.kind)) c.error(*t.get("sample"), part + ".sample", "only truth and motion subjects read a file's samples");
     s.sample = c.integer(t, part, "sample", 0, 0, 1000000);
   }
+  // How a joint array reads (docs/bring-your-own.md): the keys of the CLI's --layout, --array-fps, --up, --units.
+  for (const char* key : {"layout", "array_fps", "up", "units"})
+    if (t.get(key) && !shows_clip(s.kind)) c.error(*t.get(key), part + "." + key, "only truth and motion subjects read joint arrays");
+  if (t.get("layout")) {
+    s.layout = c.text(t, part, "layout", "");
+    if (s.layout.size() > 5 && s.layout.substr(s.layout.size() - 5) == ".toml") {
+      s.layout = c.resolve(s.layout).string();
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(s.layout, ec)) c.error(*t.get("layout"), part + ".layout", "no such layout file: " + s.layout);
+    } else if (!find_joint_layout(s.layout)) {
+      c.error(*t.get("layout"), part + ".layout", "unknown joint layout '" + s.layout + "' (expected " + joint_layout_list() + ", or a .toml file)");
+    }
+  }
+  s.array_fps = c.number(t, part, "array_fps", 0, 1e-3, 1000);
+  if (t.get("up")) {
+    s.up = c.text(t, part, "up", "");
+    if (s.up != "y" && s.up != "z") c.error(*t.get("up"), part + ".up", "expected \"y\" or \"z\"");
+  }
+  s.metres_per_unit = c.number(t, part, "units", 0, 1e-6, 1000);
   s.lock_feet = c.boolean(t, part, "lock_feet", true);
   s.constrain = c.boolean(t, part, "constrain", true);
   if (t.get("camera")) s.camera = choice(c, t, part, "camera", PanelCamera::Follow, kCameraNames);
@@ -255,6 +276,9 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
       s.file = shot.replay_clip;
     }
     if (!s.file.empty() && std::find(shot.inputs.begin(), shot.inputs.end(), s.file) == shot.inputs.end()) shot.inputs.push_back(s.file);
+    if (const std::filesystem::path layout = s.layout; layout.extension() == ".toml" &&
+                                                       std::find(shot.inputs.begin(), shot.inputs.end(), layout) == shot.inputs.end())
+      shot.inputs.push_back(layout);
   }
 
   const toml::table& lt = table("layout");

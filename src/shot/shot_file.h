@@ -42,6 +42,11 @@ struct SubjectSpec {
   std::string label;                // panel and strip label
   bool label_given = false;         // false: a motion subject takes its motion's name (an MDM prompt, else the file's stem)
   int sample = 0;                   // truth and motion: which motion of a batch array (MDM's results.npy)
+  // Truth and motion .npy arrays (motion/joint_arrays.h): a layout name or a
+  // TOML layout file (resolved), the array's rate, up axis and metres per unit
+  // ("" / 0: the reader decides).
+  std::string layout, up;
+  double array_fps = 0, metres_per_unit = 0;
   Colour colour{0.7f, 0.5f, 0.4f};  // linear albedo
   ShowMode show = ShowMode::Mesh;
   std::filesystem::path body;                 // body .npz (default: smpl/strider_neutral.npz)

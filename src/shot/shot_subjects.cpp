@@ -87,6 +87,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
     if (shows_clip(kind)) {
       LoadOptions lo;
       lo.sample = spec.sample;
+      lo.layout = spec.layout, lo.up = spec.up, lo.array_fps = spec.array_fps, lo.metres_per_unit = spec.metres_per_unit;
       s.motion = spec.motion ? *spec.motion : load_any_motion(spec.file, lo);
       if (kind == "motion" && !spec.label_given && !s.motion.name.empty()) s.spec.label = panel_label_of(s.motion.name);
       if (std::abs(s.motion.fps - 60) > 1e-6) fail({spec.file.string()}, "expected a 60 fps motion");

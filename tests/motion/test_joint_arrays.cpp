@@ -107,8 +107,8 @@ TEST(JointArrays, BadArraysAreLocatedErrors) {
   std::ofstream(dir / "batch.npy", std::ios::binary) << encode_npy(npy_float32(std::vector<float>(2 * 22 * 3 * 5, 0.f), {2, 22, 3, 5}));
   o.sample = 2;
   EXPECT_NE(message(o, dir / "batch.npy").find("sample 2 of a batch of 2"), std::string::npos) << message(o, dir / "batch.npy");
-  std::ofstream(dir / "odd.npy", std::ios::binary) << encode_npy(npy_float32(std::vector<float>(40 * 17 * 3, 0.f), {40, 17, 3}));
-  EXPECT_NE(message({}, dir / "odd.npy").find("17 joints per frame fit no joint layout"), std::string::npos)
+  std::ofstream(dir / "odd.npy", std::ios::binary) << encode_npy(npy_float32(std::vector<float>(40 * 19 * 3, 0.f), {40, 19, 3}));
+  EXPECT_NE(message({}, dir / "odd.npy").find("19 joints per frame fit no joint layout"), std::string::npos)
       << message({}, dir / "odd.npy");
   std::vector<float> nan(40 * 22 * 3, 1.f);
   nan[100] = std::nanf("");
@@ -130,8 +130,13 @@ TEST(JointArrays, WrittenArraysReadBackInEveryLayout) {
     ASSERT_EQ(back.frames(), walk.frames()) << layout.name;
     for (int t = 0; t < walk.frames(); t += 11)
       for (int j = 0; j < kJoints; ++j) {
-        // smpl22 has no hands: its tips are estimated from the forearm.
-        if (layout.name == "smpl22" && (j == kLHandTip || j == kRHandTip)) continue;
+        // smpl22 and h36m17 have no hands: their tips are estimated from
+        // the forearm; h36m17 has no toes; H3.6M's lower back is halfway up
+        // its spine (test_joint_layouts.cpp bounds these on capture).
+        const bool tip = j == kLHandTip || j == kRHandTip, toe = j == kLToe || j == kRToe;
+        if ((layout.name == "smpl22" || layout.name == "h36m17") && tip) continue;
+        if (layout.name == "h36m17" && toe) continue;
+        if (layout.name.rfind("h36m", 0) == 0 && j == kLowerBack) continue;
         EXPECT_NEAR(glm::length(back.at(t, j) - walk.at(t, j)), 0, 1e-5) << layout.name << " frame " << t << " " << kJointNames[size_t(j)];
       }
   }

@@ -119,9 +119,35 @@ TEST(ShotFile, ErrorsNameFileLineAndKey) {
       {"control = \"walk.toml\"\n" + std::string(kWalk), "s.toml:2: segment: the control is given twice"},
       {std::string(kWalk) + "[shot]\nstart = 2.0\nend = 1.0\n", "shot.end: expected an end after shot.start"},
       {"[shot]\nname = \"x\"\n", "empty script"},
+      {std::string(kWalk) + "[[subject]]\nkind = \"motion\"\nfile = \"m.npy\"\nlayout = \"h36m99\"\n",
+       "s.toml:7: subject[0].layout: unknown joint layout 'h36m99' (expected cmu21 (21), smpl22 (22)"},
+      {std::string(kWalk) + "[[subject]]\nkind = \"motion\"\nfile = \"m.npy\"\nlayout = \"none.toml\"\n",
+       "s.toml:7: subject[0].layout: no such layout file: "},
+      {std::string(kWalk) + "[[subject]]\nkind = \"motion\"\nfile = \"m.npy\"\nup = \"x\"\n", "s.toml:7: subject[0].up: expected \"y\" or \"z\""},
+      {std::string(kWalk) + "[[subject]]\nkind = \"tae\"\narray_fps = 20\n", "s.toml:6: subject[0].array_fps: only truth and motion subjects"},
   };
+  dir.write("m.npy", "");  // exists: the layout keys are checked before any array is read
   for (const Case& c : cases) {
     std::string e = error_of(dir.write("s.toml", c.text));
     EXPECT_NE(e.find(c.expect), std::string::npos) << "for:\n" << c.text << "got: " << e;
   }
+}
+
+// A joint array's reading in a shot: the CLI's --layout, --array-fps, --up
+// and --units as subject keys; a TOML layout resolves beside the shot and is
+// one of its inputs (hashed in shot.json).
+TEST(ShotFile, MotionSubjectsSayHowTheirArraysRead) {
+  test::ScratchDir dir;
+  dir.write("m.npy", "");
+  dir.write("mine.toml", "");
+  ShotSpec s = read_shot(dir.write("s.toml", std::string(kWalk) +
+                                                 "[[subject]]\nkind = \"motion\"\nfile = \"m.npy\"\nlayout = \"mine.toml\"\narray_fps = 25\n"
+                                                 "up = \"z\"\nunits = 0.001\n[[subject]]\nkind = \"motion\"\nfile = \"m.npy\"\nlayout = \"h36m17\"\n"));
+  ASSERT_EQ(s.subjects.size(), 2u);
+  EXPECT_EQ(std::filesystem::path(s.subjects[0].layout), dir.path() / "mine.toml");
+  EXPECT_EQ(s.subjects[0].array_fps, 25);
+  EXPECT_EQ(s.subjects[0].up, "z");
+  EXPECT_EQ(s.subjects[0].metres_per_unit, 0.001);
+  EXPECT_EQ(s.subjects[1].layout, "h36m17");
+  EXPECT_NE(std::find(s.inputs.begin(), s.inputs.end(), dir.path() / "mine.toml"), s.inputs.end());
 }
