@@ -152,9 +152,13 @@ int main(int argc, char** argv) {
   MotionArgs export_args;
   std::string export_out, export_body = default_body_path().string();
   bool export_raw = false;
-  auto* export_cmd = app.add_subcommand("export", "fit a body to a clip or motion and write a skinned, animated glTF (.glb)");
+  auto* export_cmd = app.add_subcommand("export", "fit a body to a clip or motion and write a skinned, animated glTF (.glb) or its SMPL parameters as AMASS lays them out (.npz)");
   add_motion_args(export_cmd, export_args);
-  export_cmd->add_option("-o,--out", export_out, "output .glb (Blender: File > Import > glTF 2.0)")->required();
+  export_cmd
+      ->add_option("-o,--out", export_out,
+                   "output .glb (Blender: File > Import > glTF 2.0) or .npz (AMASS layout: poses (N, 72), trans, betas, mocap_framerate; Z up)")
+      ->check(output_extension({".glb", ".npz"}))
+      ->required();
   export_cmd->add_option("--body", export_body, "body .npz")->default_val(export_body);
   export_cmd->add_flag("--no-lock-feet", export_raw, "fit the joints as they are, without foot locking");
 
@@ -217,11 +221,19 @@ int main(int argc, char** argv) {
       log_info("wrote " + std::to_string(r.frames_written) + " frames and " + r.strip.string() + " in " +
                std::to_string(r.seconds).substr(0, 5) + " s (Embree ISA " + embree_isa() + ")");
     } else if (*export_cmd) {
-      if (std::filesystem::path(export_out).extension() != ".glb") fail(Where{export_out, 0, "--out"}, "expected a .glb file name");
       BodyModel body = read_body_npz(export_body);
       JointMotion m = load_any_motion(export_args);
       if (!export_raw) lock_feet(m, detect_contacts(m));
       BodyFit fit = fit_body(body, m);
+      if (to_lower(std::filesystem::path(export_out).extension().string()) == ".npz") {
+        write_amass(export_out, body, fit.poses, fit.betas, m.fps);
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      "wrote %s: SMPL parameters in AMASS's layout, %zu frames at %g fps, Z up; fit error mean %.1f mm, max %.1f mm",
+                      export_out.c_str(), fit.poses.size(), m.fps, fit.mean_error_m * 1000, fit.max_error_m * 1000);
+        log_info(buf);
+        return 0;
+      }
       GltfExportInfo info = write_body_glb(export_out, body, fit, m.fps, m.name.empty() ? "strider" : m.name);
       char buf[256];
       std::snprintf(buf, sizeof buf,

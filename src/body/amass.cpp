@@ -123,6 +123,30 @@ AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body)
   return a;
 }
 
+void write_amass(const std::filesystem::path& path, const BodyModel& body, const std::vector<BodyPose>& poses,
+                 const std::vector<double>& betas, double fps) {
+  // The inverse of read_amass's frames: R_root = Cᵀ·R'_root, trans = Cᵀ·(J0 + t') − J0.
+  const Eigen::Matrix3d Ct = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix().transpose();
+  const Eigen::Vector3d j0 = (body.j_regressor * body.v_template).row(0).transpose();
+  const size_t n = poses.size();
+  std::vector<double> p(n * 72), t(n * 3);
+  for (size_t f = 0; f < n; ++f) {
+    for (int j = 0; j < kSmplJoints; ++j) {
+      const Eigen::AngleAxisd aa(j == 0 ? Eigen::Matrix3d(Ct * poses[f].rotations[0]) : poses[f].rotations[size_t(j)]);
+      const Eigen::Vector3d w = aa.angle() * aa.axis();
+      for (int k = 0; k < 3; ++k) p[f * 72 + size_t(j) * 3 + size_t(k)] = w[k];
+    }
+    const Eigen::Vector3d tr = Ct * (j0 + poses[f].translation) - j0;
+    for (int k = 0; k < 3; ++k) t[f * 3 + size_t(k)] = tr[k];
+  }
+  NpzArchive z;
+  z["poses"] = npy_float64(p, {n, 72});
+  z["trans"] = npy_float64(t, {n, 3});
+  z["betas"] = npy_float64(betas, {betas.size()});
+  z["mocap_framerate"] = npy_scalar(fps);
+  write_npz(path, z, true);
+}
+
 JointMotion amass_joints(const BodyModel& body, const AmassMotion& a, const std::string& name) {
   JointMotion m;
   m.name = name;

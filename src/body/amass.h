@@ -31,4 +31,13 @@ AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body)
 // The 21 joints of DESIGN.md for each frame (hand tips one hand length past the hand joint).
 JointMotion amass_joints(const BodyModel& body, const AmassMotion& motion, const std::string& name);
 
+// Fitted SMPL parameters as AMASS lays them out, for tools that read AMASS
+// (aitviewer, SMPL viewers, numpy): `poses` (N, 72) axis-angles, `trans`
+// (N, 3), Z up, `mocap_framerate`, and `betas`, the fit's shape in `body`'s
+// space (not SMPL+H's), written atomically and compressed. read_amass reads
+// the poses back exactly (the translation against the root of `body` at β = 0,
+// as it reads them).
+void write_amass(const std::filesystem::path& path, const BodyModel& body, const std::vector<BodyPose>& poses,
+                 const std::vector<double>& betas, double fps);
+
 }  // namespace strider

@@ -124,3 +124,36 @@ TEST(Amass, RootAndBodyRotationsApartReadAsOnePosesArray) {
     EXPECT_NE(std::string(e.what()).find("mocap_frame_rate: missing: the frame rate"), std::string::npos) << e.what();
   }
 }
+
+// strider's own poses written in AMASS's layout (strider export -o X.npz)
+// read back as the same poses, and the file opens where AMASS files do.
+TEST(Amass, WrittenPosesReadBackExactly) {
+  test::ScratchDir dir;
+  const BodyModel& b = neutral();
+  std::vector<BodyPose> poses;
+  for (int f = 0; f < 61; ++f) {
+    BodyPose p = yup_pose(f / 60.0);
+    p.translation = Eigen::Vector3d(0.2, 0.05 * std::sin(f / 9.0), -0.02 * f);
+    poses.push_back(p);
+  }
+  strider::write_amass(dir / "mine_poses.npz", b, poses, {0.5, -0.25}, 60);
+  const NpzArchive z = read_npz(dir / "mine_poses.npz");
+  EXPECT_EQ(z.at("poses").shape, (std::vector<size_t>{61, 72}));
+  EXPECT_EQ(z.at("betas").to_doubles("betas"), (std::vector<double>{0.5, -0.25}));
+  const AmassMotion a = read_amass(dir / "mine_poses.npz", b);
+  ASSERT_EQ(a.poses.size(), poses.size());
+  for (size_t f = 0; f < poses.size(); f += 5) {
+    EXPECT_LT((a.poses[f].translation - poses[f].translation).norm(), 1e-9) << f;
+    for (int j = 0; j < kSmplJoints; ++j) EXPECT_LT((a.poses[f].rotations[size_t(j)] - poses[f].rotations[size_t(j)]).norm(), 1e-9) << f;
+  }
+  // Z up in the file: the standing body's root rises along the file's z.
+  const std::vector<double> root = z.at("poses").to_doubles("poses");
+  const Eigen::Matrix3d r0 = Eigen::AngleAxisd(Eigen::Vector3d(root[0], root[1], root[2]).norm(),
+                                               Eigen::Vector3d(root[0], root[1], root[2]).normalized()).toRotationMatrix();
+  EXPECT_GT((r0 * Eigen::Vector3d::UnitY()).z(), 0.9);
+
+  std::string out;
+  ASSERT_EQ(test::run_strider("export " + (dir / "mine_poses.npz").string() + " -o " + (dir / "again_poses.npz").string(), &out), 0) << out;
+  EXPECT_NE(out.find("SMPL parameters in AMASS's layout, 61 frames at 60 fps, Z up"), std::string::npos) << out;
+  EXPECT_TRUE(is_amass_npz(dir / "again_poses.npz"));
+}
