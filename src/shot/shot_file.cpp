@@ -169,6 +169,7 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
   }
   s.metres_per_unit = c.number(t, part, "units", 0, 1e-6, 1000);
   s.lock_feet = c.boolean(t, part, "lock_feet", true);
+  s.lock_feet_given = t.get("lock_feet") != nullptr;
   s.constrain = c.boolean(t, part, "constrain", true);
   if (t.get("camera")) s.camera = choice(c, t, part, "camera", PanelCamera::Follow, kCameraNames);
   return s;

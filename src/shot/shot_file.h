@@ -54,6 +54,7 @@ struct SubjectSpec {
   std::filesystem::path file;                 // truth: the clip (default: the replayed clip); motion: required
   std::shared_ptr<const JointMotion> motion;  // a motion already in memory, used instead of reading `file` (strider view)
   bool lock_feet = true;
+  bool lock_feet_given = false;  // the shot file set lock_feet (an SMPL-parameter file keeps its own pose unless it asks)
   bool constrain = true;              // model kinds: constrained latent refinement (synth/synthesize.h)
   std::optional<PanelCamera> camera;  // this panel's camera (default: the layout's)
   int line = 0;                       // where it was declared, for errors

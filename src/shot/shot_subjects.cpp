@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 
+#include "body/amass.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "motion/contacts.h"
@@ -84,7 +86,20 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
     s.spec = spec;
     auto t0 = std::chrono::steady_clock::now();
     const std::string& kind = spec.kind;
-    if (shows_clip(kind)) {
+    // A file of SMPL parameters (AMASS's layout) is posed from them rather
+    // than refit to its joints, unless the shot asks to lock its feet or fix
+    // its shape (docs/bring-your-own.md).
+    const bool own_pose = shows_clip(kind) && !spec.motion && !spec.betas && !(spec.lock_feet_given && spec.lock_feet) &&
+                          is_amass_npz(spec.file);
+    std::optional<AmassMotion> own;
+    if (own_pose) {
+      auto& body = bodies[spec.body];
+      if (!body) body = std::make_shared<const BodyModel>(read_body_npz(spec.body));
+      own = read_amass(spec.file, *body);
+      s.motion = amass_joints(*body, *own, spec.file.stem().string());
+      s.motion.source = spec.file.string();
+      if (kind == "motion" && !spec.label_given) s.spec.label = panel_label_of(s.motion.name);
+    } else if (shows_clip(kind)) {
       LoadOptions lo;
       lo.sample = spec.sample;
       lo.layout = spec.layout, lo.up = spec.up, lo.array_fps = spec.array_fps, lo.metres_per_unit = spec.metres_per_unit;
@@ -103,7 +118,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
       s.motion.source = shot.file.string();
     }
     s.contacts = detect_contacts(s.motion);
-    if (spec.lock_feet && shows_clip(kind)) lock_feet(s.motion, s.contacts);
+    if (spec.lock_feet && shows_clip(kind) && !own_pose) lock_feet(s.motion, s.contacts);
     s.synth_seconds = seconds_since(t0);
     if (spec.show != ShowMode::Skeleton) {
       auto t1 = std::chrono::steady_clock::now();
@@ -125,7 +140,12 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
         const int keep = std::clamp(int(std::lround(shot.end_s * 60)) + 1, 1, s.motion.frames());
         fitted.positions.resize(size_t(keep) * kJoints);
       }
-      s.fit = fit_body(*body, fitted, true, spec.betas ? &betas : nullptr);
+      if (own) {
+        s.fit.betas.assign(size_t(body->shapes()), 0.0);  // the joints' shape: a file's betas are SMPL+H's (body/amass.h)
+        s.fit.poses = own->poses;
+      } else {
+        s.fit = fit_body(*body, fitted, true, spec.betas ? &betas : nullptr);
+      }
       s.shape = shape_body(*body, s.fit.betas);
       s.fit_seconds = seconds_since(t1);
     }
