@@ -5,15 +5,21 @@
 // moved up or down, frame by frame, until its planted sole touches y = 0:
 //   planted: a foot with heel or toe in contact (motion/contacts.h on the
 //     21 joints)
-//   e_t = the lowest vertex of the planted feet (the vertices whose largest
-//     skinning weight is that side's ankle or foot joint)
+//   e_t = the lowest vertex of the feet that carry the body (the vertices
+//     whose largest skinning weight is that side's ankle or foot joint): a
+//     foot flat on the floor (heel and toe planted) if one is, else every
+//     planted foot; a foot pivoting on its toe joint pitches its mesh's tip
+//     below the floor, and following it sank the body 2–4 cm per push-off
 //   frames with no planted foot take e linearly interpolated between the
 //     nearest planted frames (held before the first and after the last);
 //     a motion with no contact at all is left where it is
+//   e smoothed over time (the lowest vertex jumps where support passes from
+//     foot to foot) within a tube: on planted frames the carrying sole stays
+//     within ±kSoleFloatTolerance of the floor
 //   the body's translation y −= e_t
-// On planted frames the lowest sole vertex is then at y = 0 (within float
-// rounding), and in the air the body keeps the height its joints give it
-// relative to the neighbouring steps.
+// On planted frames the lowest sole vertex is then near y = 0, and in the
+// air the body keeps the height its joints give it relative to the
+// neighbouring steps.
 #pragma once
 #include <vector>
 
@@ -21,6 +27,9 @@
 #include "motion/joints.h"
 
 namespace strider {
+
+constexpr double kSoleShiftSigmaFrames = 3;
+constexpr double kSoleFloatTolerance = 0.005;  // metres a carrying sole may be off the floor
 
 struct SoleVertices {
   std::vector<int> left, right;  // vertex indices of each foot

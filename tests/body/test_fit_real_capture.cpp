@@ -46,11 +46,13 @@ TEST(BodyFit, EveryTestClipOfRealCaptureFitsWithinTheDocumentedError) {
   RecordProperty("max_error_mm", std::to_string(worst * 1000));
 }
 
-// Issue 15 item 5: on every planted frame of every test clip the lowest
-// planted sole, not a joint, rests on the floor, and no planted foot goes
-// into it. Without the placement (soles_on_floor off) the same fits put soles
-// centimetres into the floor or above it. With both feet planted, the second
-// may still be lifting off: the detector calls a heel planted up to 12 cm up.
+// Issue 15 item 5: on every planted frame of every test clip the sole that
+// carries the body (a foot flat on the floor, else any planted foot; a foot
+// pivoting on its toe pitches its mesh tip below the floor) rests on the
+// floor within 5 mm, and the body does not bob to get there: its root's
+// vertical acceleration stays near the capture's hips'. Without the
+// placement (soles_on_floor off) the same fits put soles centimetres into
+// the floor or above it.
 TEST(BodyFit, PlantedSolesRestOnTheFloor) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
   const BodyModel body = read_body_npz(std::filesystem::path(STRIDER_TEST_DIR) / ".." / "smpl" / "strider_neutral.npz");
@@ -60,8 +62,8 @@ TEST(BodyFit, PlantedSolesRestOnTheFloor) {
   const SoleVertices soles = sole_vertices(body);
   ASSERT_GT(soles.left.size(), 50u);
   ASSERT_GT(soles.right.size(), 50u);
-  double worst_on = 0, worst_off = 0, deepest = 0;
-  long planted = 0, feet = 0, within = 0;
+  double worst_on = 0, worst_off = 0, deepest = 0, body_accel = 0, hips_accel = 0;
+  long planted = 0, feet = 0, within = 0, steps = 0;
   for (int id : clips_with_role(clips, Split{}, "test")) {
     JointMotion m = integrate_features(clips[size_t(id)].features);
     lock_feet(m, detect_contacts(m));
@@ -74,32 +76,42 @@ TEST(BodyFit, PlantedSolesRestOnTheFloor) {
       PosedBody posed;
       for (int t = 0; t < m.frames(); ++t) {
         const auto& c = contacts[size_t(t)];
-        const bool left = c[0] || c[1], right = c[2] || c[3];
+        bool left = c[0] || c[1], right = c[2] || c[3];
         if (!left && !right) continue;
+        const bool left_flat = c[0] && c[1], right_flat = c[2] && c[3];
+        if (left_flat != right_flat) left = left_flat, right = right_flat;
         pose_body(body, shape, fit.poses[size_t(t)], posed);
         const std::array<double, 2> low = lowest_sole(posed, soles);
         const double lowest = std::min(left ? low[0] : 1e9, right ? low[1] : 1e9);
         (on ? worst_on : worst_off) = std::max(on ? worst_on : worst_off, std::abs(lowest));
         if (on) {
           ++planted;
+          deepest = std::min(deepest, lowest);
           for (int side = 0; side < 2; ++side) {
             if (!(side ? right : left)) continue;
-            deepest = std::min(deepest, low[size_t(side)]);
             ++feet;
             within += std::abs(low[size_t(side)]) <= 0.005;
           }
         }
       }
+      if (on)
+        for (int t = 1; t + 1 < m.frames(); ++t, ++steps) {
+          auto y = [&](int f) { return fit.poses[size_t(f)].translation.y(); };
+          body_accel += std::abs(y(t + 1) - 2 * y(t) + y(t - 1));
+          hips_accel += std::abs(m.at(t + 1, kHips).y - 2 * m.at(t, kHips).y + m.at(t - 1, kHips).y);
+        }
     }
   }
+  body_accel /= double(steps), hips_accel /= double(steps);
   std::printf(
-      "planted frames %ld: lowest planted sole |y| worst %.2f mm placed, %.1f mm not placed; planted feet within 5 mm of the "
-      "floor %.1f %%, deepest %.2f mm\n",
-      planted, worst_on * 1000, worst_off * 1000, 100.0 * double(within) / double(feet), deepest * 1000);
+      "planted frames %ld: carrying sole |y| worst %.2f mm placed, %.1f mm not placed; carrying feet within 5 mm of the floor "
+      "%.1f %%, deepest %.2f mm; root vertical acceleration %.3f cm/frame^2 (capture hips %.3f)\n",
+      planted, worst_on * 1000, worst_off * 1000, 100.0 * double(within) / double(feet), deepest * 1000, body_accel * 100,
+      hips_accel * 100);
   EXPECT_GT(planted, 1000);
-  EXPECT_LT(worst_on, 1e-6);
-  EXPECT_GT(deepest, -1e-6) << "no planted foot goes into the floor";
+  EXPECT_LT(worst_on, kSoleFloatTolerance + 1e-6);
   EXPECT_GT(worst_off, 0.01) << "the placement is what puts them there";
+  EXPECT_LT(body_accel, 1.5 * hips_accel) << "the placement makes the body bob";
 }
 
 }  // namespace strider
