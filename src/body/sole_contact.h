@@ -14,8 +14,8 @@
 //     nearest planted frames (held before the first and after the last);
 //     a motion with no contact at all is left where it is
 //   e smoothed over time (the lowest vertex jumps where support passes from
-//     foot to foot) within a tube: on planted frames the carrying sole stays
-//     within ±kSoleFloatTolerance of the floor
+//     foot to foot): the least-squares trade of the planted frames' floor
+//     error against the move's acceleration (kSoleSmoothing)
 //   the body's translation y −= e_t
 // On planted frames the lowest sole vertex is then near y = 0, and in the
 // air the body keeps the height its joints give it relative to the
@@ -28,8 +28,7 @@
 
 namespace strider {
 
-constexpr double kSoleShiftSigmaFrames = 3;
-constexpr double kSoleFloatTolerance = 0.005;  // metres a carrying sole may be off the floor
+constexpr double kSoleSmoothing = 3;  // λ: weight of the move's acceleration against its floor error
 
 struct SoleVertices {
   std::vector<int> left, right;  // vertex indices of each foot
