@@ -27,10 +27,10 @@ std::vector<DatasetClip> load_clips(const std::filesystem::path& dir, const Data
     if (!e.is_regular_file()) continue;
     std::string ext = e.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-    if (ext == ".amc" || ext == ".bvh" || ext == ".npz") paths.push_back(e.path());
+    if (ext == ".amc" || ext == ".bvh" || ext == ".npz" || ext == ".npy") paths.push_back(e.path());
   }
   std::sort(paths.begin(), paths.end());
-  if (paths.empty()) fail(Where{dir.string()}, "no .amc, .bvh or .npz clips found");
+  if (paths.empty()) fail(Where{dir.string()}, "no .amc, .bvh, .npz or .npy clips found");
   std::vector<DatasetClip> clips;
   Progress progress("reading clips", int64_t(paths.size()), "clips");
   int skipped = 0;

@@ -7,6 +7,7 @@
 #include "body/amass_fixture.h"
 #include "body/body_model.h"
 #include "motion/features.h"
+#include "motion/joint_arrays.h"
 #include "motion/motion_npz.h"
 #include "motion/synthetic.h"
 #include "shot/any_motion.h"
@@ -32,6 +33,12 @@ TEST(AnyMotion, AmassClipsJoinADatasetFolder) {
   EXPECT_EQ(clips[0].subject, "07");
   EXPECT_EQ(clips[0].features.frames(), 121);  // 60 fps
   EXPECT_EQ(clips[1].subject, "08");
+  // A joint array from a research model joins the folder too (eval --data DIR).
+  write_joint_array(dir / "09_02.npy", walk, *find_joint_layout("smpl22"));
+  clips = load_clips(dir.path(), any);
+  ASSERT_EQ(clips.size(), 3u);
+  EXPECT_EQ(clips[2].subject, "09");
+  EXPECT_EQ(clips[2].features.frames(), 88);  // 90 frames at 60 fps, as 30 at 20 fps and back
 }
 
 // A shot subject whose file holds SMPL parameters shows the file's own pose
