@@ -87,6 +87,6 @@ TEST(CliBody, ExportWritesAGlbAndRefusesOtherNames) {
   EXPECT_NE(out.find("24 joints, 235 frames"), std::string::npos) << out;
   EXPECT_EQ(read_file(dir / "w.glb").substr(0, 4), "glTF") << "binary glTF magic";
   EXPECT_EQ(test::run_strider("export " + clip + " -o " + (dir / "w.gltf").string(), &out), 2);
-  EXPECT_NE(out.find("w.gltf: --out: expected a .glb"), std::string::npos) << out;
+  EXPECT_NE(out.find("--out: expected a .glb or .npz file name, found"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "w.gltf"));
 }
