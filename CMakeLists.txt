@@ -5,7 +5,13 @@ project(strider VERSION 0.1.0 LANGUAGES CXX)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-option(STRIDER_NATIVE "Compile with -march=native" ON)
+# A portable baseline by default (DESIGN.md "Layout"): the build runs on any
+# x86-64-v3 CPU (Haswell, Zen 1 and later), and the matrix products also
+# carry an AVX-512 version chosen at run time (src/nn/gemm_kernels.h).
+# STRIDER_NATIVE=ON tunes everything for this CPU instead; STRIDER_ARCH names
+# another baseline (tools/check_isa_goldens.sh builds x86-64-v2 and v4).
+option(STRIDER_NATIVE "Compile with -march=native instead of the portable STRIDER_ARCH" OFF)
+set(STRIDER_ARCH "x86-64-v3" CACHE STRING "the -march baseline of a portable build")
 option(STRIDER_BUILD_TESTS "Build the test suite" ON)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -15,6 +21,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(STRIDER_NATIVE)
   add_compile_options(-march=native)
+  set(STRIDER_BUILD_ARCH native)
+else()
+  add_compile_options(-march=${STRIDER_ARCH})
+  set(STRIDER_BUILD_ARCH ${STRIDER_ARCH})
 endif()
 # Sanitized build (clang): AddressSanitizer and UndefinedBehaviorSanitizer on
 # everything, plus libFuzzer's coverage hooks so the fuzz targets in
@@ -63,10 +73,11 @@ target_compile_definitions(strider_core PUBLIC EIGEN_DONT_PARALLELIZE GLM_FORCE_
   STRIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" STRIDER_VERSION="${PROJECT_VERSION}")
 strider_stage(control strider_core tomlplusplus::tomlplusplus)
 strider_stage(motion strider_control tomlplusplus::tomlplusplus)
-# nn/ is header-only (layers are templates over the scalar type); its
-# products and per-(batch, head) loops run on core's pool.
-add_library(strider_nn INTERFACE)
-target_link_libraries(strider_nn INTERFACE strider_core)
+# nn/ is headers (layers are templates over the scalar type) plus the matrix
+# product kernels, one translation unit per ISA; its products and
+# per-(batch, head) loops run on core's pool.
+strider_stage(nn strider_core)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/nn/gemm_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
 strider_stage(synth strider_motion strider_nn)
 strider_stage(body strider_motion)
 strider_stage(render strider_core embree TBB::tbb)
@@ -82,6 +93,7 @@ target_link_libraries(strider PRIVATE strider_shot)
 add_executable(strider-bench tools/strider_bench.cpp tools/cli_flags.cpp tools/bench_nn.cpp tools/bench_footsteps.cpp tools/bench_synth.cpp tools/bench_body.cpp tools/bench_shot.cpp tools/bench_threads.cpp)
 target_include_directories(strider-bench PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(strider-bench PRIVATE strider_shot)
+target_compile_definitions(strider-bench PRIVATE STRIDER_BUILD_ARCH="${STRIDER_BUILD_ARCH}")
 
 if(STRIDER_BUILD_TESTS)
   enable_testing()

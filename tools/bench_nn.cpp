@@ -15,6 +15,7 @@
 #include "core/parallel.h"
 #include "core/safetensors.h"
 #include "nn/adam.h"
+#include "nn/gemm_kernels.h"
 #include "nn/loss.h"
 #include "nn/transformer.h"
 #include "synth/conv_ae.h"
@@ -116,8 +117,8 @@ double find_number(const std::string& text, const std::string& key) {
 }  // namespace
 
 int bench_nn(int batch, int repeat, bool torch) {
-  std::printf("network stack, %d threads (TBB), Eigen %d.%d.%d, float32\n", thread_count(), EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION,
-              EIGEN_MINOR_VERSION);
+  std::printf("network stack, %d threads (TBB), Eigen %d.%d.%d, float32, build %s, matrix products on %s kernels\n", thread_count(),
+              EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION, STRIDER_BUILD_ARCH, nn::gemm_kernels<float>().isa);
   TransformerAEConfig tc;
   TransformerAE tae(tc);
   tae.init(1);

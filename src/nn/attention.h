@@ -59,7 +59,7 @@ struct SelfAttention {
         [&](long bh0, long) {
           const int bh = int(bh0), b = bh / heads, h = bh % heads;
           auto [q, k, v, p] = head_blocks(qkv_out, probs, bh, heads, dim, time);
-          p.noalias() = (q * k.transpose()) * scale;
+          block_nt(q, k, p, scale);
           if (mask) p += *mask;
           for (int r = 0; r < time; ++r) {
             auto row = p.row(r);
@@ -67,7 +67,7 @@ struct SelfAttention {
             row = (row.array() - mx).exp();
             row /= row.sum();
           }
-          att.block(b * time, h * dh, time, dh).noalias() = p * v;
+          block_nn(p, v, att.block(b * time, h * dh, time, dh), T(1));
         },
         Chunks::Short);
     proj.forward(att, y);
@@ -92,14 +92,19 @@ struct SelfAttention {
           const int bh = int(bh0), b = bh / heads, h = bh % heads;
           const auto [q, k, v, p] = head_blocks(qkv_out, probs, bh, heads, dim, time);
           auto dout = datt.block(b * time, h * dh, time, dh);
-          dqkv.block(b * time, 2 * dim + h * dh, time, dh).noalias() = p.transpose() * dout;
-          Matrix<T> ds = dout * v.transpose();  // dP, then dS in place
+          auto dv = dqkv.block(b * time, 2 * dim + h * dh, time, dh);
+          dv.setZero();
+          block_tn_add(p, dout, dv, T(1));
+          Matrix<T> ds(time, time);  // dP, then dS in place
+          block_nt(dout, v, ds, T(1));
           for (int r = 0; r < time; ++r) {
             T dot = ds.row(r).dot(p.row(r));
             ds.row(r) = (ds.row(r).array() - dot) * p.row(r).array();
           }
-          dqkv.block(b * time, h * dh, time, dh).noalias() = (ds * k) * scale;
-          dqkv.block(b * time, dim + h * dh, time, dh).noalias() = (ds.transpose() * q) * scale;
+          block_nn(ds, k, dqkv.block(b * time, h * dh, time, dh), scale);
+          auto dk = dqkv.block(b * time, dim + h * dh, time, dh);
+          dk.setZero();
+          block_tn_add(ds, q, dk, scale);
         },
         Chunks::Short);
     backward_through(self.qkv, x, dqkv, dx);

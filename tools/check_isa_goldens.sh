@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The goldens hold across instruction sets (issue 17): builds strider for a
+# portable baseline other than the default x86-64-v3 and runs the golden
+# tests on it, with the matrix products dispatched as usual (AVX-512 where
+# this CPU has it) and forced to the build's own baseline.
+#   tools/check_isa_goldens.sh [x86-64-v2|x86-64-v4 ...]   (default: both)
+# Each build goes to build-isa-ARCH/ (about 10 minutes on 2 cores). Exit 1
+# when a golden fails; the report is build-isa-ARCH/golden_report/.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+archs=("$@")
+[[ ${#archs[@]} -gt 0 ]] || archs=(x86-64-v2 x86-64-v4)
+jobs="$(nproc 2>/dev/null || echo 2)"
+filter='Golden.*:GoldenShots.*:NeutralBody.*:Gemm*'
+status=0
+for arch in "${archs[@]}"; do
+  case "$arch" in x86-64-v2 | x86-64-v3 | x86-64-v4) ;; *) echo "check_isa_goldens: unknown arch '$arch' (expected x86-64-v2, -v3 or -v4)" >&2; exit 2 ;; esac
+  build="$root/build-isa-${arch#x86-64-}"
+  echo "== $arch: building into $build"
+  mkdir -p "$build"
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTRIDER_NATIVE=OFF -DSTRIDER_ARCH="$arch" >"$build/configure.log" 2>&1 ||
+    { tail -n 20 "$build/configure.log" >&2; exit 2; }
+  cmake --build "$build" -j "$jobs" --target strider strider_tests >"$build/build.log" 2>&1 ||
+    { grep -E "error" "$build/build.log" | head -n 20 >&2; exit 2; }
+  # The AVX-512 kernels must share no inline symbol with the rest: the linker
+  # keeps one body per weak symbol, and an AVX-512 one would run everywhere.
+  obj="$build/CMakeFiles/strider_nn.dir/src/nn/gemm_kernels_avx512.cpp.o"
+  shared="$(nm -C "$obj" | awk '$2 == "W" || $2 == "u"' | grep -v -e 'EigenAvx512::' -e 'strider::nn::avx512::' || true)"
+  if [[ -n "$shared" ]]; then
+    echo "check_isa_goldens: $obj has weak symbols outside its own namespaces:" >&2
+    echo "$shared" | head -n 10 >&2
+    status=1
+  fi
+  for isa in dispatched baseline; do
+    echo "== $arch, matrix products $isa"
+    if [[ $isa == baseline ]]; then export STRIDER_GEMM_ISA=baseline; else unset STRIDER_GEMM_ISA; fi
+    if (cd "$build" && ./tests/strider_tests --gtest_filter="$filter" >"$build/goldens-$isa.log" 2>&1); then
+      tail -n 1 "$build/goldens-$isa.log"
+    else
+      grep -E "FAILED|failing" "$build/goldens-$isa.log" | head -n 10
+      echo "check_isa_goldens: $arch ($isa) failed (log: $build/goldens-$isa.log)" >&2
+      status=1
+    fi
+  done
+done
+unset STRIDER_GEMM_ISA
+exit $status
