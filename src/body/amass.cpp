@@ -92,6 +92,9 @@ AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body)
   AmassMotion a;
   a.source_fps = rate[0];
   if (z.count("betas")) a.betas = z.at("betas").to_doubles(ctx + ": betas");
+  if (a.betas.size() > 300) fail(Where{ctx, 0, "betas"}, "expected at most 300 shape coefficients");
+  for (double b : a.betas)
+    if (!std::isfinite(b) || std::abs(b) > 10) fail(Where{ctx, 0, "betas"}, "expected shape coefficients in [-10, 10]");
 
   // Source frames in strider's world.
   const Eigen::Matrix3d C = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
@@ -147,12 +150,17 @@ void write_amass(const std::filesystem::path& path, const BodyModel& body, const
   write_npz(path, z, true);
 }
 
+std::vector<double> amass_betas_for(const BodyModel& body, const AmassMotion& a) {
+  if (a.betas.size() == size_t(body.shapes())) return a.betas;
+  return std::vector<double>(size_t(body.shapes()), 0.0);
+}
+
 JointMotion amass_joints(const BodyModel& body, const AmassMotion& a, const std::string& name) {
   JointMotion m;
   m.name = name;
   m.fps = 60;
   m.positions.resize(a.poses.size() * kJoints);
-  BodyShape s = shape_body(body, {});
+  BodyShape s = shape_body(body, amass_betas_for(body, a));
   PosedBody p;
   for (size_t f = 0; f < a.poses.size(); ++f) {
     pose_joints(body, s, a.poses[f], p);

@@ -8,8 +8,11 @@
 //   Z up → Y up: world' = C·world with C = rotation of −90° about X, so
 //   R_root' = C·R_root and the root translation follows
 //   60 fps: rotations slerped, translations lerped between source frames
-//   the joints come from the given body at β = 0: AMASS's betas live in the
-//   SMPL+H shape space, not in this body's, so they are read but not applied
+//   the file's betas shape the body only when there are as many as the
+//   body has shape directions (amass_betas_for): a file strider wrote for
+//   this body, or an AMASS file read with the SMPL+H body it was made for;
+//   AMASS's 16 (SMPL+H) or 10 (SMPL) against strider's 8 are read and not
+//   applied (β = 0)
 #pragma once
 #include <filesystem>
 #include <vector>
@@ -22,13 +25,16 @@ namespace strider {
 struct AmassMotion {
   double source_fps = 0;
   std::vector<BodyPose> poses;  // 60 fps, Y up; translation as BodyPose defines it
-  std::vector<double> betas;    // as stored (not applied)
+  std::vector<double> betas;    // as stored (applied only when they are the body's: amass_betas_for)
 };
 
 bool is_amass_npz(const std::filesystem::path& path);
 // `body` gives the rest joints the translation is expressed against.
 AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body);
-// The 21 joints of DESIGN.md for each frame (hand tips one hand length past the hand joint).
+// The file's betas if they are `body`'s (as many as its shape directions), else β = 0.
+std::vector<double> amass_betas_for(const BodyModel& body, const AmassMotion& motion);
+// The 21 joints of DESIGN.md for each frame (hand tips one hand length past
+// the hand joint), on `body` shaped by amass_betas_for.
 JointMotion amass_joints(const BodyModel& body, const AmassMotion& motion, const std::string& name);
 
 // Fitted SMPL parameters as AMASS lays them out, for tools that read AMASS

@@ -141,7 +141,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
         fitted.positions.resize(size_t(keep) * kJoints);
       }
       if (own) {
-        s.fit.betas.assign(size_t(body->shapes()), 0.0);  // the joints' shape: a file's betas are SMPL+H's (body/amass.h)
+        s.fit.betas = amass_betas_for(*body, *own);  // the joints' shape (body/amass.h)
         s.fit.poses = own->poses;
       } else {
         s.fit = fit_body(*body, fitted, true, spec.betas ? &betas : nullptr);

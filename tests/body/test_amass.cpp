@@ -61,6 +61,12 @@ TEST(Amass, BadFilesNameTheKey) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.npz: poses: expected shape (N, 72), (N, 156) or (N, 165)"), std::string::npos) << e.what();
   }
+  // Betas shape the body when they are its own: a NaN or an absurd one is refused by name.
+  z["poses"] = npy_float64(std::vector<double>(10 * 72, 0.0), {10, 72});
+  z["betas"] = npy_float64({0.5, std::nan(""), 0, 0, 0, 0, 0, 0}, {8});
+  write_npz(dir / "bad.npz", z);
+  EXPECT_NE(test::input_error_of([&] { read_amass(dir / "bad.npz", neutral()); }).find("bad.npz: betas: expected shape coefficients in [-10, 10]"),
+            std::string::npos);
 }
 
 // The CLI reads AMASS wherever it reads a clip: features and view (issue 16:
@@ -151,6 +157,20 @@ TEST(Amass, WrittenPosesReadBackExactly) {
   const Eigen::Matrix3d r0 = Eigen::AngleAxisd(Eigen::Vector3d(root[0], root[1], root[2]).norm(),
                                                Eigen::Vector3d(root[0], root[1], root[2]).normalized()).toRotationMatrix();
   EXPECT_GT((r0 * Eigen::Vector3d::UnitY()).z(), 0.9);
+
+  // Two betas for a body of eight shape directions are another body's: not applied.
+  EXPECT_EQ(amass_betas_for(b, a), std::vector<double>(size_t(b.shapes()), 0.0));
+  // As many as the body has are its own: the joints come from that shape.
+  std::vector<double> own(size_t(b.shapes()), 0.0);
+  own[0] = 1.5;
+  strider::write_amass(dir / "shaped_poses.npz", b, poses, own, 60);
+  const AmassMotion shaped = read_amass(dir / "shaped_poses.npz", b);
+  EXPECT_EQ(amass_betas_for(b, shaped), own);
+  const JointMotion plain = amass_joints(b, a, "plain"), tall = amass_joints(b, shaped, "tall");
+  EXPECT_GT(glm::length(tall.at(0, kHead) - plain.at(0, kHead)), 0.01) << "the file's shape is applied";
+  PosedBody posed;
+  pose_joints(b, shape_body(b, own), poses[0], posed);
+  EXPECT_LT(glm::length(tall.at(0, kLKnee) - Vec3(posed.joints[kLKneeS].x(), posed.joints[kLKneeS].y(), posed.joints[kLKneeS].z())), 1e-9);
 
   std::string out;
   ASSERT_EQ(test::run_strider("export " + (dir / "mine_poses.npz").string() + " -o " + (dir / "again_poses.npz").string(), &out), 0) << out;

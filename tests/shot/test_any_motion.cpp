@@ -62,6 +62,7 @@ TEST(AnyMotion, AmassSubjectsArePosedFromTheirOwnParameters) {
   const PreparedSubjects kept = prepare_subjects(shot, default_shot_paths());
   EXPECT_EQ(kept.subjects[0].fit.poses.size(), own.poses.size());
   EXPECT_EQ(first_difference(kept.subjects[0]), 0.0) << "posed from the file";
+  EXPECT_EQ(kept.subjects[0].fit.betas, own.betas) << "a file strider wrote for this body keeps its shape";
   shot.subjects[0].lock_feet = true, shot.subjects[0].lock_feet_given = true;
   const PreparedSubjects refit = prepare_subjects(shot, default_shot_paths());
   EXPECT_GT(first_difference(refit.subjects[0]), 1e-3) << "lock_feet = true refits the body to the locked joints";
