@@ -17,8 +17,6 @@ namespace strider {
 
 namespace {
 
-bool is_layout_file(const std::string& layout) { return layout.size() > 5 && to_lower(layout.substr(layout.size() - 5)) == ".toml"; }
-
 struct MdmSample {
   std::string text;   // its prompt
   size_t frames = 0;  // its valid frames (0: all)
@@ -93,7 +91,7 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
 
   JointLayout from_file;
   const JointLayout* layout = nullptr;
-  if (is_layout_file(o.layout)) {
+  if (is_joint_layout_file(o.layout)) {
     from_file = read_joint_layout(o.layout);
     layout = &from_file;
   } else if (!o.layout.empty()) {
@@ -116,7 +114,7 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
     const size_t i = offset + t * ts + size_t(j) * js;
     return Vec3(v[i], v[i + ks], v[i + 2 * ks]);
   };
-  // One of the 21 in file coordinates (a derived toe: its ankle, for the up and unit checks).
+  // One of the 21 in file coordinates (the up and unit checks never ask for a derived toe).
   auto blend = [&](size_t t, JointBlend b) {
     if (b.a == kDerivedToe) return Vec3(0.0);
     return at(t, b.a) + b.at * (at(t, b.b) - at(t, b.a));

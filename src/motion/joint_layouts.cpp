@@ -118,6 +118,10 @@ const JointLayout* find_joint_layout(const std::string& name) {
   return nullptr;
 }
 
+bool is_joint_layout_file(const std::string& layout) {
+  return layout.size() > 5 && to_lower(layout.substr(layout.size() - 5)) == ".toml";
+}
+
 std::string joint_layout_list() {
   std::string names;
   for (const JointLayout& l : joint_layouts()) names += (names.empty() ? "" : ", ") + l.name + " (" + std::to_string(l.joints) + ")";

@@ -45,6 +45,8 @@ struct JointLayout {
 const std::vector<JointLayout>& joint_layouts();
 // By name; null when unknown.
 const JointLayout* find_joint_layout(const std::string& name);
+// Whether a layout option names a TOML layout file (ends in .toml, any case) rather than a built-in layout.
+bool is_joint_layout_file(const std::string& layout);
 // "cmu21 (21), smpl22 (22), ...": for messages.
 std::string joint_layout_list();
 

@@ -5,8 +5,14 @@
 
 namespace strider::nn {
 
-extern const GemmKernels<float> kGemmBaselineF, kGemmAvx512F;
-extern const GemmKernels<double> kGemmBaselineD, kGemmAvx512D;
+namespace baseline {
+extern const GemmKernels<float> kGemmF;
+extern const GemmKernels<double> kGemmD;
+}  // namespace baseline
+namespace avx512 {
+extern const GemmKernels<float> kGemmF;
+extern const GemmKernels<double> kGemmD;
+}  // namespace avx512
 
 namespace {
 
@@ -30,25 +36,25 @@ const GemmKernels<T>& choose(const GemmKernels<T>& baseline, const GemmKernels<T
 
 template <>
 const GemmKernels<float>& gemm_kernels<float>() {
-  static const GemmKernels<float>& k = choose(kGemmBaselineF, kGemmAvx512F);
+  static const GemmKernels<float>& k = choose(baseline::kGemmF, avx512::kGemmF);
   return k;
 }
 template <>
 const GemmKernels<double>& gemm_kernels<double>() {
-  static const GemmKernels<double>& k = choose(kGemmBaselineD, kGemmAvx512D);
+  static const GemmKernels<double>& k = choose(baseline::kGemmD, avx512::kGemmD);
   return k;
 }
 
 template <>
 const GemmKernels<float>* gemm_kernels_for<float>(const char* isa) {
-  if (std::strcmp(isa, "baseline") == 0) return &kGemmBaselineF;
-  if (std::strcmp(isa, "avx512") == 0 && cpu_has_avx512()) return &kGemmAvx512F;
+  if (std::strcmp(isa, "baseline") == 0) return &baseline::kGemmF;
+  if (std::strcmp(isa, "avx512") == 0 && cpu_has_avx512()) return &avx512::kGemmF;
   return nullptr;
 }
 template <>
 const GemmKernels<double>* gemm_kernels_for<double>(const char* isa) {
-  if (std::strcmp(isa, "baseline") == 0) return &kGemmBaselineD;
-  if (std::strcmp(isa, "avx512") == 0 && cpu_has_avx512()) return &kGemmAvx512D;
+  if (std::strcmp(isa, "baseline") == 0) return &baseline::kGemmD;
+  if (std::strcmp(isa, "avx512") == 0 && cpu_has_avx512()) return &avx512::kGemmD;
   return nullptr;
 }
 

@@ -3,11 +3,5 @@
 // has AVX-512 F, BW, DQ and VL (gemm_dispatch.cpp).
 #define Eigen EigenAvx512
 #define STRIDER_GEMM_ISA_NAMESPACE avx512
+#define STRIDER_GEMM_ISA_NAME "avx512"
 #include "nn/gemm_kernels_impl.h"
-
-namespace strider::nn {
-extern const GemmKernels<float> kGemmAvx512F;
-extern const GemmKernels<double> kGemmAvx512D;
-const GemmKernels<float> kGemmAvx512F = avx512::kernels<float>("avx512");
-const GemmKernels<double> kGemmAvx512D = avx512::kernels<double>("avx512");
-}  // namespace strider::nn

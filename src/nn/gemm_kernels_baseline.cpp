@@ -2,11 +2,5 @@
 // or STRIDER_NATIVE says otherwise).
 #define Eigen EigenBaseline
 #define STRIDER_GEMM_ISA_NAMESPACE baseline
+#define STRIDER_GEMM_ISA_NAME "baseline"
 #include "nn/gemm_kernels_impl.h"
-
-namespace strider::nn {
-extern const GemmKernels<float> kGemmBaselineF;
-extern const GemmKernels<double> kGemmBaselineD;
-const GemmKernels<float> kGemmBaselineF = baseline::kernels<float>("baseline");
-const GemmKernels<double> kGemmBaselineD = baseline::kernels<double>("baseline");
-}  // namespace strider::nn

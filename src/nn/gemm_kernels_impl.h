@@ -29,9 +29,10 @@ void tn_add(const T* a, long lda, const T* b, long ldb, T* c, long ldc, long n, 
   Out<T>(c, n, m, Eigen::OuterStride<>(ldc)).noalias() += (In<T>(a, k, n, Eigen::OuterStride<>(lda)).transpose() * In<T>(b, k, m, Eigen::OuterStride<>(ldb))) * alpha;
 }
 
-template <typename T>
-constexpr GemmKernels<T> kernels(const char* isa) {
-  return {isa, &nt<T>, &nn<T>, &tn_add<T>};
-}
+// This ISA's tables, named by its namespace (gemm_dispatch.cpp picks one).
+extern const GemmKernels<float> kGemmF;
+extern const GemmKernels<double> kGemmD;
+const GemmKernels<float> kGemmF = {STRIDER_GEMM_ISA_NAME, &nt<float>, &nn<float>, &tn_add<float>};
+const GemmKernels<double> kGemmD = {STRIDER_GEMM_ISA_NAME, &nt<double>, &nn<double>, &tn_add<double>};
 
 }  // namespace strider::nn::STRIDER_GEMM_ISA_NAMESPACE

@@ -154,7 +154,7 @@ SubjectSpec read_subject(const Ctx& c, const toml::table& t, const std::string& 
     if (t.get(key) && !shows_clip(s.kind)) c.error(*t.get(key), part + "." + key, "only truth and motion subjects read joint arrays");
   if (t.get("layout")) {
     s.layout = c.text(t, part, "layout", "");
-    if (s.layout.size() > 5 && s.layout.substr(s.layout.size() - 5) == ".toml") {
+    if (is_joint_layout_file(s.layout)) {
       s.layout = c.resolve(s.layout).string();
       std::error_code ec;
       if (!std::filesystem::is_regular_file(s.layout, ec)) c.error(*t.get("layout"), part + ".layout", "no such layout file: " + s.layout);
@@ -277,9 +277,8 @@ ShotSpec read_shot(const std::filesystem::path& path, const ShotOverrides& ov) {
       s.file = shot.replay_clip;
     }
     if (!s.file.empty() && std::find(shot.inputs.begin(), shot.inputs.end(), s.file) == shot.inputs.end()) shot.inputs.push_back(s.file);
-    if (const std::filesystem::path layout = s.layout; layout.extension() == ".toml" &&
-                                                       std::find(shot.inputs.begin(), shot.inputs.end(), layout) == shot.inputs.end())
-      shot.inputs.push_back(layout);
+    if (is_joint_layout_file(s.layout) && std::find(shot.inputs.begin(), shot.inputs.end(), s.layout) == shot.inputs.end())
+      shot.inputs.push_back(s.layout);
   }
 
   const toml::table& lt = table("layout");
