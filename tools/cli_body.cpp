@@ -67,8 +67,9 @@ std::function<bool()> add_body_commands(CLI::App& app) {
       BodyModel b = read_body_npz(a->file);
       TriangleMesh m{b.v_template, b.faces};
       Eigen::Vector3d lo = b.v_template.colwise().minCoeff(), hi = b.v_template.colwise().maxCoeff();
-      std::printf("%s: %d vertices, %d faces, %d shapes%s, pose correctives: %s\n", a->file.c_str(), b.vertices(), int(b.faces.rows()),
-                  b.shapes(), b.shape_names.empty() ? "" : " (named)", b.posedirs.size() ? "yes" : "no");
+      std::printf("%s: %s layout, %d joints, %d vertices, %d faces, %d shapes%s, pose correctives: %s\n", a->file.c_str(),
+                  b.layout().name.c_str(), b.joints(), b.vertices(), int(b.faces.rows()), b.shapes(),
+                  b.shape_names.empty() ? "" : " (named)", b.posedirs.size() ? "yes" : "no");
       std::printf("extent: x %.3f..%.3f, y %.3f..%.3f, z %.3f..%.3f m; watertight: %s; volume %.4f m³\n", lo.x(), hi.x(), lo.y(), hi.y(),
                   lo.z(), hi.z(), is_watertight(m) ? "yes" : "no", signed_volume(m));
       for (size_t i = 0; i < b.shape_names.size(); ++i) std::printf("  β%zu %s\n", i, b.shape_names[i].c_str());

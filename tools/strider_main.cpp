@@ -156,10 +156,10 @@ int main(int argc, char** argv) {
   add_motion_args(export_cmd, export_args);
   export_cmd
       ->add_option("-o,--out", export_out,
-                   "output .glb (Blender: File > Import > glTF 2.0) or .npz (AMASS layout: poses (N, 72), trans, betas, mocap_framerate; Z up)")
+                   "output .glb (Blender: File > Import > glTF 2.0) or .npz (AMASS layout: poses (N, 3J: 72 for strider's body, 156 for SMPL+H), trans, betas, mocap_framerate; Z up)")
       ->check(output_extension({".glb", ".npz"}))
       ->required();
-  export_cmd->add_option("--body", export_body, "body .npz")->default_val(export_body);
+  export_cmd->add_option("--body", export_body, "body .npz: strider's, or your SMPL, SMPL+H or SMPL-X model (an AMASS file keeps its shape on its own family's body)")->default_val(export_body);
   export_cmd->add_flag("--no-lock-feet", export_raw, "fit the joints as they are, without foot locking");
 
   auto run_model_command = cli::add_model_commands(app, argc, argv);
@@ -222,25 +222,38 @@ int main(int argc, char** argv) {
                std::to_string(r.seconds).substr(0, 5) + " s (Embree ISA " + embree_isa() + ")");
     } else if (*export_cmd) {
       BodyModel body = read_body_npz(export_body);
-      JointMotion m = load_any_motion(export_args);
-      if (!export_raw) lock_feet(m, detect_contacts(m));
-      BodyFit fit = fit_body(body, m);
+      JointMotion m;
+      BodyFit fit;
+      const bool own_pose = is_amass_npz(export_args.clip);
+      if (own_pose) {
+        // SMPL parameters keep their own pose (and shape, on their own body): no refit.
+        AmassMotion a = read_amass(export_args.clip, body);
+        m = amass_joints(body, a, std::filesystem::path(export_args.clip).stem().string());
+        fit.betas = amass_betas_for(body, a);
+        fit.poses = std::move(a.poses);
+      } else {
+        m = load_any_motion(export_args);
+        if (!export_raw) lock_feet(m, detect_contacts(m));
+        fit = fit_body(body, m);
+      }
+      char how[160];
+      if (own_pose)
+        std::snprintf(how, sizeof how, "posed from the file's SMPL parameters (%s body, %s)", body.layout().name.c_str(),
+                      fit.betas == std::vector<double>(fit.betas.size(), 0.0) ? "mean shape" : "the file's shape");
+      else
+        std::snprintf(how, sizeof how, "fit error mean %.1f mm, max %.1f mm; planted soles put on the floor (moved at most %.1f mm)",
+                      fit.mean_error_m * 1000, fit.max_error_m * 1000, fit.floor_shift_max_m * 1000);
+      char buf[512];
       if (to_lower(std::filesystem::path(export_out).extension().string()) == ".npz") {
         write_amass(export_out, body, fit.poses, fit.betas, m.fps);
-        char buf[256];
-        std::snprintf(buf, sizeof buf,
-                      "wrote %s: SMPL parameters in AMASS's layout, %zu frames at %g fps, Z up; fit error mean %.1f mm, max %.1f mm",
-                      export_out.c_str(), fit.poses.size(), m.fps, fit.mean_error_m * 1000, fit.max_error_m * 1000);
+        std::snprintf(buf, sizeof buf, "wrote %s: SMPL parameters in AMASS's layout, (%zu, %d) poses at %g fps, Z up; %s", export_out.c_str(),
+                      fit.poses.size(), 3 * body.joints(), m.fps, how);
         log_info(buf);
         return 0;
       }
       GltfExportInfo info = write_body_glb(export_out, body, fit, m.fps, m.name.empty() ? "strider" : m.name);
-      char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "wrote %s: %d vertices, %d joints, %d frames (%.1f s); fit error mean %.1f mm, max %.1f mm; planted soles put on "
-                    "the floor (moved at most %.1f mm)",
-                    export_out.c_str(), info.vertices, info.joints, info.frames, info.seconds, fit.mean_error_m * 1000,
-                    fit.max_error_m * 1000, fit.floor_shift_max_m * 1000);
+      std::snprintf(buf, sizeof buf, "wrote %s: %d vertices, %d joints, %d frames (%.1f s); %s", export_out.c_str(), info.vertices,
+                    info.joints, info.frames, info.seconds, how);
       log_info(buf);
     } else if (*feat_cmd) {
       JointMotion m = load_any_motion(feat_args);

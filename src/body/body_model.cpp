@@ -7,13 +7,6 @@
 
 namespace strider {
 
-const std::array<int, kSmplJoints> kSmplParents = {-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8,
-                                                   9, 9, 9, 12, 13, 14, 16, 17, 18, 19, 20, 21};
-const std::array<const char*, kSmplJoints> kSmplJointNames = {
-    "pelvis", "l_hip",   "r_hip",   "spine1", "l_knee",     "r_knee",     "spine2",  "l_ankle",
-    "r_ankle", "spine3", "l_foot",  "r_foot", "neck",       "l_collar",   "r_collar", "head",
-    "l_shoulder", "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist", "l_hand", "r_hand"};
-
 namespace {
 
 const NpyArray& need(const NpzArchive& z, const std::string& key, const std::string& ctx) {
@@ -69,28 +62,48 @@ BodyModel read_body_npz(const std::filesystem::path& path) {
     b.faces.data()[i] = int(fv[i]);
   }
 
-  b.weights = matrix(values(need(z, "weights", ctx), "weights", ctx, {V, size_t(kSmplJoints)}), Eigen::Index(V), kSmplJoints);
-  for (Eigen::Index v = 0; v < b.weights.rows(); ++v)
-    if (std::abs(b.weights.row(v).sum() - 1.0) > 1e-3)
-      fail(Where{ctx, 0, "weights"}, "the weights of vertex " + std::to_string(v) + " sum to " + std::to_string(b.weights.row(v).sum()) + ", not 1");
-  b.j_regressor = matrix(values(need(z, "J_regressor", ctx), "J_regressor", ctx, {size_t(kSmplJoints), V}), kSmplJoints, Eigen::Index(V));
-
-  const NpyArray& sd = need(z, "shapedirs", ctx);
-  if (sd.shape.size() != 3 || sd.shape[0] != V || sd.shape[1] != 3) fail(Where{ctx, 0, "shapedirs"}, "expected shape (V, 3, B)");
-  const size_t B = sd.shape[2];
-  b.shapedirs = matrix(values(sd, "shapedirs", ctx, {V, 3, B}), Eigen::Index(3 * V), Eigen::Index(B));
-
-  if (auto it = z.find("posedirs"); it != z.end())
-    b.posedirs = matrix(values(it->second, "posedirs", ctx, {V, 3, 207}), Eigen::Index(3 * V), 207);
-
-  std::vector<double> kt = values(need(z, "kintree_table", ctx), "kintree_table", ctx, {2, size_t(kSmplJoints)});
-  for (int j = 0; j < kSmplJoints; ++j) {
+  // The joint count decides the layout: the kintree names it, the weights
+  // and the regressor must agree.
+  const NpyArray& kt_array = need(z, "kintree_table", ctx);
+  const int J = kt_array.shape.size() == 2 && kt_array.shape[0] == 2 ? int(kt_array.shape[1]) : 0;
+  const BodyLayout* layout = body_layout_with_joints(J);
+  if (!layout) fail(Where{ctx, 0, "kintree_table"}, "expected shape (2, J) with J = " + body_layout_joint_counts());
+  b.family = layout->family;
+  std::vector<double> kt = values(kt_array, "kintree_table", ctx, {2, size_t(J)});
+  b.parents.assign(size_t(J), -1);
+  for (int j = 0; j < J; ++j) {
     double p = kt[size_t(j)];
     int parent = (p < 0 || p >= 4294967295.0 - 0.5) ? -1 : int(p);
     if ((j == 0) != (parent < 0) || parent >= j)
       fail(Where{ctx, 0, "kintree_table"}, "joint " + std::to_string(j) + " has parent " + std::to_string(p) +
                                                " (expected the root first and every parent before its child)");
+    if (J != kSmplJoints && parent != layout->parents[size_t(j)])
+      fail(Where{ctx, 0, "kintree_table"}, "joint " + std::to_string(j) + " (" + layout->names[size_t(j)] + ") has parent " +
+                                               std::to_string(parent) + ", " + layout->name + "'s is " +
+                                               std::to_string(layout->parents[size_t(j)]));
     b.parents[size_t(j)] = parent;
+  }
+
+  b.weights = matrix(values(need(z, "weights", ctx), "weights", ctx, {V, size_t(J)}), Eigen::Index(V), J);
+  for (Eigen::Index v = 0; v < b.weights.rows(); ++v)
+    if (std::abs(b.weights.row(v).sum() - 1.0) > 1e-3)
+      fail(Where{ctx, 0, "weights"}, "the weights of vertex " + std::to_string(v) + " sum to " + std::to_string(b.weights.row(v).sum()) + ", not 1");
+  b.j_regressor = matrix(values(need(z, "J_regressor", ctx), "J_regressor", ctx, {size_t(J), V}), J, Eigen::Index(V));
+
+  const NpyArray& sd = need(z, "shapedirs", ctx);
+  if (sd.shape.size() != 3 || sd.shape[0] != V || sd.shape[1] != 3) fail(Where{ctx, 0, "shapedirs"}, "expected shape (V, 3, B)");
+  const size_t stored = sd.shape[2];
+  // SMPL-X keeps its expressions after its shapes (smplx's convention:
+  // 300 + 100, or 10 + 10 in older files); only the shapes are read.
+  const size_t B = b.family != BodyFamily::SmplX ? stored : stored >= 400 ? 300 : std::min<size_t>(stored, 10);
+  {
+    const MatrixXdR all = matrix(values(sd, "shapedirs", ctx, {V, 3, stored}), Eigen::Index(3 * V), Eigen::Index(stored));
+    b.shapedirs = all.leftCols(Eigen::Index(B));
+  }
+
+  if (auto it = z.find("posedirs"); it != z.end()) {
+    const size_t P = 9 * size_t(J - 1);
+    b.posedirs = matrix(values(it->second, "posedirs", ctx, {V, 3, P}), Eigen::Index(3 * V), Eigen::Index(P));
   }
   if (auto it = z.find("shape_names"); it != z.end()) {
     std::string names = it->second.to_string(ctx + ": shape_names");
@@ -112,16 +125,17 @@ void write_body_npz(const std::filesystem::path& path, const BodyModel& b, bool 
   NpzArchive z;
   z["v_template"] = npy_float64(doubles(b.v_template), {V, 3});
   z["f"] = npy_int32(std::vector<int32_t>(b.faces.data(), b.faces.data() + b.faces.size()), {size_t(b.faces.rows()), 3});
-  z["weights"] = npy_float64(doubles(b.weights), {V, size_t(kSmplJoints)});
-  z["J_regressor"] = npy_float64(doubles(b.j_regressor), {size_t(kSmplJoints), V});
+  const size_t J = size_t(b.joints());
+  z["weights"] = npy_float64(doubles(b.weights), {V, J});
+  z["J_regressor"] = npy_float64(doubles(b.j_regressor), {J, V});
   z["shapedirs"] = npy_float64(doubles(b.shapedirs), {V, 3, B});
-  if (b.posedirs.size()) z["posedirs"] = npy_float64(doubles(b.posedirs), {V, 3, 207});
-  std::vector<int32_t> kt(2 * kSmplJoints);
-  for (int j = 0; j < kSmplJoints; ++j) {
-    kt[size_t(j)] = b.parents[size_t(j)];
-    kt[size_t(kSmplJoints + j)] = j;
+  if (b.posedirs.size()) z["posedirs"] = npy_float64(doubles(b.posedirs), {V, 3, 9 * (J - 1)});
+  std::vector<int32_t> kt(2 * J);
+  for (size_t j = 0; j < J; ++j) {
+    kt[j] = b.parents[j];
+    kt[J + j] = int32_t(j);
   }
-  z["kintree_table"] = npy_int32(kt, {2, size_t(kSmplJoints)});
+  z["kintree_table"] = npy_int32(kt, {2, J});
   if (!b.shape_names.empty()) {
     std::string names;
     for (auto& n : b.shape_names) names += (names.empty() ? "" : ",") + n;

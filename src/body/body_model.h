@@ -1,26 +1,31 @@
 // The SMPL-style body model (DESIGN.md "Body .npz keys"), in the official
 // SMPL layout so one loader reads strider's generated body and a user's own
-// licensed SMPL_NEUTRAL.npz (smpl/README.md tells how to convert the pickle):
+// licensed SMPL, SMPL+H or SMPL-X .npz (smpl/README.md tells how to convert
+// the pickle). J joints: 24 (SMPL), 52 (SMPL+H) or 55 (SMPL-X), in the
+// order and with the parents of body/body_layouts.h:
 //   v_template  (V, 3)        rest-pose vertices, metres, Y up, facing +Z
 //   f           (F, 3)        triangles, counter-clockwise seen from outside
-//   weights     (V, 24)       linear blend skinning weights, rows sum to 1
-//   J_regressor (24, V)       joints = J_regressor · vertices (dense)
-//   shapedirs   (V, 3, B)     linear shape displacement per unit β
-//   posedirs    (V, 3, 207)   optional pose correctives (23 joints × 9 of R − I)
-//   kintree_table (2, 24)     row 0 parents (root: -1, or 4294967295 as SMPL
-//                             writes it), row 1 the joint ids 0..23
-// Joint order and parents are SMPL's (DESIGN.md).
+//   weights     (V, J)        linear blend skinning weights, rows sum to 1
+//   J_regressor (J, V)        joints = J_regressor · vertices (dense)
+//   shapedirs   (V, 3, B)     linear shape displacement per unit β (SMPL-X:
+//                             its first 300 when it has 400, the last 100
+//                             being expressions, else its first 10)
+//   posedirs    (V, 3, 9(J−1)) optional pose correctives (9 of R − I per joint but the root)
+//   kintree_table (2, J)      row 0 parents (root: -1, or 4294967295 as SMPL
+//                             writes it), row 1 the joint ids 0..J−1
+// Other keys (SMPL+H's priors, SMPL-X's landmarks) are read past.
 #pragma once
 #include <Eigen/Core>
 #include <array>
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "body/body_layouts.h"
 
 namespace strider {
 
 constexpr int kSmplJoints = 24;
-extern const std::array<int, kSmplJoints> kSmplParents;
-extern const std::array<const char*, kSmplJoints> kSmplJointNames;
 
 enum SmplJoint {
   kPelvis = 0, kLHipS, kRHipS, kSpine1, kLKneeS, kRKneeS, kSpine2, kLAnkleS, kRAnkleS, kSpine3, kLFoot, kRFoot,
@@ -32,16 +37,19 @@ using MatrixXdR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 struct BodyModel {
   MatrixXdR v_template;                                      // (V, 3)
   Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> faces;  // (F, 3)
-  MatrixXdR weights;                                         // (V, 24)
-  MatrixXdR j_regressor;                                     // (24, V)
+  MatrixXdR weights;                                         // (V, J)
+  MatrixXdR j_regressor;                                     // (J, V)
   MatrixXdR shapedirs;                                       // (3V, B): row 3v + axis
-  MatrixXdR posedirs;                                        // (3V, 207) or empty
-  std::array<int, kSmplJoints> parents = kSmplParents;
+  MatrixXdR posedirs;                                        // (3V, 9(J−1)) or empty
+  BodyFamily family = BodyFamily::Smpl;
+  std::vector<int> parents = body_layout(BodyFamily::Smpl).parents;
   std::vector<std::string> shape_names;                      // optional, one per β (ours has them)
   std::string source;
 
   int vertices() const { return int(v_template.rows()); }
   int shapes() const { return int(shapedirs.cols()); }
+  int joints() const { return int(parents.size()); }
+  const BodyLayout& layout() const { return body_layout(family); }
 };
 
 // smpl/strider_neutral.npz under the working folder, else the one in the

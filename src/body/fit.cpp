@@ -6,7 +6,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "body/smpl_core.h"
 #include "body/sole_contact.h"
+#include "core/check.h"
 #include "core/error.h"
 
 namespace strider {
@@ -15,10 +17,10 @@ const std::array<int, kJoints> kSmplOf21 = {kPelvis, kLHipS, kLKneeS, kLAnkleS, 
                                             kRAnkleS, kRFoot, kSpine1, kSpine3, kNeckS, kHeadS, kLShoulderS,
                                             kLElbowS, kLWristS, -1, kRShoulderS, kRElbowS, kRWristS, -1};
 
-Eigen::Vector3d joint21_of(const PosedBody& p, int t) {
+Eigen::Vector3d joint21_of(const BodyModel& b, const PosedBody& p, int t) {
   const int j = kSmplOf21[size_t(t)];
   if (j >= 0) return p.joints[size_t(j)];
-  const int hand = t == kLHandTip ? kLHand : kRHand, wrist = t == kLHandTip ? kLWristS : kRWristS;
+  const int hand = b.layout().hand[t == kLHandTip ? 0 : 1], wrist = t == kLHandTip ? kLWristS : kRWristS;
   return p.joints[size_t(hand)] + (p.joints[size_t(hand)] - p.joints[size_t(wrist)]);
 }
 
@@ -63,6 +65,7 @@ M3 frame_of(const V3& x_hint, const V3& y) {
 }  // namespace
 
 std::vector<double> fit_shape(const BodyModel& b, const JointMotion& m) {
+  STRIDER_CHECK(b.joints() == kSmplJoints, "fit_shape takes a 24-joint body (smpl_core)");
   const int B = b.shapes();
   if (B == 0 || m.frames() == 0) return {};
   // Joints are linear in β: J(β) = J0 + D·β.
@@ -134,6 +137,7 @@ M3 twist_to_bend_plane(const M3& G, const V3& rest_hinge, const V3& bone, const 
 }
 
 BodyPose fit_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, int frame) {
+  STRIDER_CHECK(b.joints() == kSmplJoints, "fit_pose takes a 24-joint body (smpl_core)");
   BodyPose pose;
   std::array<M3, kSmplJoints> G;
   auto T = [&](int j) { return target(m, frame, j); };
@@ -289,10 +293,10 @@ void smooth_poses(std::vector<BodyPose>& poses, double sigma) {
   std::vector<double> w(static_cast<size_t>(2 * radius + 1));
   for (int d = -radius; d <= radius; ++d) w[size_t(d + radius)] = std::exp(-0.5 * d * d / (sigma * sigma));
   const std::vector<BodyPose> in = poses;
-  for (int j = 0; j < kSmplJoints; ++j) {
+  for (size_t j = 0; j < in[0].rotations.size(); ++j) {
     std::vector<Eigen::Quaterniond> q(static_cast<size_t>(n));
     for (int f = 0; f < n; ++f) {
-      q[size_t(f)] = Eigen::Quaterniond(in[size_t(f)].rotations[size_t(j)]);
+      q[size_t(f)] = Eigen::Quaterniond(in[size_t(f)].rotations[j]);
       if (f > 0 && q[size_t(f)].dot(q[size_t(f - 1)]) < 0) q[size_t(f)].coeffs() *= -1;
     }
     for (int f = 0; f < n; ++f) {
@@ -300,7 +304,7 @@ void smooth_poses(std::vector<BodyPose>& poses, double sigma) {
       for (int d = -radius; d <= radius; ++d) sum += w[size_t(d + radius)] * q[size_t(std::clamp(f + d, 0, n - 1))].coeffs();
       Eigen::Quaterniond r;
       r.coeffs() = sum.normalized();
-      poses[size_t(f)].rotations[size_t(j)] = r.toRotationMatrix();
+      poses[size_t(f)].rotations[j] = r.toRotationMatrix();
     }
   }
   for (int f = 0; f < n; ++f) {
@@ -316,6 +320,11 @@ void smooth_poses(std::vector<BodyPose>& poses, double sigma) {
 
 BodyFit fit_body(const BodyModel& b, const JointMotion& m, bool markers, const std::vector<double>* fixed_betas,
                  const FitOptions& options) {
+  if (b.joints() != kSmplJoints) {  // a SMPL+H or SMPL-X body: fit the SMPL body inside it
+    BodyFit fit = fit_body(smpl_core(b), m, markers, fixed_betas, options);
+    for (BodyPose& p : fit.poses) p = pose_from_core(b, p);
+    return fit;
+  }
   BodyFit fit;
   fit.betas = fixed_betas ? *fixed_betas : fit_shape(b, m);
   BodyShape s = shape_body(b, fit.betas);

@@ -27,8 +27,13 @@ namespace strider {
 // For each of the 21 joints, the SMPL joint that stands for it (hand tips: -1).
 extern const std::array<int, kJoints> kSmplOf21;
 // Where a posed body puts one of the 21 joints: its SMPL joint, or for a hand
-// tip one hand length (wrist to hand joint) past the hand joint.
-Eigen::Vector3d joint21_of(const PosedBody& posed, int joint21);
+// tip one hand length (wrist to hand joint) past the hand joint (SMPL+H's
+// and SMPL-X's: the middle finger's first joint, body/body_layouts.h).
+Eigen::Vector3d joint21_of(const BodyModel& body, const PosedBody& posed, int joint21);
+
+// fit_shape, fit_pose and refine_pose take a 24-joint body; fit_body takes
+// any, and fits a SMPL+H or SMPL-X body as the SMPL body inside it
+// (body/smpl_core.h), its extra joints unrotated.
 
 std::vector<double> fit_shape(const BodyModel& body, const JointMotion& motion);
 BodyPose fit_pose(const BodyModel& body, const BodyShape& shape, const JointMotion& motion, int frame);

@@ -151,9 +151,9 @@ BodyModel generate_neutral_body(const NeutralBodyOptions& o) {
   std::array<std::vector<int>, kSmplJoints> family;
   for (int i = 0; i < kSmplJoints; ++i) {
     family[size_t(i)].push_back(i);
-    if (kSmplParents[size_t(i)] >= 0) family[size_t(i)].push_back(kSmplParents[size_t(i)]);
+    if (body_layout(BodyFamily::Smpl).parents[size_t(i)] >= 0) family[size_t(i)].push_back(body_layout(BodyFamily::Smpl).parents[size_t(i)]);
     for (int c = 0; c < kSmplJoints; ++c)
-      if (kSmplParents[size_t(c)] == i) family[size_t(i)].push_back(c);
+      if (body_layout(BodyFamily::Smpl).parents[size_t(c)] == i) family[size_t(i)].push_back(c);
   }
   b.weights = MatrixXdR::Zero(V, kSmplJoints);
   std::vector<int> owner(static_cast<size_t>(V));
@@ -193,7 +193,7 @@ BodyModel generate_neutral_body(const NeutralBodyOptions& o) {
     }
     std::sort(near.begin(), near.end());
     if (near.size() > 60) near.resize(60);
-    if (near.size() < 8) fail(Where{"", 0, "joint regressor"}, std::string("too few vertices near ") + kSmplJointNames[size_t(i)]);
+    if (near.size() < 8) fail(Where{"", 0, "joint regressor"}, std::string("too few vertices near ") + body_layout(BodyFamily::Smpl).names[size_t(i)]);
     const int n = int(near.size());
     double scale = 0;
     for (auto& [d, v] : near) scale += d / n;

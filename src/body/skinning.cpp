@@ -1,5 +1,6 @@
 #include "body/skinning.h"
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
@@ -21,12 +22,17 @@ BodyShape shape_body(const BodyModel& b, const std::vector<double>& betas) {
     s.vertices += Eigen::Map<const MatrixXdR>(d.data(), b.vertices(), 3);
   }
   MatrixXdR j = b.j_regressor * s.vertices;
-  for (int k = 0; k < kSmplJoints; ++k) s.joints[size_t(k)] = j.row(k).transpose();
+  s.joints.resize(size_t(b.joints()));
+  for (int k = 0; k < b.joints(); ++k) s.joints[size_t(k)] = j.row(k).transpose();
   return s;
 }
 
 void pose_joints(const BodyModel& b, const BodyShape& s, const BodyPose& p, PosedBody& out) {
-  for (int j = 0; j < kSmplJoints; ++j) {
+  const int J = b.joints();
+  STRIDER_CHECK(int(p.rotations.size()) == J && int(s.joints.size()) == J, "a pose and shape of the body's joints");
+  out.joints.resize(size_t(J));
+  out.global_rotations.resize(size_t(J));
+  for (int j = 0; j < J; ++j) {
     const int parent = b.parents[size_t(j)];
     if (parent < 0) {
       out.global_rotations[size_t(j)] = p.rotations[size_t(j)];
@@ -42,17 +48,18 @@ void pose_joints(const BodyModel& b, const BodyShape& s, const BodyPose& p, Pose
 void pose_body(const BodyModel& b, const BodyShape& s, const BodyPose& p, PosedBody& out) {
   pose_joints(b, s, p, out);
   // A_j maps a rest-pose point to its posed place if it moved rigidly with joint j.
-  std::array<Eigen::Matrix3d, kSmplJoints> rot;
-  std::array<Eigen::Vector3d, kSmplJoints> trans;
-  for (int j = 0; j < kSmplJoints; ++j) {
+  const int J = b.joints();
+  std::vector<Eigen::Matrix3d> rot(static_cast<size_t>(J));
+  std::vector<Eigen::Vector3d> trans(static_cast<size_t>(J));
+  for (int j = 0; j < J; ++j) {
     rot[size_t(j)] = out.global_rotations[size_t(j)];
     trans[size_t(j)] = out.joints[size_t(j)] - rot[size_t(j)] * s.joints[size_t(j)];
   }
   const int n = b.vertices();
   MatrixXdR rest = s.vertices;
   if (b.posedirs.size()) {
-    Eigen::VectorXd feature(207);
-    for (int j = 1; j < kSmplJoints; ++j) {
+    Eigen::VectorXd feature(9 * (J - 1));
+    for (int j = 1; j < J; ++j) {
       Eigen::Matrix3d d = p.rotations[size_t(j)] - Eigen::Matrix3d::Identity();
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) feature[(j - 1) * 9 + r * 3 + c] = d(r, c);
@@ -65,7 +72,7 @@ void pose_body(const BodyModel& b, const BodyShape& s, const BodyPose& p, PosedB
     for (int v = int(v0); v < int(v1); ++v) {
       Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
       Eigen::Vector3d t = Eigen::Vector3d::Zero();
-      for (int j = 0; j < kSmplJoints; ++j) {
+      for (int j = 0; j < J; ++j) {
         const double w = b.weights(v, j);
         if (w == 0) continue;
         m += w * rot[size_t(j)];

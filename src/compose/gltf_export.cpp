@@ -47,7 +47,7 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
                               const std::string& name) {
   if (fit.poses.empty()) fail(Where{path.string(), 0, "motion"}, "no frames to export");
   const BodyShape shape = shape_body(b, fit.betas);
-  const int V = b.vertices(), F = int(b.faces.rows()), N = int(fit.poses.size());
+  const int V = b.vertices(), F = int(b.faces.rows()), N = int(fit.poses.size()), J = b.joints();
   tinygltf::Model m;
   m.asset.version = "2.0";
   m.asset.generator = "strider";
@@ -66,8 +66,8 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
       lo[size_t(c)] = std::min(lo[size_t(c)], double(pos[size_t(v) * 3 + size_t(c)]));
       hi[size_t(c)] = std::max(hi[size_t(c)], double(pos[size_t(v) * 3 + size_t(c)]));
     }
-    std::array<std::pair<double, int>, kSmplJoints> w;
-    for (int j = 0; j < kSmplJoints; ++j) w[size_t(j)] = {b.weights(v, j), j};
+    std::vector<std::pair<double, int>> w(static_cast<size_t>(J));
+    for (int j = 0; j < J; ++j) w[size_t(j)] = {b.weights(v, j), j};
     std::partial_sort(w.begin(), w.begin() + 4, w.end(), [](auto& x, auto& y) { return x.first > y.first; });
     double sum = w[0].first + w[1].first + w[2].first + w[3].first;
     for (int k = 0; k < 4; ++k) {
@@ -101,14 +101,14 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
   mesh.primitives.push_back(prim);
   m.meshes.push_back(mesh);
 
-  // Skeleton nodes 0..23 (rest: translation from the parent joint), then the mesh node.
-  for (int j = 0; j < kSmplJoints; ++j) {
+  // Skeleton nodes 0..J−1 (rest: translation from the parent joint), then the mesh node.
+  for (int j = 0; j < J; ++j) {
     tinygltf::Node n;
-    n.name = kSmplJointNames[size_t(j)];
+    n.name = b.layout().names[size_t(j)];
     Eigen::Vector3d t = b.parents[size_t(j)] < 0 ? shape.joints[size_t(j)]
                                                  : Eigen::Vector3d(shape.joints[size_t(j)] - shape.joints[size_t(b.parents[size_t(j)])]);
     n.translation = {t.x(), t.y(), t.z()};
-    for (int c = 0; c < kSmplJoints; ++c)
+    for (int c = 0; c < J; ++c)
       if (b.parents[size_t(c)] == j) n.children.push_back(c);
     m.nodes.push_back(n);
   }
@@ -118,8 +118,8 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
   mesh_node.skin = 0;
   m.nodes.push_back(mesh_node);
   // Inverse bind matrices: the rest pose has no rotation, so each is a translation by −J.
-  std::vector<float> ibm(size_t(kSmplJoints) * 16, 0.f);
-  for (int j = 0; j < kSmplJoints; ++j) {
+  std::vector<float> ibm(size_t(J) * 16, 0.f);
+  for (int j = 0; j < J; ++j) {
     float* a = ibm.data() + size_t(j) * 16;  // column-major
     a[0] = a[5] = a[10] = a[15] = 1.f;
     for (int c = 0; c < 3; ++c) a[12 + c] = float(-shape.joints[size_t(j)][c]);
@@ -127,9 +127,9 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
   tinygltf::Skin skin;
   skin.name = name + "_skeleton";
   skin.skeleton = 0;
-  for (int j = 0; j < kSmplJoints; ++j) skin.joints.push_back(j);
+  for (int j = 0; j < J; ++j) skin.joints.push_back(j);
   skin.inverseBindMatrices = add_accessor(m, add_view(m, ibm.data(), ibm.size() * 4, 0), TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                          TINYGLTF_TYPE_MAT4, size_t(kSmplJoints));
+                                          TINYGLTF_TYPE_MAT4, size_t(J));
   m.skins.push_back(skin);
 
   // Animation: one time track shared by every channel.
@@ -152,7 +152,7 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
     ch.target_path = path;
     anim.channels.push_back(ch);
   };
-  for (int j = 0; j < kSmplJoints; ++j) {
+  for (int j = 0; j < J; ++j) {
     std::vector<float> q(size_t(N) * 4);
     Eigen::Quaterniond prev(1, 0, 0, 0);
     for (int f = 0; f < N; ++f) {
@@ -175,7 +175,7 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
 
   tinygltf::Scene scene;
   scene.name = name;
-  scene.nodes = {0, kSmplJoints};
+  scene.nodes = {0, J};
   m.scenes.push_back(scene);
   m.defaultScene = 0;
 
@@ -187,7 +187,7 @@ GltfExportInfo write_body_glb(const std::filesystem::path& path, const BodyModel
   GltfExportInfo info;
   info.vertices = V;
   info.triangles = F;
-  info.joints = kSmplJoints;
+  info.joints = J;
   info.frames = N;
   info.seconds = N / fps;
   return info;

@@ -174,6 +174,13 @@ TEST(Amass, WrittenPosesReadBackExactly) {
 
   std::string out;
   ASSERT_EQ(test::run_strider("export " + (dir / "mine_poses.npz").string() + " -o " + (dir / "again_poses.npz").string(), &out), 0) << out;
-  EXPECT_NE(out.find("SMPL parameters in AMASS's layout, 61 frames at 60 fps, Z up"), std::string::npos) << out;
+  EXPECT_NE(out.find("SMPL parameters in AMASS's layout, (61, 72) poses at 60 fps, Z up; posed from the file's SMPL parameters"),
+            std::string::npos)
+      << out;
   EXPECT_TRUE(is_amass_npz(dir / "again_poses.npz"));
+  // SMPL parameters are not refit: exporting the file again gives its own poses.
+  const std::vector<double> in = read_npz(dir / "mine_poses.npz").at("poses").to_doubles("in"),
+                            again = read_npz(dir / "again_poses.npz").at("poses").to_doubles("again");
+  ASSERT_EQ(in.size(), again.size());
+  for (size_t i = 0; i < in.size(); ++i) ASSERT_NEAR(in[i], again[i], 1e-9) << i;
 }

@@ -30,7 +30,7 @@ NpzArchive official_layout(bool float32, bool smpl_root) {
   z["f"] = npy_int32(faces, {4, 3});
   std::vector<double> kt(48);
   for (int j = 0; j < 24; ++j) {
-    kt[size_t(j)] = kSmplParents[size_t(j)] < 0 ? (smpl_root ? 4294967295.0 : -1.0) : kSmplParents[size_t(j)];
+    kt[size_t(j)] = body_layout(BodyFamily::Smpl).parents[size_t(j)] < 0 ? (smpl_root ? 4294967295.0 : -1.0) : body_layout(BodyFamily::Smpl).parents[size_t(j)];
     kt[size_t(24 + j)] = j;
   }
   z["kintree_table"] = npy_float64(kt, {2, 24});
@@ -50,7 +50,7 @@ TEST(BodyModel, ReadsTheOfficialLayoutCompressedOrNot) {
       EXPECT_EQ(b.faces.rows(), 4);
       EXPECT_EQ(b.shapes(), 2);
       EXPECT_EQ(b.posedirs.rows(), 12);
-      EXPECT_EQ(b.parents, kSmplParents) << "4294967295 is SMPL's root";
+      EXPECT_EQ(b.parents, body_layout(BodyFamily::Smpl).parents) << "4294967295 is SMPL's root";
       EXPECT_DOUBLE_EQ(b.shapedirs(3 * 2 + 1, 0), 0.1) << "(V, 3, B) maps to row 3v + axis";
       EXPECT_DOUBLE_EQ(b.v_template(1, 0), 1.0);
     }

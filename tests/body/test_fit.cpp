@@ -52,7 +52,7 @@ JointMotion joints_of(const BodyModel& b, const std::vector<double>& betas, int 
     PosedBody p;
     pose_joints(b, s, test_pose(f), p);
     for (int t = 0; t < kJoints; ++t) {
-      Eigen::Vector3d x = joint21_of(p, t);
+      Eigen::Vector3d x = joint21_of(b, p, t);
       m.at(f, t) = Vec3(x.x(), x.y(), x.z());
     }
   }
@@ -87,12 +87,12 @@ TEST(BodyFit, TheRestPoseFitsToIdentity) {
   PosedBody p;
   pose_joints(b, s, BodyPose(), p);
   for (int t = 0; t < kJoints; ++t) {
-    Eigen::Vector3d x = joint21_of(p, t);
+    Eigen::Vector3d x = joint21_of(b, p, t);
     m.at(0, t) = Vec3(x.x(), x.y(), x.z());
   }
   BodyPose fit = fit_pose(b, s, m, 0);
   for (int j = 0; j < kSmplJoints; ++j)
-    EXPECT_LT((fit.rotations[size_t(j)] - Eigen::Matrix3d::Identity()).norm(), 1e-6) << kSmplJointNames[size_t(j)];
+    EXPECT_LT((fit.rotations[size_t(j)] - Eigen::Matrix3d::Identity()).norm(), 1e-6) << body_layout(BodyFamily::Smpl).names[size_t(j)];
 }
 
 TEST(BodyFit, MarkerOffsetsAbsorbASkeletonThatPutsJointsElsewhere) {
@@ -154,12 +154,12 @@ TEST(BodyFit, LimbTwistComesFromTheBendPlane) {
   m.fps = 60;
   m.positions.resize(kJoints);
   for (int t = 0; t < kJoints; ++t) {
-    Eigen::Vector3d x = joint21_of(p, t);
+    Eigen::Vector3d x = joint21_of(b, p, t);
     m.at(0, t) = Vec3(x.x(), x.y(), x.z());
   }
   BodyPose fit = fit_pose(b, s, m, 0);
   for (int j : {kLShoulderS, kRShoulderS, kLElbowS, kRElbowS, kLHipS, kRHipS, kLKneeS, kRKneeS})
-    EXPECT_LT(angle_between(fit.rotations[size_t(j)], truth.rotations[size_t(j)]), 0.12) << kSmplJointNames[size_t(j)];
+    EXPECT_LT(angle_between(fit.rotations[size_t(j)], truth.rotations[size_t(j)]), 0.12) << body_layout(BodyFamily::Smpl).names[size_t(j)];
   pose_body(b, s, fit, q);
   double worst = 0;
   for (Eigen::Index v = 0; v < p.vertices.rows(); ++v) worst = std::max(worst, (p.vertices.row(v) - q.vertices.row(v)).norm());

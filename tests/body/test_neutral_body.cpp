@@ -43,7 +43,7 @@ TEST(NeutralBody, WeightsAreConvexSparseAndStayOnTheirSide) {
     ASSERT_GE(b.weights.row(v).minCoeff(), 0.0);
     ASSERT_LE((b.weights.row(v).array() > 0).count(), 4);
     if (b.v_template(v, 0) <= 0.06) continue;
-    for (int j : right) ASSERT_EQ(b.weights(v, j), 0.0) << "vertex " << v << " (left side) on " << kSmplJointNames[size_t(j)];
+    for (int j : right) ASSERT_EQ(b.weights(v, j), 0.0) << "vertex " << v << " (left side) on " << body_layout(BodyFamily::Smpl).names[size_t(j)];
   }
 }
 
@@ -51,7 +51,7 @@ TEST(NeutralBody, RegressorReproducesTheRestJoints) {
   const BodyModel& b = neutral();
   BodyShape s = shape_body(b, {});
   auto want = neutral_rest_joints(1.70);
-  for (int j = 0; j < kSmplJoints; ++j) EXPECT_LT((s.joints[size_t(j)] - want[size_t(j)]).norm(), 1e-9) << kSmplJointNames[size_t(j)];
+  for (int j = 0; j < kSmplJoints; ++j) EXPECT_LT((s.joints[size_t(j)] - want[size_t(j)]).norm(), 1e-9) << body_layout(BodyFamily::Smpl).names[size_t(j)];
 }
 
 TEST(NeutralBody, ShapesDoWhatTheirNamesSay) {
