@@ -7,6 +7,7 @@
 
 #include "body/fit.h"
 #include "core/error.h"
+#include "motion/clip_checks.h"
 #include "core/log.h"
 #include "core/npz.h"
 
@@ -164,7 +165,7 @@ AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body)
   if (!z.count(rate_key))
     fail(Where{ctx, 0, "mocap_frame_rate"}, "missing: the frame rate (mocap_framerate, mocap_frame_rate or fps; add it with numpy)");
   std::vector<double> rate = z.at(rate_key).to_doubles(ctx + ": " + rate_key);
-  if (rate.size() != 1 || !(rate[0] > 0 && rate[0] <= 1000)) fail(Where{ctx, 0, rate_key}, "expected a frame rate in (0, 1000]");
+  if (rate.size() != 1 || !is_frame_rate(rate[0])) fail(Where{ctx, 0, rate_key}, "expected a frame rate in " STRIDER_FRAME_RATE_RANGE);
   std::vector<double> t = trans.to_doubles(ctx + ": " + keys->trans);
   for (double v : p)
     if (!std::isfinite(v)) fail(Where{ctx, 0, keys->poses ? keys->poses : keys->body}, "holds a value that is not finite");

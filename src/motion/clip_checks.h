@@ -48,6 +48,13 @@ std::vector<Teleport> find_teleports(const JointMotion& motion, double max_speed
 constexpr double kMaxCoordinate = 10000.0;  // 10 km
 void check_positions(const JointMotion& motion, const std::string& where);
 
+// Frame rates a file may declare: a mocap or model rate, not a typo. Below
+// 1 fps a three-frame file would ask for minutes of resampled motion (a
+// fuzzed AMASS file at 0.0018 fps made 65,000 frames from 3).
+constexpr double kMinFrameRate = 1, kMaxFrameRate = 1000;
+inline bool is_frame_rate(double fps) { return fps >= kMinFrameRate && fps <= kMaxFrameRate; }
+#define STRIDER_FRAME_RATE_RANGE "[1, 1000] fps"
+
 // Removes frame 0 in place (positions only).
 void drop_first_frame(JointMotion& motion, int frames = 1);
 

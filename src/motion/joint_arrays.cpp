@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "core/error.h"
+#include "motion/clip_checks.h"
 #include "core/files.h"
 #include "core/log.h"
 #include "core/npz.h"
@@ -164,7 +165,7 @@ JointMotion read_joint_array(const std::filesystem::path& path, const JointArray
     unit_why = "leg " + format_number(leg * unit, "%.2f") + " m";
   }
   const double fps = o.array_fps > 0 ? o.array_fps : layout->fps;
-  if (!(fps > 0 && fps <= 1000)) fail(Where{"", 0, "load.array_fps"}, "expected a frame rate in (0, 1000]");
+  if (!is_frame_rate(fps)) fail(Where{"", 0, "load.array_fps"}, "expected a frame rate in " STRIDER_FRAME_RATE_RANGE);
 
   JointMotion m;
   m.name = mdm.text.empty() ? path.stem().string() : mdm.text;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "motion/clip_checks.h"
 #include "core/files.h"
 #include "core/text.h"
 
@@ -184,7 +185,7 @@ JointLayout read_joint_layout(const std::filesystem::path& path) {
   const toml::node* fps = t.get("fps");
   if (!fps) fail({file, 0, "fps"}, "missing: the frame rate its arrays are written at");
   auto rate = fps->value<double>();
-  if (!rate || !(*rate > 0 && *rate <= 1000)) fail({file, line(*fps), "fps"}, "expected a frame rate in (0, 1000]");
+  if (!rate || !is_frame_rate(*rate)) fail({file, line(*fps), "fps"}, "expected a frame rate in " STRIDER_FRAME_RATE_RANGE);
   l.fps = *rate;
   const toml::array* names = t["names"].as_array();
   if (!names) fail({file, t.get("names") ? line(*t.get("names")) : 0, "names"}, "missing: the array's joints, in order, as a list of strings");

@@ -29,7 +29,7 @@ JointMotion load_npz_motion(const std::filesystem::path& path, double fps) {
   m.fps = 60;
   if (auto f = npz.find("fps"); f != npz.end()) {
     std::vector<double> rate = f->second.to_doubles(path.string() + ":fps");
-    if (rate.size() != 1 || !(rate[0] > 0 && rate[0] <= 1000)) fail({path.string(), 0, "fps"}, "expected one frame rate in (0, 1000]");
+    if (rate.size() != 1 || !is_frame_rate(rate[0])) fail({path.string(), 0, "fps"}, "expected one frame rate in " STRIDER_FRAME_RATE_RANGE);
     m.fps = rate[0];
   }
   m.positions.resize(v.size() / 3);

@@ -120,7 +120,7 @@ TEST(CliHostileFiles, AbsurdValuesAreLocatedErrors) {
   };
   const std::string out = (dir / "out").string(), clip = (dir / "far.bvh").string();
   const std::vector<Case> cases = {
-      {"features " + nan_fps + " -o " + out + "/f.npz", "nan_fps.npz: fps: expected one frame rate in (0, 1000]"},
+      {"features " + nan_fps + " -o " + out + "/f.npz", "nan_fps.npz: fps: expected one frame rate in [1, 1000] fps"},
       {"features " + no_fps + " -o " + out + "/f.npz", "no_fps.npz: fps: expected one frame rate"},
       {"view " + far + " -o " + out, "far.npz: joints: hips at frame 0 lies more than 10 km from the origin"},
       {"view " + (dir / "amass_nan.npz").string() + " -o " + out, "amass_nan.npz: trans: holds a value that is not finite"},
