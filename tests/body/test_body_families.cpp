@@ -251,6 +251,18 @@ TEST(BodyFamilies, ExportsTheBodysOwnLayout) {
   const GltfExportInfo info = write_body_glb(dir / "hands.glb", smplh(), fit, 60, "hands");
   EXPECT_EQ(info.joints, 52);
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "hands.glb"));
+
+  // The same through the CLI, as a user with their SMPL+H model runs it.
+  write_body_npz(dir / "smplh.npz", test::make_family_body(BodyFamily::SmplH));
+  std::string out;
+  ASSERT_EQ(test::run_strider("export " + (dir / "hands_poses.npz").string() + " --body " + (dir / "smplh.npz").string() + " -o " +
+                                  (dir / "cli.glb").string(),
+                              &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("52 joints, 31 frames (0.5 s); posed from the file's SMPL parameters (SMPL+H body, the file's shape)"),
+            std::string::npos)
+      << out;
 }
 
 }  // namespace strider
