@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "core/check.h"
 #include "core/error.h"
 #include "core/math.h"
+#include "core/parallel.h"
 #include "nn/adam.h"
 
 namespace strider {
@@ -46,42 +48,62 @@ std::vector<float> blend_coefficients(const std::vector<int>& starts, int window
 
 // The frozen decoder over the window grid: latent sequence (padded/stride,
 // latent) → blended raw features (padded, 73), and the adjoint of the same.
+// Each window decodes on its own workspace and the windows run in parallel:
+// a refinement is thousands of products, and on a contended machine one
+// join per window beats one per product (issue 14, docs/rendering.md). A
+// window's bits do not depend on which thread takes it (test
+// Synthesis.RefinedWindowsGiveTheSameBitsOnAnyThreadCount); they differ in
+// the last bits (about 1e-6 of a feature) from decoding the windows as one
+// batch, whose products cut their rows into blocks that straddle windows.
 struct WindowDecoder {
   const Autoencoder& ae;
   const Normalization& norm;
   const std::vector<int>& starts;
   int window, stride;
   std::vector<float> coef;
-  Autoencoder::Workspace& ws;
-  MatrixF zw, y, dy, dzw;
+  std::vector<std::unique_ptr<Autoencoder::Workspace>>& ws;  // one per window, grown as needed
+  struct Window { MatrixF z, y, dy, dz; };
+  std::vector<Window> w;
+
+  int windows() const { return int(starts.size()); }
+  void each_window(const std::function<void(int)>& f) {
+    while (ws.size() < starts.size()) ws.push_back(ae.make_workspace());
+    w.resize(starts.size());
+    parallel_for(windows(), 1, [&](long w0, long w1) {
+      for (long k = w0; k < w1; ++k) f(int(k));
+    });
+  }
 
   void decode(const MatrixF& z, MatrixF& seq) {
-    const int windows = int(starts.size()), steps = window / stride;
-    zw.resize(Eigen::Index(windows) * steps, z.cols());
-    for (int w = 0; w < windows; ++w) zw.middleRows(Eigen::Index(w) * steps, steps) = z.middleRows(starts[size_t(w)] / stride, steps);
-    ae.decode(zw, windows, y, ws, nullptr);
-    MatrixF raw = y;
-    norm.invert(raw);
-    seq = MatrixF::Zero(z.rows() * stride, raw.cols());
-    for (int w = 0; w < windows; ++w)
+    const int steps = window / stride;
+    each_window([&](int k) {
+      w[size_t(k)].z = z.middleRows(starts[size_t(k)] / stride, steps);
+      ae.decode(w[size_t(k)].z, 1, w[size_t(k)].y, *ws[size_t(k)], nullptr);
+    });
+    seq = MatrixF::Zero(z.rows() * stride, kFeatures);
+    for (int k = 0; k < windows(); ++k) {
+      MatrixF raw = w[size_t(k)].y;
+      norm.invert(raw);
       for (int i = 0; i < window; ++i) {
-        const float c = coef[size_t(w) * size_t(window) + size_t(i)];
-        if (c != 0.f) seq.row(starts[size_t(w)] + i) += c * raw.row(Eigen::Index(w) * window + i);
+        const float c = coef[size_t(k) * size_t(window) + size_t(i)];
+        if (c != 0.f) seq.row(starts[size_t(k)] + i) += c * raw.row(i);
       }
+    }
   }
   // After decode: d cost / d seq (raw units) → d cost / d z.
   void backward(const MatrixF& dseq, MatrixF& dz) {
-    const int windows = int(starts.size()), steps = window / stride;
-    dy.resize(y.rows(), y.cols());
-    for (int w = 0; w < windows; ++w)
+    const int steps = window / stride;
+    each_window([&](int k) {
+      Window& x = w[size_t(k)];
+      x.dy.resize(x.y.rows(), x.y.cols());
       for (int i = 0; i < window; ++i) {
-        const float c = coef[size_t(w) * size_t(window) + size_t(i)];
-        for (Eigen::Index k = 0; k < y.cols(); ++k)
-          dy(Eigen::Index(w) * window + i, k) = c * dseq(starts[size_t(w)] + i, k) * norm.std[size_t(k)];
+        const float c = coef[size_t(k) * size_t(window) + size_t(i)];
+        for (Eigen::Index j = 0; j < x.y.cols(); ++j) x.dy(i, j) = c * dseq(starts[size_t(k)] + i, j) * norm.std[size_t(j)];
       }
-    ae.decode_input_gradient(dy, windows, dzw, ws);
-    dz = MatrixF::Zero(Eigen::Index(dseq.rows() / stride), dzw.cols());
-    for (int w = 0; w < windows; ++w) dz.middleRows(starts[size_t(w)] / stride, steps) += dzw.middleRows(Eigen::Index(w) * steps, steps);
+      ae.decode_input_gradient(x.dy, 1, x.dz, *ws[size_t(k)]);
+    });
+    dz = MatrixF::Zero(Eigen::Index(dseq.rows() / stride), w[0].dz.cols());
+    for (int k = 0; k < windows(); ++k) dz.middleRows(starts[size_t(k)] / stride, steps) += w[size_t(k)].dz;
   }
 };
 
@@ -159,7 +181,7 @@ std::unique_ptr<SynthesisWork> SynthesisWorkPool::take(const Autoencoder& model)
     }
   }
   auto w = std::make_unique<SynthesisWork>();
-  w->decoder = model.make_workspace();
+  w->decoders.push_back(model.make_workspace());
   return w;
 }
 
@@ -261,7 +283,8 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
                     o.window,
                     stride,
                     blend_coefficients(out.window_starts, o.window, o.overlap, padded),
-                    *work->decoder};
+                    work->decoders,
+                    {}};
   MatrixF seq;
   auto t0 = std::chrono::steady_clock::now();
   dec.decode(z, seq);

@@ -41,7 +41,7 @@ namespace strider {
 // The working buffers of one synthesis call (the networks hold only weights).
 struct SynthesisWork {
   ControlMapper::Work mapper;
-  std::unique_ptr<Autoencoder::Workspace> decoder;
+  std::vector<std::unique_ptr<Autoencoder::Workspace>> decoders;  // one per decoder window
 };
 
 // Buffers a pipeline lends to its calls: a call takes one (or makes one) and

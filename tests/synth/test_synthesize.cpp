@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "synth/control_mapper_file.h"
 #include "synth/conv_ae.h"
 #include "synth/model_file.h"
@@ -129,6 +130,27 @@ TEST(Synthesis, IsDeterministic) {
   MatrixF c = walk_control(700);
   Synthesis a = synthesize(p, c), b = synthesize(p, c);
   EXPECT_EQ(a.features.values, b.features.values);
+}
+
+// The refinement decodes its windows in parallel, each on its own
+// workspace (synthesize.cpp, WindowDecoder): the same bits whichever thread
+// takes a window, on one thread or two.
+TEST(Synthesis, RefinedWindowsGiveTheSameBitsOnAnyThreadCount) {
+  for (const char* kind : {"tae", "convae"}) {
+    Pipeline p = tiny_pipeline(kind);
+    MatrixF c = walk_control(700);
+    SynthesisOptions o;
+    o.constrain.enabled = true;
+    o.constrain.iterations = 4;
+    Synthesis s[2];
+    for (int threads : {1, 2}) {
+      set_thread_count(threads);
+      s[threads - 1] = synthesize(p, c, o);
+    }
+    set_thread_count(0);
+    ASSERT_GE(s[0].window_starts.size(), 3u) << kind;
+    EXPECT_EQ(s[0].features.values, s[1].features.values) << kind;
+  }
 }
 
 TEST(Synthesis, BlendingHidesTheSeamsThatHardCutsShow) {
