@@ -12,7 +12,10 @@
 # STRIDER_FUZZ_SEED=S make a run repeatable: N inputs from seed S, starting
 # from the seeds and regressions alone (a fresh corpus), SECONDS a cap. A finding becomes a regression test: add
 # the input to tests/fuzz/regressions/TARGET/ (tools/fuzz.sh replays those
-# first, and the unit suite does too).
+# first, and the unit suite does too). STRIDER_FUZZ_TIMEOUT=S (default 10)
+# is the seconds one input may take before it counts as a hang: libFuzzer
+# measures wall time, so on a busy machine raise it, or reruns of the
+# "timeout" inputs will show they were only waiting for a CPU.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${STRIDER_SANITIZE_BUILD_DIR:-$root/build-asan}"
@@ -23,7 +26,7 @@ for f in "$root"/tests/fuzz/fuzz_*.cpp; do
 done
 
 usage() {
-  sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2
+  sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2
   exit 2
 }
 [[ $# -ge 1 ]] || usage
@@ -80,7 +83,7 @@ for t in "${chosen[@]}"; do
   # allocation past 1 GB from a file is runaway memory (issue 13).
   (cd "$build/fuzz" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$build/tests/fuzz/fuzz_$t" "$corpus" "$root/tests/fuzz/seeds/$t" "${regressions[@]}" \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -close_fd_mask=1 \
+    -max_total_time="$seconds" -timeout="${STRIDER_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -malloc_limit_mb=1024 -close_fd_mask=1 \
     -artifact_prefix="$findings/" -print_final_stats=1 "${repeatable[@]}") >"$log" 2>&1 || true
   found=$(($(find "$findings" -type f | wc -l) - before))
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
