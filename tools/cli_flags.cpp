@@ -78,7 +78,7 @@ void add_clip_reading_options(CLI::App* cmd, LoadOptions& load) {
   cmd->add_option("--skeleton", load.skeleton, "ASF skeleton for an AMC (default: SUBJECT.asf beside it)");
   cmd->add_option("--joint-map", load.joint_map, "TOML joint map for a rig strider does not know (docs/joint-maps.md)");
   cmd->add_option("--source-fps", load.source_fps, "frame rate of an AMC file (it stores none)")->default_val(120)->check(kPositive);
-  cmd->add_option("--array-fps", load.array_fps, "frame rate of a .npy joint array (default: the layout's: cmu21 60, smpl22 20, smpl24 30, h36m17/h36m32 50)")
+  cmd->add_option("--array-fps", load.array_fps, "frame rate of a .npy joint array, or of an SMPL parameter .npz that stores none (default: the layout's: cmu21 60, smpl22 20, smpl24 30, h36m17/h36m32 50)")
       ->check(kPositive);
   cmd->add_option("--units", load.metres_per_unit, "metres per BVH or joint-array unit (default: guessed from the leg length)")
       ->check(kPositive);

@@ -209,10 +209,13 @@ int main(int argc, char** argv) {
       view.out_dir = out_dir;
       view.write_frames = !strip_only;
       if (with_body || !body_file.empty()) view.body = body_file.empty() ? default_body_path() : std::filesystem::path(body_file);
+      view.array_fps = view_args.load.array_fps;
       view.lock_feet = !no_lock;
       JointMotion m = load_any_motion(view_args);
       ViewResult r = render_view(m, view);
-      if (!view.body.empty()) {
+      if (r.posed_from_parameters) {
+        log_info("body posed from the file's SMPL parameters (no fit)");
+      } else if (!view.body.empty()) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "body fitted to the joints: mean error %.1f mm, max %.1f mm", r.fit_mean_m * 1000,
                       r.fit_max_m * 1000);
@@ -227,7 +230,7 @@ int main(int argc, char** argv) {
       const bool own_pose = is_amass_npz(export_args.clip);
       if (own_pose) {
         // SMPL parameters keep their own pose (and shape, on their own body): no refit.
-        AmassMotion a = read_amass(export_args.clip, body);
+        AmassMotion a = read_amass(export_args.clip, body, export_args.load.array_fps);
         m = amass_joints(body, a, std::filesystem::path(export_args.clip).stem().string());
         fit.betas = amass_betas_for(body, a);
         fit.poses = std::move(a.poses);

@@ -149,7 +149,7 @@ std::vector<double> betas_for(const BodyModel& body, const std::vector<double>& 
 
 }  // namespace
 
-AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body) {
+AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body, double fps_if_missing) {
   const std::string ctx = path.string();
   NpzArchive z = read_npz(path);
   const PoseKeys* keys = pose_keys_of(z);
@@ -162,9 +162,10 @@ AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body)
   const NpyArray& trans = z.at(keys->trans);
   if (trans.shape != std::vector<size_t>{n, 3}) fail(Where{ctx, 0, keys->trans}, "expected shape (N, 3) with N = " + std::to_string(n));
   const char* rate_key = z.count("mocap_framerate") ? "mocap_framerate" : z.count("mocap_frame_rate") ? "mocap_frame_rate" : "fps";
-  if (!z.count(rate_key))
-    fail(Where{ctx, 0, "mocap_frame_rate"}, "missing: the frame rate (mocap_framerate, mocap_frame_rate or fps; add it with numpy)");
-  std::vector<double> rate = z.at(rate_key).to_doubles(ctx + ": " + rate_key);
+  if (!z.count(rate_key) && fps_if_missing <= 0)
+    fail(Where{ctx, 0, "mocap_frame_rate"},
+         "missing: the frame rate (mocap_framerate, mocap_frame_rate or fps; add it with numpy, or give --array-fps)");
+  std::vector<double> rate = z.count(rate_key) ? z.at(rate_key).to_doubles(ctx + ": " + rate_key) : std::vector<double>{fps_if_missing};
   if (rate.size() != 1 || !is_frame_rate(rate[0])) fail(Where{ctx, 0, rate_key}, "expected a frame rate in " STRIDER_FRAME_RATE_RANGE);
   std::vector<double> t = trans.to_doubles(ctx + ": " + keys->trans);
   for (double v : p)

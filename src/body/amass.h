@@ -38,8 +38,10 @@ struct AmassMotion {
 };
 
 bool is_amass_npz(const std::filesystem::path& path);
-// `body` gives the rest joints the translation is expressed against.
-AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body);
+// `body` gives the rest joints the translation is expressed against;
+// `fps_if_missing` (> 0) is the rate of a file that stores none (the CLI's
+// --array-fps, a shot's `array_fps`); a file's own rate wins.
+AmassMotion read_amass(const std::filesystem::path& path, const BodyModel& body, double fps_if_missing = 0);
 // The file's betas if they are `body`'s (above), else β = 0; as many as the body's shapes.
 std::vector<double> amass_betas_for(const BodyModel& body, const AmassMotion& motion);
 // The 21 joints of DESIGN.md for each frame (hand tips one hand length past

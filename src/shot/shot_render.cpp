@@ -98,7 +98,7 @@ ShotResult render_shot(const ShotSpec& shot, const RenderShotOptions& o) {
   std::vector<Panel> panels = make_panels(shot, prepared, frames.front(), frames.back());
   t.prepare = since(t0);
   r.frames = int(frames.size());
-  for (const SubjectMotion& s : prepared.subjects) r.fits.push_back({s.fit.mean_error_m, s.fit.max_error_m});
+  for (const SubjectMotion& s : prepared.subjects) r.fits.push_back({s.fit.mean_error_m, s.fit.max_error_m, s.posed_from_parameters});
   r.panels = int(panels.size());
   for (const Panel& p : panels) {
     ShotResult::PanelCameras c{p.label, p.slug, {}};

@@ -44,6 +44,7 @@ struct ShotResult {
   std::vector<std::filesystem::path> outputs;  // relative to dir
   struct Fit {
     double mean_m = 0, max_m = 0;  // fitted body joints against the motion's (0 without a body)
+    bool posed_from_parameters = false;  // no fit: the file's SMPL parameters
   };
   std::vector<Fit> fits;  // per subject
   struct PanelCameras {

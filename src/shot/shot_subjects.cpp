@@ -95,7 +95,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
     if (own_pose) {
       auto& body = bodies[spec.body];
       if (!body) body = std::make_shared<const BodyModel>(read_body_npz(spec.body));
-      own = read_amass(spec.file, *body);
+      own = read_amass(spec.file, *body, spec.array_fps);
       s.motion = amass_joints(*body, *own, spec.file.stem().string());
       s.motion.source = spec.file.string();
       if (kind == "motion" && !spec.label_given) s.spec.label = panel_label_of(s.motion.name);
@@ -143,6 +143,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
       if (own) {
         s.fit.betas = amass_betas_for(*body, *own);  // the joints' shape (body/amass.h)
         s.fit.poses = own->poses;
+        s.posed_from_parameters = true;
       } else {
         s.fit = fit_body(*body, fitted, true, spec.betas ? &betas : nullptr);
       }

@@ -29,6 +29,7 @@ struct SubjectMotion {
   BodyShape shape;
   BodyFit fit;
   double synth_seconds = 0, fit_seconds = 0;
+  bool posed_from_parameters = false;  // the body takes the file's SMPL parameters, not a fit
   bool has_mesh() const { return body != nullptr; }
 };
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "body/amass.h"
 #include "core/error.h"
 #include "motion/features.h"
 #include "motion/replay_control.h"
@@ -41,7 +42,11 @@ ShotSpec view_shot(const JointMotion& m, const ViewOptions& o) {
   s.label = m.name;
   s.colour = {0.62f, 0.5f, 0.42f};
   s.file = m.source;
-  s.motion = std::make_shared<const JointMotion>(m);
+  // With a body, SMPL parameters pose it themselves (their own pose, and
+  // shape on their own family's body), so the shot reads the file again;
+  // anything else is the clip's joints, fitted.
+  if (o.body.empty() || !is_amass_npz(m.source)) s.motion = std::make_shared<const JointMotion>(m);
+  s.array_fps = o.array_fps;
   s.show = o.body.empty() ? ShowMode::Skeleton : ShowMode::Mesh;
   if (!o.body.empty()) s.body = o.body;
   s.lock_feet = !o.body.empty() && o.lock_feet;  // feet are locked for the body fit; a skeleton shows the joints as they are
@@ -76,6 +81,7 @@ ViewResult render_view(const JointMotion& m, const ViewOptions& o) {
   result.frames_written = o.write_frames ? r.frames : 0;
   result.fit_mean_m = r.fits.at(0).mean_m;
   result.fit_max_m = r.fits.at(0).max_m;
+  result.posed_from_parameters = r.fits.at(0).posed_from_parameters;
   result.strip = o.strip_frames > 0 ? r.dir / "strip.png" : std::filesystem::path();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -26,11 +26,13 @@ struct ViewOptions {
   bool write_frames = true;
   std::filesystem::path body;  // a body .npz: render the fitted body instead of the skeleton
   bool lock_feet = true;       // with a body: lock planted feet before fitting
+  double array_fps = 0;        // the rate of an SMPL parameter file that stores none (load.array_fps)
 };
 
 struct ViewResult {
   int frames_written = 0;
   double fit_mean_m = 0, fit_max_m = 0;  // with a body: fitted joints vs the motion's
+  bool posed_from_parameters = false;     // with a body and SMPL parameters: no fit
   std::filesystem::path strip;
   double seconds = 0;
 };

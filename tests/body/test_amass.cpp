@@ -129,6 +129,8 @@ TEST(Amass, RootAndBodyRotationsApartReadAsOnePosesArray) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("mocap_frame_rate: missing: the frame rate"), std::string::npos) << e.what();
   }
+  // --array-fps gives the rate of a file that stores none.
+  EXPECT_EQ(read_amass(dir / "no_rate.npz", b, 30).source_fps, 30);
 }
 
 // strider's own poses written in AMASS's layout (strider export -o X.npz)

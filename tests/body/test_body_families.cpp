@@ -263,6 +263,14 @@ TEST(BodyFamilies, ExportsTheBodysOwnLayout) {
   EXPECT_NE(out.find("52 joints, 31 frames (0.5 s); posed from the file's SMPL parameters (SMPL+H body, the file's shape)"),
             std::string::npos)
       << out;
+  // view poses the body from the file too (a one-subject shot reading it again), not from a fit.
+  ASSERT_EQ(test::run_strider("view " + (dir / "hands_poses.npz").string() + " --body-file " + (dir / "smplh.npz").string() +
+                                  " --strip-only --size 64x36 --spp 1 -o " + (dir / "view").string(),
+                              &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("body posed from the file's SMPL parameters (no fit)"), std::string::npos) << out;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "view" / "strip.png"));
 }
 
 }  // namespace strider
