@@ -7,6 +7,10 @@
 namespace strider {
 namespace {
 // Vertices per task: fixed, so the split never depends on the thread count.
+// A chunk is about 0.1 ms of work (a 9,000-vertex body skins in under 1 ms),
+// so the loops are Chunks::Short: on a contended machine they run on the
+// caller rather than wait at a join for a preempted worker (the body fit
+// beside two busy processes took 1.3–1.6× longer on 2 threads than on 1).
 constexpr long kVertexGrain = 1024;
 }  // namespace
 
@@ -80,7 +84,7 @@ void pose_body(const BodyModel& b, const BodyShape& s, const BodyPose& p, PosedB
       }
       out.vertices.row(v) = (m * rest.row(v).transpose() + t).transpose();
     }
-  });
+  }, Chunks::Short);
   vertex_normals(out.vertices, b.faces, out.normals);
 }
 
@@ -98,7 +102,7 @@ void vertex_normals(const MatrixXdR& v, const Eigen::Matrix<int, Eigen::Dynamic,
       double len = n.row(i).norm();
       if (len > 0) n.row(i) /= len;
     }
-  });
+  }, Chunks::Short);
 }
 
 }  // namespace strider
