@@ -57,10 +57,10 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
   // Control → motion (models/README.md, the synthesizer table).
   const auto synth = test::read_csv_table(dir / "eval" / "synthesis.csv");
   for (const Floor& f :
-       {Floor{"tae", "mpjpe_cm", 16.70, 17.4}, Floor{"tae-raw", "skate_ratio", 0.693, 0.73}, Floor{"tae", "skate_ratio", 0.330, 0.36},
-        Floor{"tae", "feet_down", 0.219, 0.19, true}, Floor{"tae+lock", "skate_ratio", 0.037, 0.045},
-        Floor{"tae", "sideways_rmse_cm_s", 4.2, 5.0}, Floor{"tae", "forward_rmse_cm_s", 3.8, 4.5},
-        Floor{"tae", "turn_rmse_deg_s", 5.3, 6.0}, Floor{"tae", "seam_accel_ratio", 0.926, 1.1}, Floor{"convae", "mpjpe_cm", 15.60, 16.4},
+       {Floor{"tae", "mpjpe_cm", 17.31, 18.0}, Floor{"tae-raw", "skate_ratio", 0.676, 0.72}, Floor{"tae", "skate_ratio", 0.270, 0.30},
+        Floor{"tae", "feet_down", 0.318, 0.28, true}, Floor{"tae+lock", "skate_ratio", 0.044, 0.05},
+        Floor{"tae", "sideways_rmse_cm_s", 4.3, 5.0}, Floor{"tae", "forward_rmse_cm_s", 3.6, 4.2},
+        Floor{"tae", "turn_rmse_deg_s", 5.2, 6.0}, Floor{"tae", "seam_accel_ratio", 0.927, 1.1}, Floor{"convae", "mpjpe_cm", 15.60, 16.4},
         Floor{"convae", "skate_ratio", 0.348, 0.38}, Floor{"convae", "feet_down", 0.171, 0.15, true},
         Floor{"convae+lock", "skate_ratio", 0.061, 0.07}, Floor{"convae", "sideways_rmse_cm_s", 4.2, 5.0},
         Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn+lock", "skate_ratio", 0.067, 0.075},
