@@ -318,6 +318,23 @@ void smooth_poses(std::vector<BodyPose>& poses, double sigma) {
   }
 }
 
+namespace {
+// A smoothed frame may sit this much (m) beyond twice its own fit's error.
+constexpr double kSmoothingSlackM = 0.02;
+
+// The largest distance (m) of frame f's markers from their targets.
+double max_marker_error(const BodyModel& b, const BodyShape& s, const JointMotion& m, int f, const BodyPose& pose,
+                        const MarkerOffsets& offsets, PosedBody& posed) {
+  pose_joints(b, s, pose, posed);
+  double worst = 0;
+  for (int t = 0; t < kJoints; ++t) {
+    const int j = kSmplOf21[size_t(t)];
+    if (j >= 0) worst = std::max(worst, (posed.joints[size_t(j)] + posed.global_rotations[size_t(j)] * offsets[size_t(t)] - target(m, f, t)).norm());
+  }
+  return worst;
+}
+}  // namespace
+
 BodyFit fit_body(const BodyModel& b, const JointMotion& m, bool markers, const std::vector<double>* fixed_betas,
                  const FitOptions& options) {
   if (b.joints() != kSmplJoints) {  // a SMPL+H or SMPL-X body: fit the SMPL body inside it
@@ -348,8 +365,19 @@ BodyFit fit_body(const BodyModel& b, const JointMotion& m, bool markers, const s
     // Smooth over time, then pull each frame back onto its targets: the
     // refinement restores planted feet (a smoothing alone undid the foot
     // locking) while its damping keeps the smoothed twists.
+    const std::vector<BodyPose> unsmoothed = fit.poses;
     smooth_poses(fit.poses, options.smooth_sigma);
-    for (int f = 0; f < m.frames(); ++f) refine_pose(b, s, m, f, fit.poses[size_t(f)], fit.offsets, options.refine_after_smoothing);
+    for (int f = 0; f < m.frames(); ++f) {
+      refine_pose(b, s, m, f, fit.poses[size_t(f)], fit.offsets, options.refine_after_smoothing);
+      // Where a joint's fitted rotation jumps between neighbouring frames (an
+      // undetermined twist that flipped), the average of the two sides is
+      // neither, and the refinement cannot walk back: on the demo's stop the
+      // upper body folded over for two frames, 44 cm off (docs/body.md). Such
+      // a frame keeps its own fit.
+      const double before = max_marker_error(b, s, m, f, unsmoothed[size_t(f)], fit.offsets, posed);
+      if (max_marker_error(b, s, m, f, fit.poses[size_t(f)], fit.offsets, posed) > 2 * before + kSmoothingSlackM)
+        fit.poses[size_t(f)] = unsmoothed[size_t(f)];
+    }
   }
   double total = 0;
   long n = 0;

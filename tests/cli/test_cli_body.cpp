@@ -90,3 +90,26 @@ TEST(CliBody, ExportWritesAGlbAndRefusesOtherNames) {
   EXPECT_NE(out.find("--out: expected a .glb or .npz file name, found"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "w.gltf"));
 }
+
+TEST(CliBody, TheDemoBodyNeverFoldsOver) {
+  // The demo's synthesized stop (frames 536–537) once had a joint's fitted
+  // twist flip between neighbouring frames; the temporal smoothing averaged
+  // the two sides and the upper body folded over, 438 mm off its joints, in
+  // the main command's video. A smoothed frame now keeps its own fit there.
+  test::ScratchDir dir;
+  std::string out;
+  const std::filesystem::path root = std::filesystem::path(STRIDER_TEST_DIR) / "..";
+  ASSERT_EQ(test::run_strider("synth -q " + (root / "scenes" / "demo.toml").string() + " --models " + (root / "models").string() +
+                                  " -o " + (dir / "demo.npz").string(),
+                              &out),
+            0)
+      << out;
+  ASSERT_EQ(test::run_strider("view " + (dir / "demo.npz").string() + " --body-file " + kBody.string() +
+                                  " --strip-only --strip 1 --size 64x48 --spp 1 -o " + (dir / "v").string(),
+                              &out),
+            0)
+      << out;
+  const size_t at = out.find(" mm, max ");
+  ASSERT_NE(at, std::string::npos) << out;
+  EXPECT_LT(std::stod(out.substr(at + 9)), 150.0) << "measured 89.8 mm (437.7 before the fix; 133.3 with the latent low-pass of one width): " << out;
+}
