@@ -39,6 +39,17 @@ void add_constrain_options(CLI::App* c, ConstrainOptions& o) {
       ->type_name("TERM=W ...");
 }
 
+void add_latent_pace_options(CLI::App* c, PaceScaledSigma& o) {
+  c->add_option("--latent-pace", o.walk_speed,
+                "m/s above which the mapper's latent low-pass narrows with the requested speed, so runs keep their "
+                "acceleration (0: the trained width everywhere; docs/synthesis.md)")
+      ->default_val(o.walk_speed)
+      ->check(kNonNegative);
+  c->add_option("--latent-pace-min", o.min_ratio, "narrowest low-pass, as a share of the trained width")
+      ->default_val(o.min_ratio)
+      ->check(CLI::Range(0.05, 1.0));
+}
+
 std::string describe_refinement(const Synthesis& s, const ConstrainOptions& o) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
@@ -77,6 +88,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
       ->default_val(0)
       ->check(kNonNegative);
   add_constrain_options(c, a->synth.constrain);
+  add_latent_pace_options(c, a->synth.latent_pace);
   return [a, c]() {
     if (!*c) return false;
     std::filesystem::path out = a->out;

@@ -8,6 +8,7 @@
 #include "core/check.h"
 #include "core/error.h"
 #include "nn/activations.h"
+#include "synth/latent_lowpass.h"
 #include "synth/model_registry.h"
 
 namespace strider {
@@ -22,16 +23,6 @@ ControlMapperConfig mapper_config_for(const Autoencoder& model, int context) {
   return c;
 }
 
-namespace {
-std::vector<double> gaussian_taps(double sigma, int* radius) {
-  *radius = int(std::ceil(3 * sigma));
-  std::vector<double> w(size_t(2 * *radius + 1));
-  double sum = 0;
-  for (int k = -*radius; k <= *radius; ++k) sum += w[size_t(k + *radius)] = std::exp(-0.5 * k * k / (sigma * sigma));
-  for (double& v : w) v /= sum;
-  return w;
-}
-}  // namespace
 
 void smooth_time(const MatrixF& x, int batch, double sigma, MatrixF& y) {
   int r = 0;

@@ -10,7 +10,8 @@
 //   then a fixed Gaussian low-pass over time (σ = latent_sigma frames, edges
 //   clamped), in training and synthesis alike: the per-frame MLP alone
 //   jitters from frame to frame, and the decoder passes that on
-//   (docs/synthesis.md measures it)
+//   (docs/synthesis.md measures it). Synthesis narrows it on runs
+//   (synth/latent_lowpass.h) from the unfiltered output Work::raw.
 // The mapper is local in time, so a sequence of any length maps in one call;
 // only the decoder works in 240-frame windows (synth/synthesize.h).
 #pragma once
@@ -51,7 +52,7 @@ class ControlMapper {
   struct Work {
     std::vector<MatrixF> acts;  // acts[0] = gathered input, acts[i] = input of layer i
     std::vector<MatrixF> pre;   // pre-activations of each layer
-    MatrixF grad, grad_in, raw;
+    MatrixF grad, grad_in, raw;  // raw: the output before the low-pass (when there is one)
     int batch = 1;
   };
 

@@ -130,7 +130,7 @@ void filter_hips_jitter(MatrixF& seq, double sigma) {
 // does not descend it monotonically (on 39_06 it fell from 623 to 158 by
 // step 15 and was back at 282 at step 40; docs/synthesis.md).
 void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const ConstraintTargets& targets, const ConstrainOptions& o,
-                   double sigma, bool non_negative, ConstraintTerms& before, ConstraintTerms& after, MatrixF& seq) {
+                   const std::vector<double>& sigma, bool non_negative, ConstraintTerms& before, ConstraintTerms& after, MatrixF& seq) {
   nn::Param<float> offset("latent offset", z.rows(), z.cols());
   const MatrixF z0 = z;
   nn::Adam<float> adam(nn::AdamConfig{o.step});
@@ -153,13 +153,13 @@ void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const Constr
     dseq.middleRows(lead, n) = grad;
     dec.backward(dseq, dz);
     dz += float(2 * prior) * (current - z0);
-    if (sigma > 0)
-      smooth_time_backward(dz, 1, sigma, offset.grad);
+    if (!sigma.empty())
+      smooth_rows_backward(dz, sigma, offset.grad);
     else
       offset.grad = dz;
     adam.step({&offset});
-    if (sigma > 0)
-      smooth_time(offset.value, 1, sigma, smoothed);
+    if (!sigma.empty())
+      smooth_rows(offset.value, sigma, smoothed);
     else
       smoothed = offset.value;
     current = z0 + smoothed;
@@ -258,12 +258,21 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
     for (int k = 0; k < 3; ++k) rows(t, kFeatVelX + k) = control(src, k);
     for (int j = 0; j < 4; ++j) rows(t, kFeatContacts + j) = out.contacts[size_t(src)][size_t(j)];
   }
+  const MatrixF padded_control = rows.middleCols(kFeatVelX, 3);
   p.autoencoder.norm.apply(rows);
   MatrixF z;
   // Returned to the pool when this call ends, however it ends.
   auto give_back = [&p](SynthesisWork* w) { p.work->give_back(std::unique_ptr<SynthesisWork>(w)); };
   std::unique_ptr<SynthesisWork, decltype(give_back)> work(p.work->take(ae).release(), give_back);
   p.mapper.mapper.forward(mapper_inputs(rows), 1, z, work->mapper);
+  // The mapper's low-pass, narrower where the request runs (latent_lowpass.h).
+  const ControlMapperConfig& mc = p.mapper.mapper.config();
+  std::vector<double> sigma;  // per latent step; empty: the mapper has no low-pass
+  if (mc.latent_sigma > 0) {
+    sigma = pace_scaled_sigma(padded_control, int(z.rows()), stride, mc.latent_sigma, o.latent_pace);
+    const double sigma0 = mc.latent_sigma / stride;
+    if (std::any_of(sigma.begin(), sigma.end(), [sigma0](double v) { return v != sigma0; })) smooth_rows(work->mapper.raw, sigma, z);
+  }
   if (o.extra_latent_sigma > 0) {
     MatrixF raw = z;
     smooth_time(raw, 1, o.extra_latent_sigma / stride, z);
@@ -308,8 +317,7 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
     ConstraintTargets targets = constraint_targets(bounded, out.contacts, {norm.std[kFeatVelX], norm.std[kFeatVelZ], norm.std[kFeatYaw]});
     targets.trusted = std::move(trusted);
     targets.bone_cm = median_bone_lengths(seq.middleRows(lead, n));
-    const ControlMapperConfig& mc = p.mapper.mapper.config();
-    refine_latent(dec, z, lead, n, targets, o.constrain, o.constrain.smooth ? mc.latent_sigma / stride : 0.0, mc.relu_output, out.before,
+    refine_latent(dec, z, lead, n, targets, o.constrain, o.constrain.smooth ? sigma : std::vector<double>{}, mc.relu_output, out.before,
                   out.after, seq);
     out.refine_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   }

@@ -1,7 +1,8 @@
 // Long synthesis (thesis §3.3): control in, motion out, any length.
 //   1. FootstepNet: control (N, 3) → Γ per frame → square-wave contacts (ω₀ = 0)
 //   2. ControlMapper over the whole sequence at once (it is local in time)
-//      → latent (N / stride, latent)
+//      → latent (N / stride, latent); its low-pass narrows where the request
+//      runs (latent_lowpass.h)
 //   3. the frozen decoder, in 240-frame windows `hop` frames apart (the last
 //      ones spread evenly so the final window ends on the last frame),
 //      decoded as one batch
@@ -34,6 +35,7 @@
 #include "synth/control_mapper_file.h"
 #include "synth/footstep_net.h"
 #include "synth/footsteps.h"
+#include "synth/latent_lowpass.h"
 #include "synth/model_file.h"
 
 namespace strider {
@@ -96,6 +98,7 @@ struct SynthesisOptions {
   int phase = 0;                              // the window grid starts this many frames before the first frame (seam measurement)
   bool lock_feet = false;                     // motion/foot_lock.h on the result, with its contact channels
   double hips_sigma = kHipsJitterSigma;       // frames of low-pass on the decoded hips offset (step 6; 0: off)
+  PaceScaledSigma latent_pace;                // the mapper's low-pass narrows on runs (latent_lowpass.h; walk_speed 0: off)
   ConstrainOptions constrain;                 // the autoencoder pipelines only (motion matching has no latent)
 };
 
