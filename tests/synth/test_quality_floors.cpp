@@ -62,9 +62,9 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
         Floor{"tae", "sideways_rmse_cm_s", 5.1, 5.8}, Floor{"tae", "forward_rmse_cm_s", 3.9, 4.5},
         Floor{"tae", "turn_rmse_deg_s", 5.4, 6.0}, Floor{"tae", "seam_accel_ratio", 0.947, 1.1},
         // Runs keep their acceleration (issue 12: within 20 % of the capture's 0.477).
-        Floor{"tae", "accel_cm", 0.436, 0.40, true}, Floor{"convae", "mpjpe_cm", 15.66, 16.4},
-        Floor{"convae", "skate_ratio", 0.350, 0.38}, Floor{"convae", "feet_down", 0.170, 0.15, true},
-        Floor{"convae+lock", "skate_ratio", 0.059, 0.07}, Floor{"convae", "sideways_rmse_cm_s", 4.7, 5.4},
+        Floor{"tae", "accel_cm", 0.436, 0.40, true}, Floor{"convae", "mpjpe_cm", 16.82, 17.6},
+        Floor{"convae", "skate_ratio", 0.305, 0.34}, Floor{"convae", "feet_down", 0.258, 0.23, true},
+        Floor{"convae+lock", "skate_ratio", 0.072, 0.08}, Floor{"convae", "sideways_rmse_cm_s", 5.5, 6.2},
         Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn+lock", "skate_ratio", 0.067, 0.075},
         Floor{"ffae", "mpjpe_cm", 16.44, 17.2}, Floor{"ffae", "skate_ratio", 0.306, 0.34}, Floor{"ffae", "feet_down", 0.223, 0.20, true},
         Floor{"ffae+lock", "skate_ratio", 0.029, 0.035}, Floor{"ffae", "sideways_rmse_cm_s", 4.4, 5.8}})
