@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "core/math.h"
-#include "synth/control_mapper.h"
+#include "synth/latent_lowpass.h"
 
 namespace strider {
 namespace {

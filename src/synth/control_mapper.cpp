@@ -24,28 +24,6 @@ ControlMapperConfig mapper_config_for(const Autoencoder& model, int context) {
 }
 
 
-void smooth_time(const MatrixF& x, int batch, double sigma, MatrixF& y) {
-  int r = 0;
-  std::vector<double> w = gaussian_taps(sigma, &r);
-  const int time = int(x.rows()) / batch;
-  y = MatrixF::Zero(x.rows(), x.cols());
-  for (int b = 0; b < batch; ++b)
-    for (int t = 0; t < time; ++t)
-      for (int k = -r; k <= r; ++k)
-        y.row(Eigen::Index(b) * time + t) += float(w[size_t(k + r)]) * x.row(Eigen::Index(b) * time + std::clamp(t + k, 0, time - 1));
-}
-
-void smooth_time_backward(const MatrixF& dy, int batch, double sigma, MatrixF& dx) {
-  int r = 0;
-  std::vector<double> w = gaussian_taps(sigma, &r);
-  const int time = int(dy.rows()) / batch;
-  dx = MatrixF::Zero(dy.rows(), dy.cols());
-  for (int b = 0; b < batch; ++b)
-    for (int t = 0; t < time; ++t)
-      for (int k = -r; k <= r; ++k)
-        dx.row(Eigen::Index(b) * time + std::clamp(t + k, 0, time - 1)) += float(w[size_t(k + r)]) * dy.row(Eigen::Index(b) * time + t);
-}
-
 ControlMapper::ControlMapper(ControlMapperConfig config) : c_(std::move(config)) {
   int in = c_.inputs();
   for (size_t i = 0; i <= c_.hidden.size(); ++i) {
@@ -75,7 +53,7 @@ std::vector<nn::Param<float>*> ControlMapper::params() {
   return out;
 }
 
-void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z, Work& w) const {
+void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z, Work& w, const std::vector<double>* step_sigma) const {
   const int time = int(x.rows()) / batch, steps = time / c_.stride, frames = c_.frames();
   STRIDER_CHECK(x.cols() == kMapperChannels && time * batch == x.rows() && steps * c_.stride == time,
                 "mapper input must be (batch·T, 7) with T a multiple of the stride " + std::to_string(c_.stride));
@@ -95,6 +73,9 @@ void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z, Work& w) co
     }
   w.batch = batch;
   const bool smooth = c_.latent_sigma > 0;
+  STRIDER_CHECK(!step_sigma || (smooth && batch == 1 && Eigen::Index(step_sigma->size()) == steps),
+                "a per-step σ needs a mapper with a low-pass, one sequence and one σ per latent step");
+  w.step_sigma = step_sigma ? *step_sigma : std::vector<double>{};
   for (size_t i = 0; i < layers_.size(); ++i) {
     layers_[i].forward(w.acts[i], w.pre[i]);
     bool last = i + 1 == layers_.size();
@@ -104,11 +85,17 @@ void ControlMapper::forward(const MatrixF& x, int batch, MatrixF& z, Work& w) co
     else
       out = w.pre[i];
   }
-  if (smooth) smooth_time(w.raw, batch, c_.latent_sigma / c_.stride, z);
+  if (!smooth) return;
+  if (step_sigma)
+    smooth_rows(w.raw, *step_sigma, z);
+  else
+    smooth_time(w.raw, batch, c_.latent_sigma / c_.stride, z);
 }
 
 void ControlMapper::backward(const MatrixF& dz, Work& w) {
-  if (c_.latent_sigma > 0)
+  if (!w.step_sigma.empty())
+    smooth_rows_backward(dz, w.step_sigma, w.grad);
+  else if (c_.latent_sigma > 0)
     smooth_time_backward(dz, w.batch, c_.latent_sigma / c_.stride, w.grad);
   else
     w.grad = dz;

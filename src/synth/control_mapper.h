@@ -10,8 +10,8 @@
 //   then a fixed Gaussian low-pass over time (σ = latent_sigma frames, edges
 //   clamped), in training and synthesis alike: the per-frame MLP alone
 //   jitters from frame to frame, and the decoder passes that on
-//   (docs/synthesis.md measures it). Synthesis narrows it on runs
-//   (synth/latent_lowpass.h) from the unfiltered output Work::raw.
+//   (docs/synthesis.md measures it). Synthesis narrows it on runs with a
+//   σ per step (synth/latent_lowpass.h).
 // The mapper is local in time, so a sequence of any length maps in one call;
 // only the decoder works in 240-frame windows (synth/synthesize.h).
 #pragma once
@@ -53,12 +53,16 @@ class ControlMapper {
     std::vector<MatrixF> acts;  // acts[0] = gathered input, acts[i] = input of layer i
     std::vector<MatrixF> pre;   // pre-activations of each layer
     MatrixF grad, grad_in, raw;  // raw: the output before the low-pass (when there is one)
+    std::vector<double> step_sigma;  // the per-step σ forward was given (empty: latent_sigma)
     int batch = 1;
   };
 
   // x (B·T, 7) normalized control + contacts, T a multiple of the stride →
-  // z (B·T/stride, latent).
-  void forward(const MatrixF& x, int batch, MatrixF& z, Work& w) const;
+  // z (B·T/stride, latent). `step_sigma` (one sequence, one σ per latent
+  // step, in steps) replaces the trained latent_sigma / stride, as synthesis
+  // narrows it on runs (synth/latent_lowpass.h); the mapper must have a
+  // low-pass.
+  void forward(const MatrixF& x, int batch, MatrixF& z, Work& w, const std::vector<double>* step_sigma = nullptr) const;
   // After forward on `w`: dz → parameter gradients.
   void backward(const MatrixF& dz, Work& w);
 
@@ -66,11 +70,6 @@ class ControlMapper {
   ControlMapperConfig c_;
   std::vector<nn::Linear<float>> layers_;
 };
-
-// Gaussian low-pass down the rows of each of `batch` sequences (edges
-// clamped) and its adjoint. sigma in rows.
-void smooth_time(const MatrixF& x, int batch, double sigma, MatrixF& y);
-void smooth_time_backward(const MatrixF& dy, int batch, double sigma, MatrixF& dx);
 
 // Copies the mapper's input channels [66:73] out of normalized feature rows,
 // saturating the three control channels at ±kMapperControlLimit standard

@@ -33,26 +33,47 @@ std::vector<double> pace_scaled_sigma(const MatrixF& control, int steps, int str
   return sigma;
 }
 
-void smooth_rows(const MatrixF& x, const std::vector<double>& sigma, MatrixF& y) {
-  STRIDER_CHECK(Eigen::Index(sigma.size()) == x.rows(), "one σ per row");
-  const int time = int(x.rows());
-  y = MatrixF::Zero(x.rows(), x.cols());
+namespace {
+
+// The low-pass over rows [first, first + time) of x into the same rows of y
+// (y pre-zeroed), σ_t = sigma_at(t) rows; `adjoint` scatters instead of
+// gathering. Taps are recomputed only where σ changes from the row before.
+template <class SigmaAt>
+void lowpass_block(const MatrixF& x, Eigen::Index first, int time, SigmaAt sigma_at, bool adjoint, MatrixF& y) {
+  int r = 0;
+  double taps_sigma = std::nan("");
+  std::vector<double> w;
   for (int t = 0; t < time; ++t) {
-    int r = 0;
-    const std::vector<double> w = gaussian_taps(sigma[size_t(t)], &r);
-    for (int k = -r; k <= r; ++k) y.row(t) += float(w[size_t(k + r)]) * x.row(std::clamp(t + k, 0, time - 1));
+    const double s = sigma_at(t);
+    if (!(s == taps_sigma)) w = gaussian_taps(taps_sigma = s, &r);
+    for (int k = -r; k <= r; ++k) {
+      const Eigen::Index near = first + std::clamp(t + k, 0, time - 1), here = first + t;
+      if (adjoint)
+        y.row(near) += float(w[size_t(k + r)]) * x.row(here);
+      else
+        y.row(here) += float(w[size_t(k + r)]) * x.row(near);
+    }
   }
 }
 
-void smooth_rows_backward(const MatrixF& dy, const std::vector<double>& sigma, MatrixF& dx) {
-  STRIDER_CHECK(Eigen::Index(sigma.size()) == dy.rows(), "one σ per row");
-  const int time = int(dy.rows());
-  dx = MatrixF::Zero(dy.rows(), dy.cols());
-  for (int t = 0; t < time; ++t) {
-    int r = 0;
-    const std::vector<double> w = gaussian_taps(sigma[size_t(t)], &r);
-    for (int k = -r; k <= r; ++k) dx.row(std::clamp(t + k, 0, time - 1)) += float(w[size_t(k + r)]) * dy.row(t);
-  }
+void smooth_batched(const MatrixF& x, int batch, double sigma, bool adjoint, MatrixF& y) {
+  STRIDER_CHECK(batch > 0 && x.rows() % batch == 0, "rows must split into the batch's sequences");
+  const int time = int(x.rows()) / batch;
+  y = MatrixF::Zero(x.rows(), x.cols());
+  for (int b = 0; b < batch; ++b) lowpass_block(x, Eigen::Index(b) * time, time, [sigma](int) { return sigma; }, adjoint, y);
 }
+
+void smooth_varying(const MatrixF& x, const std::vector<double>& sigma, bool adjoint, MatrixF& y) {
+  STRIDER_CHECK(Eigen::Index(sigma.size()) == x.rows(), "one σ per row");
+  y = MatrixF::Zero(x.rows(), x.cols());
+  lowpass_block(x, 0, int(x.rows()), [&sigma](int t) { return sigma[size_t(t)]; }, adjoint, y);
+}
+
+}  // namespace
+
+void smooth_time(const MatrixF& x, int batch, double sigma, MatrixF& y) { smooth_batched(x, batch, sigma, false, y); }
+void smooth_time_backward(const MatrixF& dy, int batch, double sigma, MatrixF& dx) { smooth_batched(dy, batch, sigma, true, dx); }
+void smooth_rows(const MatrixF& x, const std::vector<double>& sigma, MatrixF& y) { smooth_varying(x, sigma, false, y); }
+void smooth_rows_backward(const MatrixF& dy, const std::vector<double>& sigma, MatrixF& dx) { smooth_varying(dy, sigma, true, dx); }
 
 }  // namespace strider

@@ -36,6 +36,11 @@ struct PaceScaledSigma {
 // last frame, as synthesis pads.
 std::vector<double> pace_scaled_sigma(const MatrixF& control, int steps, int stride, double sigma0, const PaceScaledSigma& p);
 
+// Gaussian low-pass down the rows of each of `batch` sequences (edges
+// clamped) and its adjoint; sigma in rows.
+void smooth_time(const MatrixF& x, int batch, double sigma, MatrixF& y);
+void smooth_time_backward(const MatrixF& dy, int batch, double sigma, MatrixF& dx);
+
 // Low-pass down the rows of x (one sequence) with σ_t rows at row t.
 void smooth_rows(const MatrixF& x, const std::vector<double>& sigma, MatrixF& y);
 void smooth_rows_backward(const MatrixF& dy, const std::vector<double>& sigma, MatrixF& dx);

@@ -264,15 +264,11 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
   // Returned to the pool when this call ends, however it ends.
   auto give_back = [&p](SynthesisWork* w) { p.work->give_back(std::unique_ptr<SynthesisWork>(w)); };
   std::unique_ptr<SynthesisWork, decltype(give_back)> work(p.work->take(ae).release(), give_back);
-  p.mapper.mapper.forward(mapper_inputs(rows), 1, z, work->mapper);
   // The mapper's low-pass, narrower where the request runs (latent_lowpass.h).
   const ControlMapperConfig& mc = p.mapper.mapper.config();
   std::vector<double> sigma;  // per latent step; empty: the mapper has no low-pass
-  if (mc.latent_sigma > 0) {
-    sigma = pace_scaled_sigma(padded_control, int(z.rows()), stride, mc.latent_sigma, o.latent_pace);
-    const double sigma0 = mc.latent_sigma / stride;
-    if (std::any_of(sigma.begin(), sigma.end(), [sigma0](double v) { return v != sigma0; })) smooth_rows(work->mapper.raw, sigma, z);
-  }
+  if (mc.latent_sigma > 0) sigma = pace_scaled_sigma(padded_control, padded / stride, stride, mc.latent_sigma, o.latent_pace);
+  p.mapper.mapper.forward(mapper_inputs(rows), 1, z, work->mapper, sigma.empty() ? nullptr : &sigma);
   if (o.extra_latent_sigma > 0) {
     MatrixF raw = z;
     smooth_time(raw, 1, o.extra_latent_sigma / stride, z);

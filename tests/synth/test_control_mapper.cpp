@@ -32,20 +32,22 @@ MatrixF random_rows(int rows, int cols, uint64_t seed) {
 }
 
 // Loss 0.5‖f(x) − target‖² of the mapper alone (decoder == nullptr) or through it.
-double loss_of(ControlMapper& m, Autoencoder* dec, const MatrixF& x, int batch, const MatrixF& target) {
+double loss_of(ControlMapper& m, Autoencoder* dec, const MatrixF& x, int batch, const MatrixF& target,
+               const std::vector<double>* sigma = nullptr) {
   MatrixF z, y;
   ControlMapper::Work w;
-  m.forward(x, batch, z, w);
+  m.forward(x, batch, z, w, sigma);
   if (dec) dec->decode(z, batch, y, *dec->make_workspace(), nullptr);
   const MatrixF& out = dec ? y : z;
   return 0.5 * (out - target).cast<double>().squaredNorm();
 }
 
-void check_gradients(ControlMapper& m, Autoencoder* dec, const MatrixF& x, int batch, const MatrixF& target) {
+void check_gradients(ControlMapper& m, Autoencoder* dec, const MatrixF& x, int batch, const MatrixF& target,
+                     const std::vector<double>* sigma = nullptr) {
   MatrixF z, y, dz;
   for (auto* p : m.params()) p->zero_grad();
   ControlMapper::Work w;
-  m.forward(x, batch, z, w);
+  m.forward(x, batch, z, w, sigma);
   if (dec) {
     std::unique_ptr<Autoencoder::Workspace> ws = dec->make_workspace();
     dec->decode(z, batch, y, *ws, nullptr);
@@ -64,9 +66,9 @@ void check_gradients(ControlMapper& m, Autoencoder* dec, const MatrixF& x, int b
       float keep = p->value.data()[i];
       const float h = 1e-3f;  // small: a ReLU kink inside ±h breaks the difference
       p->value.data()[i] = keep + h;
-      double up = loss_of(m, dec, x, batch, target);
+      double up = loss_of(m, dec, x, batch, target, sigma);
       p->value.data()[i] = keep - h;
-      double down = loss_of(m, dec, x, batch, target);
+      double down = loss_of(m, dec, x, batch, target, sigma);
       p->value.data()[i] = keep;
       double numeric = (up - down) / (2 * h), analytic = p->grad.data()[i];
       if (std::abs(analytic - numeric) > 1e-2 * std::max(1.0, std::abs(numeric))) {
@@ -100,6 +102,30 @@ TEST(ControlMapper, GradientsMatchFiniteDifferences) {
   ControlMapper s(c);
   s.init(5);
   check_gradients(s, nullptr, x, 2, target);
+  // A σ per step, as synthesis narrows the low-pass on runs (one sequence).
+  const std::vector<double> sigma{1.5, 1.5, 1.0, 0.75};
+  check_gradients(s, nullptr, x.topRows(8), 1, target.topRows(4), &sigma);
+  MatrixF z;
+  ControlMapper::Work w;
+  EXPECT_THROW(s.forward(x, 2, z, w, &sigma), InternalError) << "a per-step σ is for one sequence";
+  EXPECT_THROW(m.forward(x.topRows(8), 1, z, w, &sigma), InternalError) << "a mapper without a low-pass";
+}
+
+TEST(ControlMapper, APerStepSigmaEqualToTheTrainedOneChangesNothing) {
+  ControlMapperConfig c;
+  c.latent = 6;
+  c.stride = 2;
+  c.hidden = {16};
+  c.latent_sigma = 4;
+  ControlMapper m(c);
+  m.init(2);
+  const MatrixF x = random_rows(120, kMapperChannels, 3);
+  const std::vector<double> sigma(60, 2.0);  // σ₀ / stride in steps
+  MatrixF a, b;
+  ControlMapper::Work w;
+  m.forward(x, 1, a, w);
+  m.forward(x, 1, b, w, &sigma);
+  EXPECT_EQ(a, b);
 }
 
 TEST(ControlMapper, GradientsThroughAFrozenDecoderMatchFiniteDifferences) {

@@ -3,10 +3,10 @@
 // synthesized run that keeps more of its acceleration than with one width.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
-#include "synth/control_mapper.h"
 #include "synth/latent_lowpass.h"
 
 using namespace strider;
@@ -28,6 +28,18 @@ MatrixF control_at(int frames, int from, double speed) {
   return c;
 }
 
+// The trained filter written out directly: one σ, taps exp(-k²/2σ²)
+// normalized over |k| ≤ ⌈3σ⌉, rows clamped at the ends.
+MatrixF reference_lowpass(const MatrixF& x, double sigma) {
+  const int r = int(std::ceil(3 * sigma)), n = int(x.rows());
+  double sum = 0;
+  for (int k = -r; k <= r; ++k) sum += std::exp(-0.5 * k * k / (sigma * sigma));
+  MatrixF y = MatrixF::Zero(x.rows(), x.cols());
+  for (int t = 0; t < n; ++t)
+    for (int k = -r; k <= r; ++k) y.row(t) += float(std::exp(-0.5 * k * k / (sigma * sigma)) / sum) * x.row(std::clamp(t + k, 0, n - 1));
+  return y;
+}
+
 }  // namespace
 
 TEST(LatentLowpass, AtAWalkIsTheTrainedFilterBitForBit) {
@@ -38,6 +50,13 @@ TEST(LatentLowpass, AtAWalkIsTheTrainedFilterBitForBit) {
   smooth_time(x, 1, 4.0, fixed);
   smooth_rows(x, sigma, varying);
   EXPECT_EQ(fixed, varying);
+  EXPECT_EQ(fixed, reference_lowpass(x, 4.0));
+  // Batched: each sequence filtered alone, edges clamped within it.
+  MatrixF two(180, 5), both;
+  two << x, x.colwise().reverse();
+  smooth_time(two, 2, 4.0, both);
+  EXPECT_EQ(both.topRows(90), fixed);
+  EXPECT_EQ(both.bottomRows(90), reference_lowpass(x.colwise().reverse(), 4.0));
   smooth_time_backward(x, 1, 4.0, back_fixed);
   smooth_rows_backward(x, sigma, back_varying);
   EXPECT_EQ(back_fixed, back_varying);
