@@ -26,6 +26,9 @@ void add_constrain_options(CLI::App* c, ConstrainOptions& o) {
       ->default_val(o.iterations)
       ->check(kNonNegative);
   c->add_option("--constrain-step", o.step, "Adam step of the constrained refinement")->default_val(o.step)->check(kPositive);
+  c->add_option("--constrain-prior", o.prior, "weight of the refined latent's mean squared offset from the mapper's (docs/synthesis.md)")
+      ->default_val(o.prior)
+      ->check(kNonNegative);
   std::string names;
   for (const ConstraintTermInfo& t : kConstraintTerms) names += std::string(names.empty() ? "" : ", ") + t.name;
   c->add_option_function<std::vector<std::string>>(

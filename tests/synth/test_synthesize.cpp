@@ -300,6 +300,27 @@ TEST(Synthesis, RefinementReturnsTheBestLatentItVisits) {
   }
 }
 
+// The prior (--constrain-prior) is what holds the refined latent near the
+// mapper's: without it the costs fall furthest; heavy, they fall far less
+// (Adam's steps have the same size whatever the weight, so the latent still
+// moves: the prior bounds how far a step may go before it costs more than
+// it gains).
+TEST(Synthesis, TheLatentPriorHoldsTheRefinementNearTheMappersLatent) {
+  Pipeline p = tiny_pipeline("tae");
+  MatrixF c = walk_control(300);
+  auto gain = [&](double prior) {
+    SynthesisOptions o;
+    o.constrain.iterations = 12;
+    o.constrain.prior = prior;
+    const Synthesis s = synthesize(p, c, o);
+    return s.before.total(o.constrain.weights) - s.after.total(o.constrain.weights);
+  };
+  const double free = gain(0), shipped = gain(SynthesisOptions{}.constrain.prior), held = gain(1e6);
+  EXPECT_GT(free, 0);
+  EXPECT_GE(free, shipped);
+  EXPECT_LT(held, 0.5 * free) << "free " << free << ", held " << held;
+}
+
 // Finite weights can still overflow (load rejects NaN and infinite ones,
 // core/safetensors): a decoder that writes a non-finite value is a located
 // error, never a NaN body handed to foot locking, the renderer or a file.
