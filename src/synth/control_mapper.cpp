@@ -23,7 +23,6 @@ ControlMapperConfig mapper_config_for(const Autoencoder& model, int context) {
   return c;
 }
 
-
 ControlMapper::ControlMapper(ControlMapperConfig config) : c_(std::move(config)) {
   int in = c_.inputs();
   for (size_t i = 0; i <= c_.hidden.size(); ++i) {
