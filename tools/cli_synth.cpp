@@ -10,6 +10,7 @@
 #include "motion/motion_npz.h"
 #include "motion/pose_fit.h"
 #include "motion/replay_control.h"
+#include "synth/model_registry.h"
 #include "shot/any_motion.h"
 #include "synth/control_range.h"
 #include "synth/synthesizer.h"
@@ -26,8 +27,16 @@ void add_constrain_options(CLI::App* c, ConstrainOptions& o) {
       ->default_val(o.iterations)
       ->check(kNonNegative);
   c->add_option("--constrain-step", o.step, "Adam step of the constrained refinement")->default_val(o.step)->check(kPositive);
-  c->add_option("--constrain-prior", o.prior, "weight of the refined latent's mean squared offset from the mapper's (docs/synthesis.md)")
-      ->default_val(o.prior)
+  std::string priors;
+  for (const ModelKind& k : model_kinds()) {
+    char w[32];
+    std::snprintf(w, sizeof w, "%g", k.refinement_prior);
+    priors += (priors.empty() ? "" : ", ") + k.label + " " + w;
+  }
+  c->add_option_function<double>(
+       "--constrain-prior", [&o](double w) { o.prior = w; },
+       "weight of the refined latent's mean squared offset from the mapper's; default per model (" + priors +
+           ", docs/synthesis.md)")
       ->check(kNonNegative);
   std::string names;
   for (const ConstraintTermInfo& t : kConstraintTerms) names += std::string(names.empty() ? "" : ", ") + t.name;

@@ -18,6 +18,7 @@ ModelKind conv_ae_kind() {
   k.in_default_shot = true;
   k.nonnegative_latent = true;
   k.learning_rate = 1e-3;
+  k.refinement_prior = 1;  // 256 channels every 2 frames; 10 skated more on validation
   k.fields = {{"channels", T::Count, d.channels, "hidden channels", 0, 4096},
               {"kernel", T::Count, d.kernel, "temporal filter width", 0, 255},
               {"dropout", T::Number, d.dropout, "input dropout", 0, 0.951},

@@ -47,6 +47,11 @@ struct ModelKind {
   bool in_default_shot = false;                   // a shot without [[subject]] tables shows it
   bool nonnegative_latent = false;                // its code is a ReLU's output, so the ControlMapper ends in one
   double learning_rate = 5e-4;                    // `strider train`'s default
+  // The constrained refinement's latent prior (synthesize.h ConstrainOptions),
+  // chosen per kind on validation: the prior sums |z − z_mapper|² over a
+  // step's channels, and the kinds' latents differ in width and rate
+  // (docs/synthesis.md, "The latent prior").
+  double refinement_prior = 10;
   std::vector<ConfigField> fields;
   // Checks between fields, after each passed its own (dim a multiple of heads).
   std::function<void(const nlohmann::json& config, const FieldWhere& where)> check;

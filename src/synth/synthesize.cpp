@@ -10,8 +10,16 @@
 #include "core/math.h"
 #include "core/parallel.h"
 #include "nn/adam.h"
+#include "synth/model_registry.h"
 
 namespace strider {
+
+double refinement_prior(const std::string& kind, const ConstrainOptions& o) {
+  if (o.prior) return *o.prior;
+  const ModelKind* k = find_model_kind(kind);
+  STRIDER_CHECK(k != nullptr, "a pipeline's autoencoder is a registered kind");
+  return k->refinement_prior;
+}
 
 namespace {
 
@@ -130,13 +138,13 @@ void filter_hips_jitter(MatrixF& seq, double sigma) {
 // does not descend it monotonically (on 39_06 it fell from 623 to 158 by
 // step 15 and was back at 282 at step 40; docs/synthesis.md).
 void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const ConstraintTargets& targets, const ConstrainOptions& o,
-                   const std::vector<double>& sigma, bool non_negative, ConstraintTerms& before, ConstraintTerms& after, MatrixF& seq) {
+                   double prior_weight, const std::vector<double>& sigma, bool non_negative, ConstraintTerms& before, ConstraintTerms& after, MatrixF& seq) {
   nn::Param<float> offset("latent offset", z.rows(), z.cols());
   const MatrixF z0 = z;
   nn::Adam<float> adam(nn::AdamConfig{o.step});
   MatrixF grad, dseq, dz, smoothed, current = z0, best_z, best_seq;
   double best_total = 0;
-  const double prior = o.prior / double(z.rows());
+  const double prior = prior_weight / double(z.rows());
   for (int it = 0; it <= o.iterations; ++it) {
     if (it > 0) dec.decode(current, seq);
     ConstraintTerms terms = constraint_cost(seq.middleRows(lead, n), targets, o.weights, &grad);
@@ -313,8 +321,8 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
     ConstraintTargets targets = constraint_targets(bounded, out.contacts, {norm.std[kFeatVelX], norm.std[kFeatVelZ], norm.std[kFeatYaw]});
     targets.trusted = std::move(trusted);
     targets.bone_cm = median_bone_lengths(seq.middleRows(lead, n));
-    refine_latent(dec, z, lead, n, targets, o.constrain, o.constrain.smooth ? sigma : std::vector<double>{}, mc.relu_output, out.before,
-                  out.after, seq);
+    refine_latent(dec, z, lead, n, targets, o.constrain, refinement_prior(ae.kind(), o.constrain),
+                  o.constrain.smooth ? sigma : std::vector<double>{}, mc.relu_output, out.before, out.after, seq);
     out.refine_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   }
 

@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -87,10 +88,14 @@ struct ConstrainOptions {
   bool enabled = true;  // --no-constrain: the raw pipeline
   int iterations = 40;  // --constrain-iterations
   double step = 0.015;  // Adam learning rate on the (normalized) latent
-  double prior = 1;     // weight of mean |z − z_mapper|² per latent step
+  std::optional<double> prior;  // weight of mean |z − z_mapper|² per latent step; unset: the kind's refinement_prior
   bool smooth = true;   // the update passes the mapper's low-pass (σ latent_sigma)
   ConstraintWeights weights;
 };
+
+// The latent prior a refinement of `kind` uses: the option when set, else the
+// kind's registry default (ModelKind::refinement_prior).
+double refinement_prior(const std::string& kind, const ConstrainOptions& options);
 
 struct SynthesisOptions {
   int window = 240, hop = 180, overlap = 60;  // frames; overlap 0: hard cuts (ablation)

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "core/error.h"
 #include "core/parallel.h"
 #include "synth/control_mapper_file.h"
 #include "synth/conv_ae.h"
 #include "synth/model_file.h"
+#include "synth/model_registry.h"
 #include "synth/synthesis_eval.h"
 #include "synth/synthesize.h"
 #include "synth/synthesizer.h"
@@ -315,10 +317,32 @@ TEST(Synthesis, TheLatentPriorHoldsTheRefinementNearTheMappersLatent) {
     const Synthesis s = synthesize(p, c, o);
     return s.before.total(o.constrain.weights) - s.after.total(o.constrain.weights);
   };
-  const double free = gain(0), shipped = gain(SynthesisOptions{}.constrain.prior), held = gain(1e6);
+  const double free = gain(0), shipped = gain(refinement_prior("tae", ConstrainOptions{})), held = gain(1e6);
   EXPECT_GT(free, 0);
   EXPECT_GE(free, shipped);
   EXPECT_LT(held, 0.5 * free) << "free " << free << ", held " << held;
+}
+
+// Without --constrain-prior each kind refines with the prior its registry
+// entry names (chosen per kind on validation, docs/synthesis.md); given, the
+// option holds for every kind.
+TEST(Synthesis, EachKindRefinesWithItsOwnPriorUnlessOneIsGiven) {
+  const MatrixF c = walk_control(300);
+  for (const std::string kind : {"tae", "convae"}) {
+    Pipeline p = tiny_pipeline(kind);
+    auto body = [&](std::optional<double> prior) {
+      SynthesisOptions o;
+      o.constrain.iterations = 12;
+      o.constrain.prior = prior;
+      return synthesize(p, c, o).features.values;
+    };
+    const double own = find_model_kind(kind)->refinement_prior;
+    EXPECT_EQ(refinement_prior(kind, ConstrainOptions{}), own) << kind;
+    EXPECT_TRUE(body(std::nullopt) == body(own)) << kind;
+    EXPECT_FALSE(body(std::nullopt) == body(own + 1e4)) << kind;
+  }
+  EXPECT_NE(find_model_kind("tae")->refinement_prior, find_model_kind("convae")->refinement_prior)
+      << "the kinds were chosen apart on validation; if they agree again, one default serves";
 }
 
 // Finite weights can still overflow (load rejects NaN and infinite ones,
