@@ -1,10 +1,15 @@
 #include "tools/bench_footsteps.h"
 
+#include <cmath>
+#include <complex>
 #include <cstdio>
+#include <set>
 
 #include "core/log.h"
 #include "synth/dataset.h"
+#include "synth/footstep_net.h"
 #include "synth/footsteps.h"
+#include "synth/gait_phase.h"
 
 namespace strider::bench {
 
@@ -27,9 +32,88 @@ double agreement(const std::vector<DatasetClip>& clips, const Split& split, cons
   return n ? same / double(n) : 0;
 }
 
+// Synthesis's split (the mappers' and FootstepNet's validation walkers and
+// 49's runs; the test subjects), not the autoencoders'.
+std::string synthesis_role(const std::string& subject) {
+  static const std::set<std::string> validation{"01", "08", "32", "38", "39", "43", "55", "49"}, test{"09", "35"};
+  return test.count(subject) ? "test" : validation.count(subject) ? "validation" : "train";
+}
+
+bool is_walk(const DatasetClip& clip, const GaitPhaseOptions& o) {
+  const MatrixF c = control_rows(clip.features);
+  double forward = 0;
+  for (Eigen::Index t = 0; t < c.rows(); ++t) forward += std::abs(double(c(t, 1)));
+  forward *= 60.0 / double(std::max<Eigen::Index>(1, c.rows()));
+  return forward >= 0.3 && forward < o.run_speed;
+}
+
+void gait_phase_figures(const std::vector<DatasetClip>& clips, const std::string& net_path) {
+  const FootstepNet net = load_footstep_net(net_path);
+  const GaitPhaseOptions o;
+  // The lag: where each training walk's best start sits against its sway
+  // (the validation walks' only as a check of how well it carries over).
+  std::printf("gait phase from the replayed control (synth/gait_phase.h), FootstepNet %s\n", net_path.c_str());
+  for (const char* role : {"train", "validation"}) {
+    std::complex<double> lag = 0;
+    int walks = 0;
+    for (const DatasetClip& clip : clips) {
+      if (synthesis_role(clip.subject) != role || !is_walk(clip, o)) continue;
+      const MatrixF c = control_rows(clip.features);
+      const FootstepParams p = net.predict(c);
+      lag += std::polar(1.0, best_phase(p, feature_contacts(clip.features)) + sway_phase(c, p, o));
+      ++walks;
+    }
+    std::printf("  lag on %d %s walks: %+.2f rad (resultant length %.2f; GaitPhaseOptions uses %+.2f)\n", walks, role,
+                std::arg(lag), walks ? std::abs(lag) / walks : 0.0, o.lag);
+  }
+  // The sway a clip needs before its phase is trusted, chosen on the training clips.
+  for (double min_coherence : {0.0, 0.1, 0.2, 0.3, 0.4})
+  for (double min_sway : {0.0, 5e-5, 1e-4, 2e-4, 3e-4}) {
+    GaitPhaseOptions t = o;
+    t.min_sway = min_sway;
+    t.min_coherence = min_coherence;
+    double ours = 0, frames = 0;
+    for (const DatasetClip& clip : clips) {
+      if (synthesis_role(clip.subject) != "train") continue;
+      const Contacts truth = feature_contacts(clip.features);
+      const MatrixF c = control_rows(clip.features);
+      const FootstepParams p = net.predict(c);
+      ours += double(truth.size()) * contact_agreement(square_wave_contacts(p, gait_phase_from_control(c, p, t).phase0), truth);
+      frames += double(truth.size());
+    }
+    std::printf("  min sway %.0e m/frame, coherence %.1f: training clips agree %.2f %%%s\n", min_sway, min_coherence,
+                100 * ours / frames, min_sway == o.min_sway && min_coherence == o.min_coherence ? " (GaitPhaseOptions)" : "");
+  }
+  std::printf("  %-10s %-5s %5s %6s %7s  %s\n", "split", "kind", "clips", "frames", "phased", "agree: at 0 / from control / best start");
+  for (const char* role : {"train", "validation", "test"})
+    for (bool walk : {true, false}) {
+      double at0 = 0, ours = 0, best = 0;
+      long frames = 0;
+      int n = 0, phased = 0;
+      for (const DatasetClip& clip : clips) {
+        if (synthesis_role(clip.subject) != role || is_walk(clip, o) != walk) continue;
+        const Contacts truth = feature_contacts(clip.features);
+        const MatrixF c = control_rows(clip.features);
+        const FootstepParams p = net.predict(c);
+        const GaitPhase g = gait_phase_from_control(c, p, o);
+        const double w = double(truth.size());
+        at0 += w * contact_agreement(square_wave_contacts(p, 0.0), truth);
+        ours += w * contact_agreement(square_wave_contacts(p, g.phase0), truth);
+        best += w * contact_agreement(square_wave_contacts(p, best_phase(p, truth)), truth);
+        frames += long(truth.size());
+        ++n;
+        phased += g.from_control;
+      }
+      if (!n) continue;
+      const double f = double(frames);
+      std::printf("  %-10s %-5s %5d %6ld %3d/%-3d  %.1f / %.1f / %.1f %%\n", role, walk ? "walks" : "other", n, frames, phased, n,
+                  100 * at0 / f, 100 * ours / f, 100 * best / f);
+    }
+}
+
 }  // namespace
 
-int bench_footsteps(const std::string& dir) {
+int bench_footsteps(const std::string& dir, const std::string& net_path) {
   set_quiet(true);
   DatasetOptions d;
   d.skeleton_for_subject["35"] = "09.asf";
@@ -53,6 +137,7 @@ int bench_footsteps(const std::string& dir) {
     double a = agreement(clips, split, role, FootstepOptions{}, &frames);
     std::printf("  %-10s %6ld frames: %.1f %% agree (default options)\n", role, frames, 100 * a);
   }
+  if (!net_path.empty()) gait_phase_figures(clips, net_path);
   return 0;
 }
 

@@ -261,6 +261,7 @@ struct EvalArgs {
   bool lock_feet = true, time_reverse = false;
   ConstrainOptions constrain;
   PaceScaledSigma latent_pace;
+  bool phase_from_control = true;
   std::string synthesis = "auto";
   std::string cmu = "../shared/mocap/cmu";  // its test subjects are evaluated, its training ones form the nn database
 };
@@ -296,6 +297,7 @@ std::string run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
     so.overlap = a.overlap;
     so.constrain = a.constrain;
     so.latent_pace = a.latent_pace;
+    so.phase_from_control = a.phase_from_control;
     if (k != "nn" && so.constrain.enabled) {
       SynthesisOptions raw = so;  // the raw pipeline beside the constrained one
       raw.constrain.enabled = false;
@@ -506,6 +508,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
                "evaluate the walks among the clips played backwards: backward walking from forward walks (docs/synthesis.md)");
   add_constrain_options(ev, e->constrain);
   add_latent_pace_options(ev, e->latent_pace);
+  add_gait_phase_option(ev, e->phase_from_control);
   ev->add_option("--figure-clip", e->figure_clip, "clip index the control figure shows (default: the longest)");
   ev->add_option("--figure-window", e->figure_window, "window index the figures show (default: the middle one without padding)");
   auto* model = app.add_subcommand("model", "describe strider weights files");

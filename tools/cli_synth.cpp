@@ -62,6 +62,12 @@ void add_latent_pace_options(CLI::App* c, PaceScaledSigma& o) {
       ->check(CLI::Range(0.05, 1.0));
 }
 
+void add_gait_phase_option(CLI::App* c, bool& from_control) {
+  c->add_flag_callback(
+      "--no-control-phase", [&from_control] { from_control = false; },
+      "start the footstep square waves at phase 0, not where a replayed capture's sway says (docs/footsteps.md)");
+}
+
 std::string describe_refinement(const Synthesis& s, const ConstrainOptions& o) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
@@ -78,7 +84,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
   struct Args {
     std::string script, model = "tae", models = "models", out, data = "../shared/mocap/cmu";
     SynthesisOptions synth;
-    bool raw = false;
+    bool raw = false, control_phase = true;
   };
   auto a = std::make_shared<Args>();
   auto* c = app.add_subcommand("synth", "synthesize motion from a control script (docs/synthesis.md)");
@@ -101,6 +107,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
       ->check(kNonNegative);
   add_constrain_options(c, a->synth.constrain);
   add_latent_pace_options(c, a->synth.latent_pace);
+  add_gait_phase_option(c, a->control_phase);
   return [a, c]() {
     if (!*c) return false;
     std::filesystem::path out = a->out;
@@ -122,6 +129,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
       for (const std::string& w : range_warnings(signal, range, a->script, ae.string())) log_warn(w);
     Synthesizer synth(a->model, paths);
     a->synth.lock_feet = !a->raw;
+    a->synth.phase_from_control = a->control_phase && replays_capture(signal);
     auto t0 = std::chrono::steady_clock::now();
     Synthesis s = synth.synthesize(control_matrix(signal), a->synth);
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -172,6 +172,8 @@ int main(int argc, char** argv) {
   std::string steps_dir = "../shared/mocap/cmu";
   auto* steps = app.add_subcommand("footsteps", "square-wave contacts from footstep parameters vs detected contacts");
   steps->add_option("--data", steps_dir, "folder of clips")->default_val(steps_dir);
+  std::string steps_net = "models/footsteps.safetensors";
+  steps->add_option("--net", steps_net, "FootstepNet for the gait-phase figures (\"\" to skip)")->default_val(steps_net);
   std::string synth_script = "scenes/demo.toml", synth_models = "models", synth_data = "../shared/mocap/cmu";
   bool no_nn = false;
   auto* synth = app.add_subcommand("synth", "control script → motion ms per synthesizer and stage (target 50 ms per 10 s)");
@@ -211,7 +213,7 @@ int main(int argc, char** argv) {
     if (*contacts) return bench_contacts(contacts_dir);
     if (*nn) return bench::bench_nn(batch, std::max(repeat, 1), !no_torch);
     if (*dump) return bench::dump_nn(dump_dir);
-    if (*steps) return bench::bench_footsteps(steps_dir);
+    if (*steps) return bench::bench_footsteps(steps_dir, steps_net);
     if (*body) return bench::bench_body(body_file, body_data, std::max(body_repeat, 1));
     if (*shot) return bench::bench_shot(shot_file, shot_frames, shot_demo);
     if (*threads_cmd) return bench::bench_threads(threads_data, threads_models, threads_repeat);

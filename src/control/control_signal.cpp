@@ -9,6 +9,12 @@ namespace {
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 }
 
+bool replays_capture(const ControlSignal& signal) {
+  for (const ControlPart& p : signal.parts)
+    if (p.replayed) return true;
+  return false;
+}
+
 std::array<double, 3> to_feature_units(const ControlFrame& c, double fps) {
   return {c.sideways / fps, c.forward / fps, c.turn * kDegToRad / fps};
 }

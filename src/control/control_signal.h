@@ -23,6 +23,7 @@ struct ControlPart {
   // "forward", "turn") in this part, where one does; 0: none (paths, traces,
   // replays), and messages point at `line`.
   int sideways_line = 0, forward_line = 0, turn_line = 0;
+  bool replayed = false;  // a captured clip's own control, which carries its gait (synth/gait_phase.h)
 };
 
 struct ControlSignal {
@@ -36,6 +37,10 @@ struct ControlSignal {
   int size() const { return int(frames.size()); }
   double seconds() const { return frames.size() / fps; }
 };
+
+// Whether any part replays a captured clip: only then does the control's
+// sway say where the gait cycle is (synth/gait_phase.h).
+bool replays_capture(const ControlSignal& signal);
 
 // (sideways m/frame, forward m/frame, yaw rad/frame) of one frame.
 std::array<double, 3> to_feature_units(const ControlFrame& c, double fps = 60);

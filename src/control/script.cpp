@@ -324,6 +324,7 @@ ControlSignal parse_control_script(const std::string& text_in, const std::string
   for (const Part& p : parts) {
     std::string label = p.kind + (p.index >= 0 ? "[" + std::to_string(p.index) + "]" : "");
     s.parts.push_back({s.size(), 0, p.line, label});
+    s.parts.back().replayed = p.kind == "replay";
     if (p.kind == "replay" && p.index < 0) {
       add_replay(c, *p.node, *p.node->value<std::string>(), replay, s);
       s.parts.back().count = s.size() - s.parts.back().first;

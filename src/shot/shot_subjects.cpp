@@ -111,6 +111,7 @@ PreparedSubjects prepare_subjects(const ShotSpec& shot, const ShotPaths& paths) 
       SynthesisOptions o;
       o.lock_feet = spec.lock_feet;
       o.constrain.enabled = spec.constrain;
+      o.phase_from_control = replays_capture(shot.control);
       Synthesis result = synth->synthesize(control_matrix(shot.control), o);
       place_start(result.features, shot.control);
       s.motion = integrate_features(result.features);

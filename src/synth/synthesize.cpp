@@ -14,6 +14,11 @@
 
 namespace strider {
 
+Contacts footstep_contacts(const FootstepParams& footsteps, const MatrixF& control, const SynthesisOptions& o) {
+  const double phase0 = o.phase_from_control ? gait_phase_from_control(control, footsteps, o.gait_phase).phase0 : 0.0;
+  return square_wave_contacts(footsteps, phase0);
+}
+
 double refinement_prior(const std::string& kind, const ConstrainOptions& o) {
   if (o.prior) return *o.prior;
   const ModelKind* k = find_model_kind(kind);
@@ -251,7 +256,7 @@ Synthesis synthesize(const Pipeline& p, const MatrixF& control, const SynthesisO
 
   Synthesis out;
   out.footsteps = p.footsteps.predict(control);
-  out.contacts = given ? *given : square_wave_contacts(out.footsteps, 0.0);
+  out.contacts = given ? *given : footstep_contacts(out.footsteps, control, o);
   STRIDER_CHECK(int(out.contacts.size()) == n, "one contact frame per control frame");
 
   // Padded length: at least one window, a multiple of the stride; the tail

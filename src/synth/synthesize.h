@@ -36,6 +36,7 @@
 #include "synth/control_mapper_file.h"
 #include "synth/footstep_net.h"
 #include "synth/footsteps.h"
+#include "synth/gait_phase.h"
 #include "synth/latent_lowpass.h"
 #include "synth/model_file.h"
 
@@ -103,6 +104,8 @@ struct SynthesisOptions {
   int phase = 0;                              // the window grid starts this many frames before the first frame (seam measurement)
   bool lock_feet = false;                     // motion/foot_lock.h on the result, with its contact channels
   double hips_sigma = kHipsJitterSigma;       // frames of low-pass on the decoded hips offset (step 6; 0: off)
+  bool phase_from_control = false;            // gait_phase.h: the control is a replayed capture, so the waves start where its sway says
+  GaitPhaseOptions gait_phase;
   PaceScaledSigma latent_pace;                // the mapper's low-pass narrows on runs (latent_lowpass.h; walk_speed 0: off)
   ConstrainOptions constrain;                 // the autoencoder pipelines only (motion matching has no latent)
 };
@@ -119,6 +122,12 @@ struct Synthesis {
 
 // control: (N, 3) sideways m/frame, forward m/frame, yaw rad/frame at 60 fps.
 // `contacts` (optional, N frames) replaces FootstepNet's square waves.
+// FootstepNet's square waves for `control`, starting at the gait phase a
+// replayed capture's sway says (options.phase_from_control; gait_phase.h),
+// else at 0. Callers set it from where the control came from: eval replays
+// captures, `synth` and shots when the script has a replay part.
+Contacts footstep_contacts(const FootstepParams& footsteps, const MatrixF& control, const SynthesisOptions& options);
+
 Synthesis synthesize(const Pipeline& pipeline, const MatrixF& control, const SynthesisOptions& options = {},
                      const Contacts* contacts = nullptr);
 

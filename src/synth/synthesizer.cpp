@@ -59,7 +59,7 @@ Synthesis Synthesizer::synthesize(const MatrixF& requested, const SynthesisOptio
     out = strider::synthesize(*pipeline_, control, options, contacts);
   } else {
     out.footsteps = footsteps_.predict(control);
-    out.contacts = contacts ? *contacts : square_wave_contacts(out.footsteps, 0.0);
+    out.contacts = contacts ? *contacts : footstep_contacts(out.footsteps, control, options);
     out.features = matcher_->synthesize(control, out.contacts);
   }
   if (options.lock_feet) {

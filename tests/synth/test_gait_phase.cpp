@@ -1,0 +1,143 @@
+// The gait phase a replayed walk's control says (synth/gait_phase.h): where
+// FootstepNet's square waves start, so that a replayed capture's feet come
+// down when the capture's did.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "control/script.h"
+#include "synth/dataset.h"
+#include "synth/footstep_net.h"
+#include "synth/gait_phase.h"
+#include "synth/synthesize.h"
+#include "test_support.h"
+
+using namespace strider;
+
+namespace {
+
+// A steady gait: half-cycles of `half` frames (Δω = π / half), τ 0.6.
+FootstepParams steady(int frames, int half) {
+  FootstepParams p;
+  p.frames.assign(size_t(frames), {0.6, 0.6, 0.6, 0.6, M_PI / half});
+  return p;
+}
+
+// A walk at `forward` m/frame whose root sways sideways by `amplitude`
+// m/frame at the gait's rate, peaking `beta` rad into the waves' cycle, on
+// top of a steady `drift` (a sidestep, which the local mean takes off).
+MatrixF swaying(const FootstepParams& p, double forward, double amplitude, double beta, double drift = 0) {
+  MatrixF c(p.size(), 3);
+  double omega = 0;
+  for (int t = 0; t < p.size(); ++t) {
+    c(t, 0) = float(drift + amplitude * std::cos(omega - beta));
+    c(t, 1) = float(forward);
+    c(t, 2) = 0.f;
+    omega += p.frames[size_t(t)][4];
+  }
+  return c;
+}
+
+double circular_distance(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
+
+}  // namespace
+
+// ω_0 = lag − arg c: a sway that peaks β into the cycle puts the start at lag − β.
+TEST(GaitPhase, AWalksSwaySetsWhereItsWavesStart) {
+  const FootstepParams p = steady(600, 30);
+  const GaitPhaseOptions o;
+  for (double beta : {-2.5, -1.0, 0.0, 0.7, 2.0, 3.0}) {
+    for (double drift : {0.0, 0.01}) {
+      const GaitPhase g = gait_phase_from_control(swaying(p, 0.02, 0.002, beta, drift), p, o);
+      ASSERT_TRUE(g.from_control) << beta;
+      EXPECT_LT(circular_distance(g.phase0, o.lag - beta), 0.03) << "β " << beta << ", drift " << drift;
+      EXPECT_NEAR(g.sway, 0.001, 1e-4) << "|c| / frames is half the sway's amplitude";
+      EXPECT_GE(g.phase0, 0);
+      EXPECT_LT(g.phase0, 2 * M_PI);
+    }
+  }
+}
+
+// The closed form against a search: the start that best lines the waves'
+// phase up with the (locally de-meaned) sway, tried every 0.1°.
+TEST(GaitPhase, TheClosedFormIsTheBestStartOfASearch) {
+  FootstepParams p = steady(400, 25);
+  for (int t = 0; t < p.size(); ++t) p.frames[size_t(t)][4] = M_PI / (20 + 10 * std::sin(t / 50.0));  // the pace varies
+  MatrixF c = swaying(p, 0.015, 0.003, 1.1, 0.004);
+  for (int t = 0; t < c.rows(); ++t) c(t, 0) += float(0.001 * std::sin(t * 0.37));  // and something else sways too
+  const GaitPhaseOptions o;
+  std::vector<double> local(size_t(c.rows()));
+  for (int t = 0; t < c.rows(); ++t) {
+    double sum = 0;
+    int n = 0;
+    for (int s = std::max(0, t - o.mean_half_width); s <= std::min(int(c.rows()) - 1, t + o.mean_half_width); ++s) sum += c(s, 0), ++n;
+    local[size_t(t)] = c(t, 0) - sum / n;
+  }
+  double best = 0, best_score = -1e300;
+  for (int k = 0; k < 3600; ++k) {
+    const double w0 = 2 * M_PI * k / 3600;
+    double score = 0, omega = 0;
+    for (int t = 0; t < c.rows(); ++t) {
+      score += local[size_t(t)] * std::cos(omega - (o.lag - w0));
+      omega += p.frames[size_t(t)][4];
+    }
+    if (score > best_score) best_score = score, best = w0;
+  }
+  EXPECT_LT(circular_distance(gait_phase_from_control(c, p, o).phase0, best), 2 * M_PI / 3600 + 1e-6);
+}
+
+// No sway, nothing to say: a scripted control, a run and an all-NaN request
+// keep the waves' old start.
+TEST(GaitPhase, WithoutSwayTheWavesStartAtZero) {
+  const FootstepParams p = steady(300, 30);
+  MatrixF script(300, 3);
+  script.col(0).setConstant(0.005f);  // a steady sidestep
+  script.col(1).setConstant(0.02f);
+  script.col(2).setZero();
+  for (const MatrixF& c : {script, swaying(p, 0.05, 0.003, 0.5), MatrixF(MatrixF::Constant(300, 3, NAN))}) {
+    const GaitPhase g = gait_phase_from_control(c, p);
+    EXPECT_FALSE(g.from_control);
+    EXPECT_EQ(g.phase0, 0.0);
+  }
+  EXPECT_EQ(gait_phase_from_control(swaying(p, 0.05, 0.003, 0.5), p).walking_frames, 0) << "3 m/s is a run";
+}
+
+// On the capture: FootstepNet's waves for the validation walkers' replayed
+// controls agree with their detected contacts more often when they start
+// where the sway says than at 0 (strider-bench footsteps: 48.8 → 58.7 %).
+TEST(GaitPhase, ReplayedWalksStepWithTheCapture) {
+  if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
+  const FootstepNet net = load_footstep_net(std::filesystem::path(STRIDER_SOURCE_DIR) / "models" / "footsteps.safetensors");
+  double at0 = 0, ours = 0, frames = 0;
+  for (const DatasetClip& clip : load_clips(test::cmu_dir() / "asfamc")) {
+    if (clip.subject != "08" && clip.subject != "39") continue;
+    const Contacts truth = feature_contacts(clip.features);
+    const MatrixF c = control_rows(clip.features);
+    const FootstepParams p = net.predict(c);
+    at0 += double(truth.size()) * contact_agreement(square_wave_contacts(p, 0.0), truth);
+    SynthesisOptions replayed;
+    replayed.phase_from_control = true;
+    ours += double(truth.size()) * contact_agreement(footstep_contacts(p, c, replayed), truth);
+    EXPECT_TRUE(footstep_contacts(p, c, SynthesisOptions{}) == square_wave_contacts(p, 0.0)) << "off unless asked for";
+    frames += double(truth.size());
+  }
+  ASSERT_GT(frames, 1000);
+  EXPECT_GT(ours / frames, at0 / frames + 0.05) << "at 0 " << at0 / frames << ", from the control " << ours / frames;
+}
+
+// Only a replayed capture carries its gait in its control; a script's ramps
+// and a gamepad's noise do not, and keep the waves at phase 0 (`synth` and
+// shots ask replays_capture; eval replays captures always).
+TEST(GaitPhase, OnlyAReplayedCaptureSaysWhereTheCycleIs) {
+  const ReplayLoader loader = [](const std::filesystem::path&, int) {
+    ControlSignal s;
+    s.frames.resize(60);
+    return s;
+  };
+  const std::string segment = "[[segment]]\nduration = 1\nforward = 1\nsideways = 0.5\n";
+  EXPECT_FALSE(replays_capture(parse_control_script(segment, "s.toml", ".", loader)));
+  if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
+  const std::string clip = (test::cmu_dir() / "asfamc" / "16_15.amc").string();
+  EXPECT_TRUE(replays_capture(parse_control_script("replay = \"" + clip + "\"\n", "r.toml", ".", loader)));
+  EXPECT_TRUE(replays_capture(parse_control_script(segment + "[[replay]]\nclip = \"" + clip + "\"\n", "m.toml", ".", loader)));
+}
