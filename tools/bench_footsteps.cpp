@@ -39,59 +39,129 @@ std::string synthesis_role(const std::string& subject) {
   return test.count(subject) ? "test" : validation.count(subject) ? "validation" : "train";
 }
 
-bool is_walk(const DatasetClip& clip, const GaitPhaseOptions& o) {
+// A clip's gait by its mean forward speed: what gait_phase.h reads it for.
+enum class Gait { walk, run, other };
+const char* gait_name(Gait g) { return g == Gait::walk ? "walks" : g == Gait::run ? "runs" : "other"; }
+
+Gait clip_gait(const DatasetClip& clip, const GaitPhaseOptions& o) {
   const MatrixF c = control_rows(clip.features);
   double forward = 0;
   for (Eigen::Index t = 0; t < c.rows(); ++t) forward += std::abs(double(c(t, 1)));
   forward *= 60.0 / double(std::max<Eigen::Index>(1, c.rows()));
-  return forward >= 0.3 && forward < o.run_speed;
+  return forward >= o.run_speed ? Gait::run : forward >= 0.3 ? Gait::walk : Gait::other;
+}
+
+// arg Σ x̂ e^{ikΩ} of one control channel less its local mean, over all frames.
+double channel_phase(const MatrixF& control, const FootstepParams& params, int channel, int k, int half) {
+  const int n = int(control.rows());
+  std::complex<double> c = 0;
+  double omega = 0;
+  for (int t = 0; t < n; ++t) {
+    double mean = 0;
+    for (int s = std::max(0, t - half); s <= std::min(n - 1, t + half); ++s) mean += double(control(s, channel));
+    const double x = double(control(t, channel)) - mean / double(std::min(n - 1, t + half) - std::max(0, t - half) + 1);
+    if (std::isfinite(x)) c += x * std::polar(1.0, k * omega);
+    const double step = params.frames[size_t(t)][4];
+    if (std::isfinite(step)) omega = std::remainder(omega + step, 2 * M_PI);
+  }
+  return std::arg(c);
+}
+
+// Which channel, at which harmonic of the waves' rate, says where a gait's
+// cycle is: the resultant length R of k·ω_0* + arg c over a split's clips
+// (1: every clip has the same lag; 0: the statistic says nothing).
+void signal_figures(const std::vector<DatasetClip>& clips, const FootstepNet& net, const GaitPhaseOptions& o) {
+  const char* channel_names[] = {"sideways", "forward", "yaw"};
+  std::printf("  which control channel keeps a fixed lag to the detected steps (resultant length R, 1 = always the same lag)\n");
+  std::printf("  %-10s %-5s %5s", "split", "gait", "clips");
+  for (const char* name : channel_names)
+    for (int k : {1, 2}) std::printf("  %8s@%d", name, k);
+  std::printf("\n");
+  for (const char* role : {"train", "validation"})
+    for (Gait gait : {Gait::walk, Gait::run}) {
+      std::complex<double> sum[3][2] = {};
+      int n = 0;
+      for (const DatasetClip& clip : clips) {
+        if (synthesis_role(clip.subject) != role || clip_gait(clip, o) != gait) continue;
+        const MatrixF c = control_rows(clip.features);
+        const FootstepParams p = net.predict(c);
+        const double best = best_phase(p, feature_contacts(clip.features));
+        for (int ch = 0; ch < 3; ++ch)
+          for (int k : {1, 2}) sum[ch][k - 1] += std::polar(1.0, k * best + channel_phase(c, p, ch, k, o.mean_half_width));
+        ++n;
+      }
+      std::printf("  %-10s %-5s %5d", role, gait_name(gait), n);
+      for (int ch = 0; ch < 3; ++ch)
+        for (int k = 0; k < 2; ++k) std::printf("  %10.2f", n ? std::abs(sum[ch][k]) / n : 0.0);
+      std::printf("\n");
+    }
+}
+
+// Share of the training clips' foot-joint frames that agree with the waves
+// started where gait_phase_from_control says, under options t.
+double training_agreement(const std::vector<DatasetClip>& clips, const FootstepNet& net, const GaitPhaseOptions& t) {
+  double ours = 0, frames = 0;
+  for (const DatasetClip& clip : clips) {
+    if (synthesis_role(clip.subject) != "train") continue;
+    const Contacts truth = feature_contacts(clip.features);
+    const MatrixF c = control_rows(clip.features);
+    const FootstepParams p = net.predict(c);
+    ours += double(truth.size()) * contact_agreement(square_wave_contacts(p, gait_phase_from_control(c, p, t).phase0), truth);
+    frames += double(truth.size());
+  }
+  return frames > 0 ? ours / frames : 0;
 }
 
 void gait_phase_figures(const std::vector<DatasetClip>& clips, const std::string& net_path) {
   const FootstepNet net = load_footstep_net(net_path);
   const GaitPhaseOptions o;
-  // The lag: where each training walk's best start sits against its sway
-  // (the validation walks' only as a check of how well it carries over).
   std::printf("gait phase from the replayed control (synth/gait_phase.h), FootstepNet %s\n", net_path.c_str());
-  for (const char* role : {"train", "validation"}) {
-    std::complex<double> lag = 0;
-    int walks = 0;
-    for (const DatasetClip& clip : clips) {
-      if (synthesis_role(clip.subject) != role || !is_walk(clip, o)) continue;
-      const MatrixF c = control_rows(clip.features);
-      const FootstepParams p = net.predict(c);
-      lag += std::polar(1.0, best_phase(p, feature_contacts(clip.features)) + sway_phase(c, p, o));
-      ++walks;
+  signal_figures(clips, net, o);
+  // The lags: where each training clip's best start sits against its signal
+  // (the validation clips' only as a check of how well they carry over).
+  for (const char* role : {"train", "validation"})
+    for (Gait gait : {Gait::walk, Gait::run}) {
+      std::complex<double> lag = 0;
+      int n = 0;
+      for (const DatasetClip& clip : clips) {
+        if (synthesis_role(clip.subject) != role || clip_gait(clip, o) != gait) continue;
+        const MatrixF c = control_rows(clip.features);
+        const FootstepParams p = net.predict(c);
+        const double signal = gait == Gait::walk ? sway_phase(c, p, o) : wobble_phase(c, p, o);
+        lag += std::polar(1.0, best_phase(p, feature_contacts(clip.features)) + signal);
+        ++n;
+      }
+      std::printf("  %s lag on %d %s %s: %+.2f rad (resultant length %.2f; GaitPhaseOptions uses %+.2f)\n",
+                  gait == Gait::walk ? "sway" : "wobble", n, role, gait_name(gait), std::arg(lag), n ? std::abs(lag) / n : 0.0,
+                  gait == Gait::walk ? o.lag : o.run_lag);
     }
-    std::printf("  lag on %d %s walks: %+.2f rad (resultant length %.2f; GaitPhaseOptions uses %+.2f)\n", walks, role,
-                std::arg(lag), walks ? std::abs(lag) / walks : 0.0, o.lag);
-  }
-  // The sway a clip needs before its phase is trusted, chosen on the training clips.
+  // The floors a signal must pass before it is trusted, chosen on the training clips.
   for (double min_coherence : {0.0, 0.1, 0.2, 0.3, 0.4})
-  for (double min_sway : {0.0, 5e-5, 1e-4, 2e-4, 3e-4}) {
-    GaitPhaseOptions t = o;
-    t.min_sway = min_sway;
-    t.min_coherence = min_coherence;
-    double ours = 0, frames = 0;
-    for (const DatasetClip& clip : clips) {
-      if (synthesis_role(clip.subject) != "train") continue;
-      const Contacts truth = feature_contacts(clip.features);
-      const MatrixF c = control_rows(clip.features);
-      const FootstepParams p = net.predict(c);
-      ours += double(truth.size()) * contact_agreement(square_wave_contacts(p, gait_phase_from_control(c, p, t).phase0), truth);
-      frames += double(truth.size());
+    for (double min_sway : {0.0, 5e-5, 1e-4, 2e-4, 3e-4}) {
+      GaitPhaseOptions t = o;
+      t.min_sway = min_sway;
+      t.min_coherence = min_coherence;
+      std::printf("  min sway %.0e m/frame, coherence %.1f: training clips agree %.2f %%%s\n", min_sway, min_coherence,
+                  100 * training_agreement(clips, net, t), min_sway == o.min_sway && min_coherence == o.min_coherence ? " (GaitPhaseOptions)" : "");
     }
-    std::printf("  min sway %.0e m/frame, coherence %.1f: training clips agree %.2f %%%s\n", min_sway, min_coherence,
-                100 * ours / frames, min_sway == o.min_sway && min_coherence == o.min_coherence ? " (GaitPhaseOptions)" : "");
-  }
-  std::printf("  %-10s %-5s %5s %6s %7s  %s\n", "split", "kind", "clips", "frames", "phased", "agree: at 0 / from control / best start");
+  for (int min_run_frames : {20, 40, 60, 90})
+    for (double min_wobble : {0.0, 1e-4, 2e-4, 5e-4, 1e-3, 1e9}) {
+      if (min_wobble > 1 && min_run_frames != o.min_run_frames) continue;
+      GaitPhaseOptions t = o;
+      t.min_wobble = min_wobble;
+      t.min_run_frames = min_run_frames;
+      std::printf("  min wobble %.0e rad/frame over %d running frames%s: training clips agree %.2f %%%s\n", min_wobble, min_run_frames,
+                  min_wobble > 1 ? " (runs unread)" : "", 100 * training_agreement(clips, net, t),
+                  min_wobble == o.min_wobble && min_run_frames == o.min_run_frames ? " (GaitPhaseOptions)" : "");
+    }
+  std::printf("  %-10s %-5s %5s %6s %7s  %s\n", "split", "gait", "clips", "frames", "phased", "agree: at 0 / from control / best start");
   for (const char* role : {"train", "validation", "test"})
-    for (bool walk : {true, false}) {
+    for (Gait gait : {Gait::walk, Gait::run, Gait::other}) {
       double at0 = 0, ours = 0, best = 0;
       long frames = 0;
       int n = 0, phased = 0;
       for (const DatasetClip& clip : clips) {
-        if (synthesis_role(clip.subject) != role || is_walk(clip, o) != walk) continue;
+        if (synthesis_role(clip.subject) != role || clip_gait(clip, o) != gait) continue;
         const Contacts truth = feature_contacts(clip.features);
         const MatrixF c = control_rows(clip.features);
         const FootstepParams p = net.predict(c);
@@ -106,7 +176,7 @@ void gait_phase_figures(const std::vector<DatasetClip>& clips, const std::string
       }
       if (!n) continue;
       const double f = double(frames);
-      std::printf("  %-10s %-5s %5d %6ld %3d/%-3d  %.1f / %.1f / %.1f %%\n", role, walk ? "walks" : "other", n, frames, phased, n,
+      std::printf("  %-10s %-5s %5d %6ld %3d/%-3d  %.1f / %.1f / %.1f %%\n", role, gait_name(gait), n, frames, phased, n,
                   100 * at0 / f, 100 * ours / f, 100 * best / f);
     }
 }

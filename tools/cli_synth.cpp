@@ -65,7 +65,7 @@ void add_latent_pace_options(CLI::App* c, PaceScaledSigma& o) {
 void add_gait_phase_option(CLI::App* c, bool& from_control) {
   c->add_flag_callback(
       "--no-control-phase", [&from_control] { from_control = false; },
-      "start the footstep square waves at phase 0, not where a replayed capture's sway says (docs/footsteps.md)");
+      "start the footstep square waves at phase 0, not where a replayed capture's sway or facing wobble says (docs/footsteps.md)");
 }
 
 std::string describe_refinement(const Synthesis& s, const ConstrainOptions& o) {

@@ -8,40 +8,72 @@
 
 namespace strider {
 
-double sway_phase(const MatrixF& control, const FootstepParams& params, const GaitPhaseOptions& o, double* sway, int* walking_frames,
-                  double* coherence) {
+namespace {
+
+struct Projection {
+  std::complex<double> c = 0;  // Σ x̂_t e^{iΩ_t}
+  double power = 0;            // Σ x̂_t²
+  int frames = 0;
+};
+
+// One control channel, less its local mean, projected on the waves' phase
+// over the frames slower (running = false) or not slower than run_speed.
+Projection project_on_waves(const MatrixF& control, const FootstepParams& params, int channel, bool running, const GaitPhaseOptions& o) {
   const int n = int(control.rows());
   STRIDER_CHECK(params.size() == n, "one footstep frame per control frame");
-  // Prefix sums give each frame's local mean sideways velocity in O(1).
+  // Prefix sums give each frame's local mean in O(1).
   std::vector<double> prefix(size_t(n) + 1, 0.0);
-  for (int t = 0; t < n; ++t) prefix[size_t(t) + 1] = prefix[size_t(t)] + double(control(t, 0));
+  for (int t = 0; t < n; ++t) prefix[size_t(t) + 1] = prefix[size_t(t)] + double(control(t, channel));
   const double run_per_frame = o.run_speed / 60.0;
-  std::complex<double> c = 0;
-  double omega = 0, power = 0;
-  int walking = 0;
+  Projection p;
+  double omega = 0;
   for (int t = 0; t < n; ++t) {
     const int a = std::max(0, t - o.mean_half_width), b = std::min(n, t + o.mean_half_width + 1);
-    const double v = double(control(t, 0)) - (prefix[size_t(b)] - prefix[size_t(a)]) / double(b - a);
-    if (std::isfinite(v) && std::abs(double(control(t, 1))) < run_per_frame) {
-      c += v * std::polar(1.0, omega);
-      power += v * v;
-      ++walking;
+    const double x = double(control(t, channel)) - (prefix[size_t(b)] - prefix[size_t(a)]) / double(b - a);
+    const double forward = std::abs(double(control(t, 1)));
+    if (std::isfinite(x) && (running ? forward >= run_per_frame : forward < run_per_frame)) {
+      p.c += x * std::polar(1.0, omega);
+      p.power += x * x;
+      ++p.frames;
     }
     const double step = params.frames[size_t(t)][4];
     if (std::isfinite(step)) omega = std::remainder(omega + step, 2 * M_PI);
   }
-  if (sway) *sway = walking ? std::abs(c) / walking : 0.0;
-  if (walking_frames) *walking_frames = walking;
-  if (coherence) *coherence = power > 0 ? std::abs(c) / std::sqrt(double(walking) * power) : 0.0;
-  return std::arg(c);
+  return p;
+}
+
+double per_frame(const Projection& p) { return p.frames ? std::abs(p.c) / p.frames : 0.0; }
+
+}  // namespace
+
+double sway_phase(const MatrixF& control, const FootstepParams& params, const GaitPhaseOptions& o, double* sway, int* walking_frames,
+                  double* coherence) {
+  const Projection p = project_on_waves(control, params, 0, false, o);
+  if (sway) *sway = per_frame(p);
+  if (walking_frames) *walking_frames = p.frames;
+  if (coherence) *coherence = p.power > 0 ? std::abs(p.c) / std::sqrt(double(p.frames) * p.power) : 0.0;
+  return std::arg(p.c);
+}
+
+double wobble_phase(const MatrixF& control, const FootstepParams& params, const GaitPhaseOptions& o, double* wobble, int* running_frames) {
+  const Projection p = project_on_waves(control, params, 2, true, o);
+  if (wobble) *wobble = per_frame(p);
+  if (running_frames) *running_frames = p.frames;
+  return std::arg(p.c);
 }
 
 GaitPhase gait_phase_from_control(const MatrixF& control, const FootstepParams& params, const GaitPhaseOptions& o) {
   GaitPhase g;
-  const double alpha = sway_phase(control, params, o, &g.sway, &g.walking_frames, &g.coherence);
-  if (!(g.sway >= o.min_sway) || !(g.coherence >= o.min_coherence)) return g;
+  const double walk = sway_phase(control, params, o, &g.sway, &g.walking_frames, &g.coherence);
+  const double run = wobble_phase(control, params, o, &g.wobble, &g.running_frames);
+  std::complex<double> start = 0;
+  if (g.walking_frames > 0 && g.sway >= o.min_sway && g.coherence >= o.min_coherence)
+    start += std::polar(double(g.walking_frames), o.lag - walk);
+  if (g.running_frames >= std::max(1, o.min_run_frames) && g.wobble >= o.min_wobble)
+    start += std::polar(double(g.running_frames), o.run_lag - run);
+  if (!(std::abs(start) > 0)) return g;
   g.from_control = true;
-  g.phase0 = std::remainder(o.lag - alpha, 2 * M_PI);
+  g.phase0 = std::arg(start);
   if (g.phase0 < 0) g.phase0 += 2 * M_PI;
   return g;
 }

@@ -143,7 +143,8 @@ void filter_hips_jitter(MatrixF& seq, double sigma) {
 // does not descend it monotonically (on 39_06 it fell from 623 to 158 by
 // step 15 and was back at 282 at step 40; docs/synthesis.md).
 void refine_latent(WindowDecoder& dec, MatrixF& z, int lead, int n, const ConstraintTargets& targets, const ConstrainOptions& o,
-                   double prior_weight, const std::vector<double>& sigma, bool non_negative, ConstraintTerms& before, ConstraintTerms& after, MatrixF& seq) {
+                   double prior_weight, const std::vector<double>& sigma, bool non_negative, ConstraintTerms& before,
+                   ConstraintTerms& after, MatrixF& seq) {
   nn::Param<float> offset("latent offset", z.rows(), z.cols());
   const MatrixF z0 = z;
   nn::Adam<float> adam(nn::AdamConfig{o.step});

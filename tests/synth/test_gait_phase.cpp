@@ -3,7 +3,9 @@
 // down when the capture's did.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 
 #include "control/script.h"
 #include "synth/dataset.h"
@@ -38,6 +40,18 @@ MatrixF swaying(const FootstepParams& p, double forward, double amplitude, doubl
   return c;
 }
 
+// A run at `forward` m/frame whose facing wobbles by `amplitude` rad/frame
+// of yaw rate at the gait's rate, peaking `beta` rad into the waves' cycle.
+MatrixF wobbling(const FootstepParams& p, double forward, double amplitude, double beta) {
+  MatrixF c = swaying(p, forward, 0, 0);
+  double omega = 0;
+  for (int t = 0; t < p.size(); ++t) {
+    c(t, 2) = float(amplitude * std::cos(omega - beta));
+    omega += p.frames[size_t(t)][4];
+  }
+  return c;
+}
+
 double circular_distance(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
 
 }  // namespace
@@ -56,6 +70,33 @@ TEST(GaitPhase, AWalksSwaySetsWhereItsWavesStart) {
       EXPECT_LT(g.phase0, 2 * M_PI);
     }
   }
+}
+
+// Running, the facing's wobble says it instead: ω_0 = run_lag − β. Fewer
+// than min_run_frames running frames are not read, and a walk's sway and a
+// run's wobble in one clip are weighed by their frames.
+TEST(GaitPhase, ARunsYawWobbleSetsWhereItsWavesStart) {
+  const GaitPhaseOptions o;
+  const FootstepParams p = steady(600, 30);
+  for (double beta : {-2.5, -1.0, 0.0, 0.7, 2.0, 3.0}) {
+    const GaitPhase g = gait_phase_from_control(wobbling(p, 0.05, 0.004, beta), p, o);
+    ASSERT_TRUE(g.from_control) << beta;
+    EXPECT_EQ(g.walking_frames, 0);
+    EXPECT_EQ(g.running_frames, 600);
+    EXPECT_NEAR(g.wobble, 0.002, 2e-4) << "|c| / frames is half the wobble's amplitude";
+    EXPECT_LT(circular_distance(g.phase0, o.run_lag - beta), 0.03) << "β " << beta;
+  }
+  const FootstepParams brief = steady(o.min_run_frames - 1, 30);
+  EXPECT_FALSE(gait_phase_from_control(wobbling(brief, 0.05, 0.004, 1.0), brief, o).from_control) << "too little running";
+  // 300 walking frames swaying toward ω_0 = 1, then 100 running ones wobbling toward ω_0 = 2.
+  const FootstepParams mixed = steady(400, 20);
+  MatrixF c = swaying(mixed, 0.02, 0.002, o.lag - 1.0);
+  const MatrixF run = wobbling(mixed, 0.05, 0.004, o.run_lag - 2.0);
+  c.bottomRows(100) = run.bottomRows(100);
+  const GaitPhase g = gait_phase_from_control(c, mixed, o);
+  EXPECT_EQ(g.walking_frames, 300);
+  EXPECT_EQ(g.running_frames, 100);
+  EXPECT_LT(circular_distance(g.phase0, std::arg(300.0 * std::polar(1.0, 1.0) + 100.0 * std::polar(1.0, 2.0))), 0.05);
 }
 
 // The closed form against a search: the start that best lines the waves'
@@ -86,8 +127,8 @@ TEST(GaitPhase, TheClosedFormIsTheBestStartOfASearch) {
   EXPECT_LT(circular_distance(gait_phase_from_control(c, p, o).phase0, best), 2 * M_PI / 3600 + 1e-6);
 }
 
-// No sway, nothing to say: a scripted control, a run and an all-NaN request
-// keep the waves' old start.
+// No sway, nothing to say: a scripted control, a run whose facing holds
+// still and an all-NaN request keep the waves' old start.
 TEST(GaitPhase, WithoutSwayTheWavesStartAtZero) {
   const FootstepParams p = steady(300, 30);
   MatrixF script(300, 3);
@@ -99,18 +140,24 @@ TEST(GaitPhase, WithoutSwayTheWavesStartAtZero) {
     EXPECT_FALSE(g.from_control);
     EXPECT_EQ(g.phase0, 0.0);
   }
-  EXPECT_EQ(gait_phase_from_control(swaying(p, 0.05, 0.003, 0.5), p).walking_frames, 0) << "3 m/s is a run";
+  const GaitPhase run = gait_phase_from_control(swaying(p, 0.05, 0.003, 0.5), p);
+  EXPECT_EQ(run.walking_frames, 0) << "3 m/s is a run";
+  EXPECT_EQ(run.running_frames, 300);
 }
 
-// On the capture: FootstepNet's waves for the validation walkers' replayed
+// On the capture: FootstepNet's waves for the validation subjects' replayed
 // controls agree with their detected contacts more often when they start
-// where the sway says than at 0 (strider-bench footsteps: 48.8 → 58.7 %).
-TEST(GaitPhase, ReplayedWalksStepWithTheCapture) {
+// where the control says than at 0 (strider-bench footsteps: walks 48.8 →
+// 58.7 %, 49's runs 50.2 → 68.8 %).
+namespace {
+void expect_replays_step_with_the_capture(const std::vector<std::string>& clips, double min_frames) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
   const FootstepNet net = load_footstep_net(std::filesystem::path(STRIDER_SOURCE_DIR) / "models" / "footsteps.safetensors");
   double at0 = 0, ours = 0, frames = 0;
   for (const DatasetClip& clip : load_clips(test::cmu_dir() / "asfamc")) {
-    if (clip.subject != "08" && clip.subject != "39") continue;
+    if (std::find(clips.begin(), clips.end(), clip.subject) == clips.end() &&
+        std::find(clips.begin(), clips.end(), clip.name) == clips.end())
+      continue;
     const Contacts truth = feature_contacts(clip.features);
     const MatrixF c = control_rows(clip.features);
     const FootstepParams p = net.predict(c);
@@ -121,9 +168,13 @@ TEST(GaitPhase, ReplayedWalksStepWithTheCapture) {
     EXPECT_TRUE(footstep_contacts(p, c, SynthesisOptions{}) == square_wave_contacts(p, 0.0)) << "off unless asked for";
     frames += double(truth.size());
   }
-  ASSERT_GT(frames, 1000);
+  ASSERT_GT(frames, min_frames);
   EXPECT_GT(ours / frames, at0 / frames + 0.05) << "at 0 " << at0 / frames << ", from the control " << ours / frames;
 }
+}  // namespace
+
+TEST(GaitPhase, ReplayedWalksStepWithTheCapture) { expect_replays_step_with_the_capture({"08", "39"}, 1000); }
+TEST(GaitPhase, ReplayedRunsStepWithTheCapture) { expect_replays_step_with_the_capture({"49_04", "49_05"}, 200); }
 
 // Only a replayed capture carries its gait in its control; a script's ramps
 // and a gamepad's noise do not, and keep the waves at phase 0 (`synth` and

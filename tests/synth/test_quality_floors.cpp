@@ -57,17 +57,18 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
   // Control → motion (models/README.md, the synthesizer table).
   const auto synth = test::read_csv_table(dir / "eval" / "synthesis.csv");
   for (const Floor& f :
-       {Floor{"tae", "mpjpe_cm", 17.32, 18.0}, Floor{"tae-raw", "skate_ratio", 0.703, 0.76}, Floor{"tae", "skate_ratio", 0.316, 0.34},
-        Floor{"tae", "feet_down", 0.289, 0.26, true}, Floor{"tae+lock", "skate_ratio", 0.095, 0.105},
-        Floor{"tae", "sideways_rmse_cm_s", 5.0, 5.8}, Floor{"tae", "forward_rmse_cm_s", 3.7, 4.5},
-        Floor{"tae", "turn_rmse_deg_s", 5.0, 5.6}, Floor{"tae", "seam_accel_ratio", 0.944, 1.1},
+       {Floor{"tae", "mpjpe_cm", 13.58, 14.3}, Floor{"tae-raw", "skate_ratio", 0.696, 0.76}, Floor{"tae", "skate_ratio", 0.302, 0.33},
+        Floor{"tae", "feet_down", 0.298, 0.27, true}, Floor{"tae+lock", "skate_ratio", 0.087, 0.096},
+        Floor{"tae", "sideways_rmse_cm_s", 4.9, 5.6}, Floor{"tae", "forward_rmse_cm_s", 3.5, 4.2},
+        Floor{"tae", "turn_rmse_deg_s", 5.3, 5.8}, Floor{"tae", "seam_accel_ratio", 0.944, 1.1},
         // Runs keep their acceleration (issue 12: within 20 % of the capture's 0.477).
-        Floor{"tae", "accel_cm", 0.434, 0.40, true}, Floor{"convae", "mpjpe_cm", 16.83, 17.6},
-        Floor{"convae", "skate_ratio", 0.347, 0.38}, Floor{"convae", "feet_down", 0.253, 0.23, true},
-        Floor{"convae+lock", "skate_ratio", 0.085, 0.095}, Floor{"convae", "sideways_rmse_cm_s", 5.5, 6.2},
-        Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn+lock", "skate_ratio", 0.049, 0.055},
-        Floor{"ffae", "mpjpe_cm", 16.09, 17.0}, Floor{"ffae", "skate_ratio", 0.328, 0.36}, Floor{"ffae", "feet_down", 0.194, 0.175, true},
-        Floor{"ffae+lock", "skate_ratio", 0.066, 0.073}, Floor{"ffae", "sideways_rmse_cm_s", 4.5, 5.8}})
+        Floor{"tae", "accel_cm", 0.463, 0.42, true}, Floor{"convae", "mpjpe_cm", 13.10, 13.8},
+        Floor{"convae", "skate_ratio", 0.341, 0.375}, Floor{"convae", "feet_down", 0.255, 0.23, true},
+        Floor{"convae+lock", "skate_ratio", 0.085, 0.094}, Floor{"convae", "sideways_rmse_cm_s", 5.4, 6.2},
+        Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn", "mpjpe_cm", 14.46, 15.2},
+        Floor{"nn+lock", "skate_ratio", 0.055, 0.061},
+        Floor{"ffae", "mpjpe_cm", 13.57, 14.3}, Floor{"ffae", "skate_ratio", 0.322, 0.355}, Floor{"ffae", "feet_down", 0.188, 0.17, true},
+        Floor{"ffae+lock", "skate_ratio", 0.067, 0.074}, Floor{"ffae", "sideways_rmse_cm_s", 5.5, 6.1}})
     check(synth, f);
 }
 
