@@ -13,6 +13,7 @@
 #include "synth/model_registry.h"
 #include "shot/any_motion.h"
 #include "synth/control_range.h"
+#include "synth/gait_phase.h"
 #include "synth/synthesizer.h"
 #include "tools/cli_flags.h"
 
@@ -60,6 +61,24 @@ void add_latent_pace_options(CLI::App* c, PaceScaledSigma& o) {
   c->add_option("--latent-pace-min", o.min_ratio, "narrowest low-pass, as a share of the trained width")
       ->default_val(o.min_ratio)
       ->check(CLI::Range(0.05, 1.0));
+}
+
+// One line on where a replayed capture's footstep waves start (gait_phase.h),
+// naming only the signals the clip has frames for.
+static std::string describe_gait_phase(const GaitPhase& g) {
+  char part[2][96] = {"", ""};
+  if (g.walking_frames > 0) std::snprintf(part[0], sizeof part[0], "sway %.1e m/frame over %d walking frames", g.sway, g.walking_frames);
+  if (g.running_frames > 0)
+    std::snprintf(part[1], sizeof part[1], "facing wobble %.1e rad/frame over %d running frames", g.wobble, g.running_frames);
+  const std::string signals = std::string(part[0]) + (part[0][0] && part[1][0] ? ", " : "") + part[1];
+  char buf[320];
+  if (g.from_control)
+    std::snprintf(buf, sizeof buf, "footstep waves start at %.2f rad, where the replayed capture's gait is (%s; --no-control-phase: 0)",
+                  g.phase0, signals.c_str());
+  else
+    std::snprintf(buf, sizeof buf, "footstep waves start at phase 0: the replayed capture's gait is too faint to read (%s)",
+                  signals.empty() ? "no frames" : signals.c_str());
+  return buf;
 }
 
 void add_gait_phase_option(CLI::App* c, bool& from_control) {
@@ -158,6 +177,8 @@ std::function<bool()> add_synth_command(CLI::App& app) {
                   synth.label().c_str(), s.features.frames(), s.features.frames() / 60.0, windows.c_str(), ms);
     log_info(buf);
     if (s.refine_ms > 0) log_info(describe_refinement(s, a->synth.constrain));
+    if (a->synth.phase_from_control)
+      log_info(describe_gait_phase(gait_phase_from_control(control_matrix(signal), s.footsteps, a->synth.gait_phase)));
     return true;
   };
 }

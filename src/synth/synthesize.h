@@ -104,7 +104,7 @@ struct SynthesisOptions {
   int phase = 0;                              // the window grid starts this many frames before the first frame (seam measurement)
   bool lock_feet = false;                     // motion/foot_lock.h on the result, with its contact channels
   double hips_sigma = kHipsJitterSigma;       // frames of low-pass on the decoded hips offset (step 6; 0: off)
-  bool phase_from_control = false;            // gait_phase.h: the control is a replayed capture, so the waves start where its sway says
+  bool phase_from_control = false;            // gait_phase.h: the control is a replayed capture, so the waves start where its gait says
   GaitPhaseOptions gait_phase;
   PaceScaledSigma latent_pace;                // the mapper's low-pass narrows on runs (latent_lowpass.h; walk_speed 0: off)
   ConstrainOptions constrain;                 // the autoencoder pipelines only (motion matching has no latent)

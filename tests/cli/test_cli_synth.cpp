@@ -104,6 +104,7 @@ TEST(CliSynth, WritesBvhAndMotionMatchingWorks) {
   auto script = dir.write("walk.toml", "[[segment]]\nduration = 3\nforward = 1.3\n");
   ASSERT_EQ(test::run_strider("synth " + script.string() + models_arg() + " -o " + (dir / "w.bvh").string(), &out), 0) << out;
   EXPECT_NE(out.find("180 frames (3.0 s at 60 fps), 1 decoder window,"), std::string::npos) << "one window, singular: " << out;
+  EXPECT_EQ(out.find("footstep waves start"), std::string::npos) << "a script carries no gait phase: " << out;
   Clip clip = read_bvh(dir / "w.bvh");
   EXPECT_EQ(clip.frames(), 180);
   if (test::cmu_dir().empty()) GTEST_SKIP() << "motion matching reads the training clips in ../shared";
@@ -114,6 +115,22 @@ TEST(CliSynth, WritesBvhAndMotionMatchingWorks) {
       << out;
   EXPECT_NE(out.find("motion matching"), std::string::npos) << out;
   EXPECT_EQ(features_of(dir / "nn.npz").frames(), 180);
+}
+
+// A replayed run says where its footstep waves start and what said so
+// (synth/gait_phase.h); --no-control-phase leaves them at phase 0, unsaid.
+TEST(CliSynth, AReplayedRunSaysWhereItsWavesStart) {
+  if (test::cmu_dir().empty()) GTEST_SKIP() << "replays ../shared/mocap/cmu";
+  test::ScratchDir dir;
+  auto script = dir.write("run.toml", "replay = \"" + (test::cmu_dir() / "asfamc" / "16_36.amc").string() + "\"\n");
+  std::string out;
+  ASSERT_EQ(test::run_strider("synth " + script.string() + models_arg() + " -o " + (dir / "r.npz").string(), &out), 0) << out;
+  EXPECT_NE(out.find("footstep waves start at "), std::string::npos) << out;
+  EXPECT_EQ(out.find("start at phase 0"), std::string::npos) << "a run's facing wobble is read: " << out;
+  EXPECT_NE(out.find(" running frames"), std::string::npos) << out;
+  ASSERT_EQ(test::run_strider("synth --no-control-phase " + script.string() + models_arg() + " -o " + (dir / "r0.npz").string(), &out), 0)
+      << out;
+  EXPECT_EQ(out.find("footstep waves start"), std::string::npos) << out;
 }
 
 TEST(CliSynth, BadInputIsAClearErrorAndLeavesNoOutput) {
