@@ -66,10 +66,10 @@ GaitPhase gait_phase_from_control(const MatrixF& control, const FootstepParams& 
   GaitPhase g;
   const double walk = sway_phase(control, params, o, &g.sway, &g.walking_frames, &g.coherence);
   const double run = wobble_phase(control, params, o, &g.wobble, &g.running_frames);
+  // A signal that is exactly zero (a script's) says nothing, whatever its floor.
   std::complex<double> start = 0;
-  if (g.walking_frames > 0 && g.sway >= o.min_sway && g.coherence >= o.min_coherence)
-    start += std::polar(double(g.walking_frames), o.lag - walk);
-  if (g.running_frames >= std::max(1, o.min_run_frames) && g.wobble >= o.min_wobble)
+  if (g.sway > 0 && g.sway >= o.min_sway && g.coherence >= o.min_coherence) start += std::polar(double(g.walking_frames), o.lag - walk);
+  if (g.running_frames >= std::max(1, o.min_run_frames) && g.wobble > 0 && g.wobble >= o.min_wobble)
     start += std::polar(double(g.running_frames), o.run_lag - run);
   if (!(std::abs(start) > 0)) return g;
   g.from_control = true;
