@@ -51,22 +51,6 @@ Gait clip_gait(const DatasetClip& clip, const GaitPhaseOptions& o) {
   return forward >= o.run_speed ? Gait::run : forward >= 0.3 ? Gait::walk : Gait::other;
 }
 
-// arg Σ x̂ e^{ikΩ} of one control channel less its local mean, over all frames.
-double channel_phase(const MatrixF& control, const FootstepParams& params, int channel, int k, int half) {
-  const int n = int(control.rows());
-  std::complex<double> c = 0;
-  double omega = 0;
-  for (int t = 0; t < n; ++t) {
-    double mean = 0;
-    for (int s = std::max(0, t - half); s <= std::min(n - 1, t + half); ++s) mean += double(control(s, channel));
-    const double x = double(control(t, channel)) - mean / double(std::min(n - 1, t + half) - std::max(0, t - half) + 1);
-    if (std::isfinite(x)) c += x * std::polar(1.0, k * omega);
-    const double step = params.frames[size_t(t)][4];
-    if (std::isfinite(step)) omega = std::remainder(omega + step, 2 * M_PI);
-  }
-  return std::arg(c);
-}
-
 // Which channel, at which harmonic of the waves' rate, says where a gait's
 // cycle is: the resultant length R of k·ω_0* + arg c over a split's clips
 // (1: every clip has the same lag; 0: the statistic says nothing).
@@ -87,7 +71,7 @@ void signal_figures(const std::vector<DatasetClip>& clips, const FootstepNet& ne
         const FootstepParams p = net.predict(c);
         const double best = best_phase(p, feature_contacts(clip.features));
         for (int ch = 0; ch < 3; ++ch)
-          for (int k : {1, 2}) sum[ch][k - 1] += std::polar(1.0, k * best + channel_phase(c, p, ch, k, o.mean_half_width));
+          for (int k : {1, 2}) sum[ch][k - 1] += std::polar(1.0, k * best + std::arg(project_on_waves(c, p, ch, GaitFrames::all, o, k).c));
         ++n;
       }
       std::printf("  %-10s %-5s %5d", role, gait_name(gait), n);

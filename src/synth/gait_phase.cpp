@@ -8,31 +8,23 @@
 
 namespace strider {
 
-namespace {
-
-struct Projection {
-  std::complex<double> c = 0;  // Σ x̂_t e^{iΩ_t}
-  double power = 0;            // Σ x̂_t²
-  int frames = 0;
-};
-
-// One control channel, less its local mean, projected on the waves' phase
-// over the frames slower (running = false) or not slower than run_speed.
-Projection project_on_waves(const MatrixF& control, const FootstepParams& params, int channel, bool running, const GaitPhaseOptions& o) {
+WaveProjection project_on_waves(const MatrixF& control, const FootstepParams& params, int channel, GaitFrames frames,
+                                const GaitPhaseOptions& o, int harmonic) {
   const int n = int(control.rows());
   STRIDER_CHECK(params.size() == n, "one footstep frame per control frame");
   // Prefix sums give each frame's local mean in O(1).
   std::vector<double> prefix(size_t(n) + 1, 0.0);
   for (int t = 0; t < n; ++t) prefix[size_t(t) + 1] = prefix[size_t(t)] + double(control(t, channel));
   const double run_per_frame = o.run_speed / 60.0;
-  Projection p;
+  WaveProjection p;
   double omega = 0;
   for (int t = 0; t < n; ++t) {
     const int a = std::max(0, t - o.mean_half_width), b = std::min(n, t + o.mean_half_width + 1);
     const double x = double(control(t, channel)) - (prefix[size_t(b)] - prefix[size_t(a)]) / double(b - a);
     const double forward = std::abs(double(control(t, 1)));
-    if (std::isfinite(x) && (running ? forward >= run_per_frame : forward < run_per_frame)) {
-      p.c += x * std::polar(1.0, omega);
+    const bool read = frames == GaitFrames::all || (frames == GaitFrames::running ? forward >= run_per_frame : forward < run_per_frame);
+    if (std::isfinite(x) && read) {
+      p.c += x * std::polar(1.0, harmonic * omega);
       p.power += x * x;
       ++p.frames;
     }
@@ -42,13 +34,15 @@ Projection project_on_waves(const MatrixF& control, const FootstepParams& params
   return p;
 }
 
-double per_frame(const Projection& p) { return p.frames ? std::abs(p.c) / p.frames : 0.0; }
+namespace {
+
+double per_frame(const WaveProjection& p) { return p.frames ? std::abs(p.c) / p.frames : 0.0; }
 
 }  // namespace
 
 double sway_phase(const MatrixF& control, const FootstepParams& params, const GaitPhaseOptions& o, double* sway, int* walking_frames,
                   double* coherence) {
-  const Projection p = project_on_waves(control, params, 0, false, o);
+  const WaveProjection p = project_on_waves(control, params, 0, GaitFrames::walking, o);
   if (sway) *sway = per_frame(p);
   if (walking_frames) *walking_frames = p.frames;
   if (coherence) *coherence = p.power > 0 ? std::abs(p.c) / std::sqrt(double(p.frames) * p.power) : 0.0;
@@ -56,7 +50,7 @@ double sway_phase(const MatrixF& control, const FootstepParams& params, const Ga
 }
 
 double wobble_phase(const MatrixF& control, const FootstepParams& params, const GaitPhaseOptions& o, double* wobble, int* running_frames) {
-  const Projection p = project_on_waves(control, params, 2, true, o);
+  const WaveProjection p = project_on_waves(control, params, 2, GaitFrames::running, o);
   if (wobble) *wobble = per_frame(p);
   if (running_frames) *running_frames = p.frames;
   return std::arg(p.c);

@@ -22,6 +22,8 @@
 // its gait, ω_0* the start that best aligns a clip's waves to its detected
 // contacts (`strider-bench footsteps --net` measures them).
 #pragma once
+#include <complex>
+
 #include "nn/tensor.h"
 #include "synth/footsteps.h"
 
@@ -52,6 +54,21 @@ struct GaitPhase {
   bool from_control = false;  // false: neither signal passed its floor, ω_0 = 0
 };
 GaitPhase gait_phase_from_control(const MatrixF& control, const FootstepParams& params, const GaitPhaseOptions& options = {});
+
+// Which frames a projection reads: slower than run_speed, not slower, or all.
+enum class GaitFrames { walking, running, all };
+
+// One control channel less its ±mean_half_width local mean, projected on the
+// k-th harmonic of the waves' phase over the chosen frames:
+//   c = Σ x̂_t e^{ikΩ_t},  power = Σ x̂_t²  (non-finite x̂_t are skipped)
+// c_walk is (channel 0, walking, k = 1), c_run (channel 2, running, k = 1).
+struct WaveProjection {
+  std::complex<double> c = 0;
+  double power = 0;
+  int frames = 0;
+};
+WaveProjection project_on_waves(const MatrixF& control, const FootstepParams& params, int channel, GaitFrames frames,
+                                const GaitPhaseOptions& options, int harmonic = 1);
 
 // arg c_walk and arg c_run alone (no lag, no floor), for measuring the lags.
 double sway_phase(const MatrixF& control, const FootstepParams& params, const GaitPhaseOptions& options, double* sway = nullptr,

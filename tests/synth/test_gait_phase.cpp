@@ -127,6 +127,27 @@ TEST(GaitPhase, TheClosedFormIsTheBestStartOfASearch) {
   EXPECT_LT(circular_distance(gait_phase_from_control(c, p, o).phase0, best), 2 * M_PI / 3600 + 1e-6);
 }
 
+// The bench's view of a channel (strider-bench footsteps): at twice the
+// waves' rate a projection finds what oscillates once a step (a run's forward
+// speed), and its frame filter reads only the gait asked for.
+TEST(GaitPhase, AProjectionReadsItsHarmonicOverTheFramesOfItsGait) {
+  const FootstepParams p = steady(600, 20);
+  MatrixF c = swaying(p, 0.04, 0, 0);  // 2.4 m/s: every frame runs
+  double omega = 0;
+  for (int t = 0; t < c.rows(); ++t) {
+    c(t, 1) = float(0.04 + 0.002 * std::cos(2 * omega - 0.7));  // peaks 0.35 rad into each half-cycle
+    omega += p.frames[size_t(t)][4];
+  }
+  const GaitPhaseOptions o;
+  const WaveProjection twice = project_on_waves(c, p, 1, GaitFrames::running, o, 2);
+  EXPECT_EQ(twice.frames, 600);
+  EXPECT_LT(circular_distance(std::arg(twice.c), 0.7), 0.02);  // arg c = β for cos(kΩ − β)
+  EXPECT_NEAR(std::abs(twice.c) / twice.frames, 0.001, 1e-4);  // half the amplitude, as for any cosine
+  EXPECT_LT(std::abs(project_on_waves(c, p, 1, GaitFrames::all, o, 1).c), 0.02 * std::abs(twice.c));
+  EXPECT_EQ(project_on_waves(c, p, 1, GaitFrames::walking, o, 2).frames, 0);
+  EXPECT_EQ(project_on_waves(c, p, 1, GaitFrames::all, o, 2).frames, 600);
+}
+
 // No sway, nothing to say: a scripted control, a run whose facing holds
 // still and an all-NaN request keep the waves' old start.
 TEST(GaitPhase, WithoutSwayTheWavesStartAtZero) {
