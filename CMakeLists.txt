@@ -35,6 +35,12 @@ if(STRIDER_SANITIZE)
     message(FATAL_ERROR "STRIDER_SANITIZE needs clang (CXX=clang++): libFuzzer ships with it")
   endif()
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # Arithmetic no fuzz target runs on a file's bytes goes without coverage
+  # hooks, still checked by ASan and UBSan (the list says which and why).
+  option(STRIDER_COVERAGE_EVERYWHERE "coverage hooks in every translation unit, the arithmetic too" OFF)
+  if(NOT STRIDER_COVERAGE_EVERYWHERE)
+    add_compile_options(-fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)

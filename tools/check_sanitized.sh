@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The whole unit suite built with AddressSanitizer + UndefinedBehaviorSanitizer
 # (clang), in build-asan/ beside the fuzz targets (docs/reliability.md). It is
-# slow -- the libraries carry libFuzzer's coverage hooks too: 84 minutes of
-# tests (43 on 2 cores). CI runs it with --ci, which leaves out the tests
-# named in tools/sanitized_heavy_tests.txt (each over 5 minutes here,
-# together 49 of the 84); the whole suite runs by hand.
+# slow: 84 minutes of tests (43 on 2 cores) when every library carried
+# libFuzzer's coverage hooks. The arithmetic now goes without them
+# (tests/fuzz/coverage_ignorelist.txt), 1.1-1.7x faster in two commands.
+# CI runs it with --ci, which leaves out the three tests named in
+# tools/sanitized_heavy_tests.txt (each past ctest's 600 s here); the whole
+# suite runs by hand.
 #   tools/check_sanitized.sh [--ci] [ctest args]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
