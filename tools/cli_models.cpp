@@ -303,9 +303,11 @@ std::string run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
       raw.constrain.enabled = false;
       evals.push_back(evaluate_synthesizer(s, clips, norm, raw));
     }
-    evals.push_back(evaluate_synthesizer(s, clips, norm, so));
     if (a.lock_feet) {
-      so.lock_feet = true;
+      auto [as_made, locked] = evaluate_synthesizer_and_locked(s, clips, norm, so);
+      evals.push_back(std::move(as_made));
+      evals.push_back(std::move(locked));
+    } else {
       evals.push_back(evaluate_synthesizer(s, clips, norm, so));
     }
   }

@@ -110,43 +110,26 @@ SynthesisEval evaluate_truth(const std::vector<DatasetClip>& truth) {
   return e;
 }
 
-SynthesisEval evaluate_synthesizer(Synthesizer& synth, const std::vector<DatasetClip>& truth, const Normalization& norm,
-                                   const SynthesisOptions& o) {
-  SynthesisEval e;
-  const bool raw = synth.kind() != "nn" && !o.constrain.enabled;
-  e.name = synth.kind() + (raw ? "-raw" : "") + (o.lock_feet ? "+lock" : "");
-  e.label = synth.label() + (raw ? " unconstrained" : "") + (o.lock_feet ? " + foot locking" : "");
-  std::vector<Features> fs;
-  int length = 0;
+namespace {
+
+// What a synthesizer made of the evaluation: each clip's features (start not
+// yet placed) and the two long syntheses whose seams are compared.
+struct Syntheses {
+  std::vector<Features> clips;
+  Synthesis seamed, shifted;
+  double seconds = 0;  // the clips' synthesis time
+};
+
+Syntheses synthesize_clips(const Synthesizer& synth, const std::vector<DatasetClip>& truth, const SynthesisOptions& o) {
+  Syntheses out;
   long frames = 0;
-  double seconds = 0, following[3] = {0, 0, 0};
-  SeamSums seams;
   for (auto& c : truth) {
-    MatrixF control = control_rows(c.features);
     auto t0 = std::chrono::steady_clock::now();
-    Synthesis s = synth.synthesize(control, o);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    s.features.start_position = c.features.start_position;
-    s.features.start_heading = c.features.start_heading;
-    ControlFollowing cf = control_following(s.features, control);
-    ClipScore score{c.name, motion_metrics(whole_clip_windows({c.features}, c.features.frames()),
-                                           whole_clip_windows({s.features}, c.features.frames()).data, norm),
-                    cf};
-    e.per_clip.push_back(score);
-    // Frame-weighted mean square over clips.
-    const int n = c.features.frames();
-    following[0] += cf.sideways_cm_s * cf.sideways_cm_s * n;
-    following[1] += cf.forward_cm_s * cf.forward_cm_s * n;
-    following[2] += cf.turn_deg_s * cf.turn_deg_s * n;
-    frames += n;
-    length = std::max(length, n);
-    fs.push_back(std::move(s.features));
+    Synthesis s = synth.synthesize(control_rows(c.features), o);
+    out.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.clips.push_back(std::move(s.features));
+    frames += c.features.frames();
   }
-  std::vector<Features> truth_fs;
-  for (auto& c : truth) truth_fs.push_back(c.features);
-  WindowSet tw = whole_clip_windows(truth_fs, length);
-  e.motion = motion_metrics(tw, whole_clip_windows(fs, length).data, norm);
-  e.control = {std::sqrt(following[0] / frames), std::sqrt(following[1] / frames), std::sqrt(following[2] / frames)};
   // Seams: one long synthesis from every clip's control in a row (held-out
   // clips are mostly shorter than one window, which has no seams).
   MatrixF all(frames, 3);
@@ -158,16 +141,84 @@ SynthesisEval evaluate_synthesizer(Synthesizer& synth, const std::vector<Dataset
   }
   SynthesisOptions shifted = o;
   shifted.phase = o.hop / 2;
-  Synthesis a = synth.synthesize(all, o), b = synth.synthesize(all, shifted);
+  out.seamed = synth.synthesize(all, o);
+  out.shifted = synth.synthesize(all, shifted);
+  return out;
+}
+
+// The same syntheses with their feet locked, as SynthesisOptions::lock_feet
+// would have left them.
+Syntheses with_locked_feet(Syntheses s) {
+  for (Features& f : s.clips) {
+    auto t0 = std::chrono::steady_clock::now();
+    lock_synthesized_feet(f);
+    s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  lock_synthesized_feet(s.seamed.features);
+  lock_synthesized_feet(s.shifted.features);
+  return s;
+}
+
+SynthesisEval score(const Synthesizer& synth, const SynthesisOptions& o, bool locked, const std::vector<DatasetClip>& truth,
+                    Syntheses s, const Normalization& norm) {
+  SynthesisEval e;
+  const bool raw = synth.kind() != "nn" && !o.constrain.enabled;
+  e.name = synth.kind() + (raw ? "-raw" : "") + (locked ? "+lock" : "");
+  e.label = synth.label() + (raw ? " unconstrained" : "") + (locked ? " + foot locking" : "");
+  int length = 0;
+  long frames = 0;
+  double following[3] = {0, 0, 0};
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const DatasetClip& c = truth[i];
+    Features& f = s.clips[i];
+    f.start_position = c.features.start_position;
+    f.start_heading = c.features.start_heading;
+    MatrixF control = control_rows(c.features);
+    ControlFollowing cf = control_following(f, control);
+    e.per_clip.push_back({c.name,
+                          motion_metrics(whole_clip_windows({c.features}, c.features.frames()),
+                                         whole_clip_windows({f}, c.features.frames()).data, norm),
+                          cf});
+    // Frame-weighted mean square over clips.
+    const int n = c.features.frames();
+    following[0] += cf.sideways_cm_s * cf.sideways_cm_s * n;
+    following[1] += cf.forward_cm_s * cf.forward_cm_s * n;
+    following[2] += cf.turn_deg_s * cf.turn_deg_s * n;
+    frames += n;
+    length = std::max(length, n);
+  }
+  std::vector<Features> truth_fs;
+  for (auto& c : truth) truth_fs.push_back(c.features);
+  e.motion = motion_metrics(whole_clip_windows(truth_fs, length), whole_clip_windows(s.clips, length).data, norm);
+  e.control = {std::sqrt(following[0] / frames), std::sqrt(following[1] / frames), std::sqrt(following[2] / frames)};
+  const Synthesis &a = s.seamed, &b = s.shifted;
   if (!a.blends.empty()) {
+    SeamSums seams;
     seams.add(a.features, a.blends, b.features, b.blends);
     seams.add(b.features, b.blends, a.features, a.blends);
     e.seams = seams.ratio();
     e.has_seams = true;
   }
-  e.ms_per_10s = frames ? seconds * 1000 / (double(frames) / 600.0) : 0;
-  e.clips = std::move(fs);
+  e.ms_per_10s = frames ? s.seconds * 1000 / (double(frames) / 600.0) : 0;
+  e.clips = std::move(s.clips);
   return e;
+}
+
+}  // namespace
+
+SynthesisEval evaluate_synthesizer(const Synthesizer& synth, const std::vector<DatasetClip>& truth, const Normalization& norm,
+                                   const SynthesisOptions& o) {
+  return score(synth, o, o.lock_feet, truth, synthesize_clips(synth, truth, o), norm);
+}
+
+std::pair<SynthesisEval, SynthesisEval> evaluate_synthesizer_and_locked(const Synthesizer& synth,
+                                                                        const std::vector<DatasetClip>& truth,
+                                                                        const Normalization& norm, const SynthesisOptions& options) {
+  SynthesisOptions o = options;
+  o.lock_feet = false;
+  Syntheses made = synthesize_clips(synth, truth, o);
+  Syntheses locked = with_locked_feet(made);
+  return {score(synth, o, false, truth, std::move(made), norm), score(synth, o, true, truth, std::move(locked), norm)};
 }
 
 }  // namespace strider

@@ -16,6 +16,7 @@
 //              clips are shorter than one window); 1 means no seam shows
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "synth/metrics.h"
@@ -66,9 +67,18 @@ struct SynthesisEval {
   std::vector<ClipScore> per_clip;  // in the order of the evaluation clips
 };
 
-// `truth`: the evaluation clips; `data.windows` is not used.
-SynthesisEval evaluate_synthesizer(Synthesizer& synth, const std::vector<DatasetClip>& truth,
+// `truth`: the evaluation clips; `data.windows` is not used. One row for
+// `options` (foot locking as options.lock_feet says).
+SynthesisEval evaluate_synthesizer(const Synthesizer& synth, const std::vector<DatasetClip>& truth,
                                    const Normalization& norm, const SynthesisOptions& options = {});
+// Two rows from one set of syntheses: `options` without foot locking, then
+// the same motion with its feet locked. Locking only post-processes what
+// the synthesizer made, so this equals two evaluate_synthesizer calls byte
+// for byte at the cost of one (the refinement is most of an evaluation).
+// The locked row's time is the synthesis's plus the locking's.
+std::pair<SynthesisEval, SynthesisEval> evaluate_synthesizer_and_locked(const Synthesizer& synth,
+                                                                        const std::vector<DatasetClip>& truth,
+                                                                        const Normalization& norm, const SynthesisOptions& options);
 // Ground truth's own smoothness and skating (control errors are zero by
 // construction, and it has no seams).
 SynthesisEval evaluate_truth(const std::vector<DatasetClip>& truth);

@@ -62,13 +62,14 @@ Synthesis Synthesizer::synthesize(const MatrixF& requested, const SynthesisOptio
     out.contacts = contacts ? *contacts : footstep_contacts(out.footsteps, control, options);
     out.features = matcher_->synthesize(control, out.contacts);
   }
-  if (options.lock_feet) {
-    // In world space, then back to root-local: the root stays the request.
-    JointMotion world = integrate_features(out.features);
-    lock_feet(world, feature_contacts(out.features));
-    set_local_joints(out.features, world);
-  }
+  if (options.lock_feet) lock_synthesized_feet(out.features);
   return out;
+}
+
+void lock_synthesized_feet(Features& features) {
+  JointMotion world = integrate_features(features);
+  lock_feet(world, feature_contacts(features));
+  set_local_joints(features, world);
 }
 
 }  // namespace strider

@@ -32,6 +32,11 @@ std::string synthesizer_label(const std::string& kind, const Where& where = {"",
 // models/KIND_mapper.safetensors: the file a model kind's pipeline starts from.
 std::filesystem::path mapper_path(const std::filesystem::path& models, const std::string& kind);
 
+// Foot locking (motion/foot_lock.h) on synthesized features: in world
+// space with their own contact channels, then back to root-local, so the
+// root stays the request. What SynthesisOptions::lock_feet does last.
+void lock_synthesized_feet(Features& features);
+
 class Synthesizer {
  public:
   Synthesizer(const std::string& kind, const SynthesizerPaths& paths);

@@ -15,6 +15,7 @@
 #include "synth/synthesize.h"
 #include "synth/synthesizer.h"
 #include "synth/transformer_ae.h"
+#include "synthetic_clips.h"
 #include "test_support.h"
 
 using namespace strider;
@@ -255,6 +256,45 @@ TEST(Synthesis, AMismatchedPipelineIsALocatedError) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("names a convae autoencoder, expected tae"), std::string::npos) << e.what();
   }
+}
+
+// eval scores the refined and the foot-locked rows from one set of
+// syntheses (locking only post-processes them): each row must be what its
+// own evaluation gives, to the bit, or the table would hide a change.
+TEST(Synthesis, TheLockedRowFromTheSameSynthesesEqualsItsOwnEvaluation) {
+  test::ScratchDir dir;
+  Pipeline p = tiny_pipeline("tae");
+  save_model(dir / "tae.safetensors", *p.autoencoder.model, p.autoencoder.norm, {});
+  save_footstep_net(dir / "footsteps.safetensors", p.footsteps, {});
+  save_control_mapper(dir / "tae_mapper.safetensors", p.mapper.mapper, dir / "tae.safetensors", {});
+  SynthesizerPaths paths;
+  paths.models = dir.path();
+  const Synthesizer synth("tae", paths);
+  const std::vector<DatasetClip> clips = {test::walking_clip("09_01", 150, 1.2, 0.2), test::walking_clip("09_02", 230, 1.6, -0.1)};
+  const Normalization norm{std::vector<float>(kFeatures, 0.f), std::vector<float>(kFeatures, 1.f)};
+  SynthesisOptions o;
+  o.constrain.iterations = 3;
+  const auto [made, locked] = evaluate_synthesizer_and_locked(synth, clips, norm, o);
+  SynthesisOptions lock = o;
+  lock.lock_feet = true;
+  const SynthesisEval alone[2] = {evaluate_synthesizer(synth, clips, norm, o), evaluate_synthesizer(synth, clips, norm, lock)};
+  const SynthesisEval* pair[2] = {&made, &locked};
+  for (int r = 0; r < 2; ++r) {
+    const SynthesisEval &a = *pair[r], &b = alone[r];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.label, b.label);
+    ASSERT_EQ(a.clips.size(), clips.size());
+    for (size_t c = 0; c < clips.size(); ++c) EXPECT_TRUE(a.clips[c].values == b.clips[c].values) << a.name << " clip " << c;
+    const MotionMetrics &m = a.motion, &n = b.motion;
+    for (auto [x, y] : {std::pair{m.mpjpe_cm, n.mpjpe_cm}, {m.accel_cm, n.accel_cm}, {m.skate_ratio, n.skate_ratio}, {m.feet_down, n.feet_down},
+                        {a.control.sideways_cm_s, b.control.sideways_cm_s}, {a.seams.accel, b.seams.accel}, {a.seams.msd, b.seams.msd}})
+      EXPECT_EQ(x, y) << a.name;
+    ASSERT_EQ(a.per_clip.size(), b.per_clip.size());
+    for (size_t c = 0; c < a.per_clip.size(); ++c) EXPECT_EQ(a.per_clip[c].motion.skate_cm_s, b.per_clip[c].motion.skate_cm_s);
+  }
+  EXPECT_EQ(made.name, "tae");
+  EXPECT_EQ(locked.name, "tae+lock");
+  EXPECT_FALSE(made.clips[1].values == locked.clips[1].values) << "locking moved no foot: the rows would not tell it apart";
 }
 
 // The hips' horizontal offset is a channel the decoder never learns (it is
