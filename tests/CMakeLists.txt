@@ -11,7 +11,14 @@ target_compile_definitions(strider_tests PRIVATE
   STRIDER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STRIDER_BINARY="$<TARGET_FILE:strider>")
 add_dependencies(strider_tests strider strider-bench)
-gtest_discover_tests(strider_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# ctest's limit per test: 600 s, and 1,800 s in the ASan + UBSan build, where
+# the same work takes 10-30x longer (docs/reliability.md). A hang still ends.
+if(STRIDER_SANITIZE)
+  set(strider_test_timeout 1800)
+else()
+  set(strider_test_timeout 600)
+endif()
+gtest_discover_tests(strider_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${strider_test_timeout})
 
 # numpy cross-check of the motion .npz (skips, exit 77, when Debian's python3-numpy is absent).
 add_test(NAME NumpyCrossCheck.MotionNpz
@@ -29,5 +36,5 @@ set_tests_properties(TorchCrossCheck.LayersAndModels PROPERTIES SKIP_RETURN_CODE
 foreach(mode render batch)
   add_test(NAME KillTrials.${mode}
     COMMAND ${CMAKE_COMMAND} -E env STRIDER_BINARY=$<TARGET_FILE:strider> bash ${CMAKE_SOURCE_DIR}/tools/kill_trials.sh 3 ${mode})
-  set_tests_properties(KillTrials.${mode} PROPERTIES TIMEOUT 600)
+  set_tests_properties(KillTrials.${mode} PROPERTIES TIMEOUT ${strider_test_timeout})
 endforeach()

@@ -4,9 +4,9 @@
 # slow: 84 minutes of tests (43 on 2 cores) when every library carried
 # libFuzzer's coverage hooks. The arithmetic now goes without them
 # (tests/fuzz/coverage_ignorelist.txt), 1.1-1.7x faster in two commands.
-# CI runs it with --ci, which leaves out the three tests named in
-# tools/sanitized_heavy_tests.txt (each past ctest's 600 s here); the whole
-# suite runs by hand.
+# CI runs it with --ci, which leaves out the test named in
+# tools/sanitized_heavy_tests.txt (803 s here); the whole suite
+# runs by hand. Tests may take 1,800 s in this build (tests/CMakeLists.txt).
 #   tools/check_sanitized.sh [--ci] [ctest args]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -18,7 +18,7 @@ if [[ "${1:-}" == "--ci" ]]; then
   shift
   heavy="$(grep -v -e '^#' -e '^$' "$root/tools/sanitized_heavy_tests.txt" | sed 's/[.]/[.]/g' | paste -sd'|')"
   exclude=(-E "^($heavy)\$")
-  echo "check_sanitized: leaving out the tests in tools/sanitized_heavy_tests.txt (they run by hand)" >&2
+  echo "check_sanitized: leaving out what tools/sanitized_heavy_tests.txt names (it runs by hand)" >&2
 fi
 jobs="$(nproc 2>/dev/null || echo 2)"
 echo "check_sanitized: building the unit suite with ASan + UBSan ..." >&2
