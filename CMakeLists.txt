@@ -84,6 +84,14 @@ strider_stage(motion strider_control tomlplusplus::tomlplusplus)
 # per-(batch, head) loops run on core's pool.
 strider_stage(nn strider_core)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/nn/gemm_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
+if(STRIDER_SANITIZE)
+  # Eigen's product loops without ASan's instrumentation: each kernel call
+  # checks its three regions with ASan's interface instead (gemm_kernels_impl.h).
+  foreach(isa avx512 baseline)
+    set_property(SOURCE ${CMAKE_SOURCE_DIR}/src/nn/gemm_kernels_${isa}.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=address)
+    set_property(SOURCE ${CMAKE_SOURCE_DIR}/src/nn/gemm_kernels_${isa}.cpp APPEND PROPERTY COMPILE_DEFINITIONS STRIDER_GEMM_ASAN_REGIONS)
+  endforeach()
+endif()
 strider_stage(synth strider_motion strider_nn)
 strider_stage(body strider_motion)
 strider_stage(render strider_core embree TBB::tbb)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 #include "nn/gemm.h"
 
@@ -65,6 +66,27 @@ TEST(GemmKernels, TheProductsUseTheCpusBestKernels) {
   gemm_nt(a, b, c);
   EXPECT_LT((c - a * b.transpose()).cwiseAbs().maxCoeff(), 1e-4);
 }
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+// The sanitized build compiles the kernels without ASan's instrumentation
+// and checks their regions instead (nn/gemm_kernels_impl.h): a caller that
+// claims one row more than its buffer holds is still a heap-buffer-overflow,
+// for every kernel of every ISA, reading or writing.
+TEST(GemmKernels, SanitizedBuildReportsAnOperandPastItsBuffer) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  for (const char* isa : {"baseline", "avx512"}) {
+    const GemmKernels<float>* k = gemm_kernels_for<float>(isa);
+    if (!k) continue;
+    std::vector<float> a(4 * 3, 1.f), b(2 * 3, 1.f), c(4 * 2, 0.f);
+    k->nt(a.data(), 3, b.data(), 3, c.data(), 2, 4, 3, 2, 1.f);  // in bounds: no report
+    EXPECT_DEATH(k->nt(a.data(), 3, b.data(), 3, c.data(), 2, 5, 3, 2, 1.f), "heap-buffer-overflow") << isa << " nt";
+    EXPECT_DEATH(k->nn(a.data(), 3, b.data(), 2, c.data(), 2, 4, 3, 3, 1.f), "heap-buffer-overflow") << isa << " nn";
+    EXPECT_DEATH(k->tn_add(a.data(), 4, c.data(), 2, b.data(), 2, 4, 3, 2, 1.f), "heap-buffer-overflow") << isa << " tn_add writes";
+  }
+}
+#endif
+#endif
 
 }  // namespace
 }  // namespace strider::nn
