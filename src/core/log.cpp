@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <mutex>
+#include <utility>
 
 namespace strider {
 namespace {
@@ -18,6 +19,13 @@ std::string format_seconds(double s) {
     std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
   return buf;
 }
+
+thread_local LogCapture* t_capture = nullptr;
+
+void print_lines(const std::string& lines) {
+  std::lock_guard lock(g_mutex);
+  std::fputs(lines.c_str(), stderr);
+}
 }  // namespace
 
 void set_quiet(bool quiet) { g_quiet = quiet; }
@@ -25,13 +33,35 @@ bool is_quiet() { return g_quiet; }
 
 void log_info(const std::string& message) {
   if (g_quiet) return;
-  std::lock_guard lock(g_mutex);
-  std::fprintf(stderr, "%s\n", message.c_str());
+  if (t_capture) {
+    t_capture->held_ += message + "\n";
+    return;
+  }
+  print_lines(message + "\n");
 }
 
 void log_warn(const std::string& message) {
-  std::lock_guard lock(g_mutex);
-  std::fprintf(stderr, "warning: %s\n", message.c_str());
+  if (t_capture) {
+    t_capture->held_ += "warning: " + message + "\n";
+    return;
+  }
+  print_lines("warning: " + message + "\n");
+}
+
+LogCapture::LogCapture() : outer_(t_capture) { t_capture = this; }
+LogCapture::~LogCapture() {
+  t_capture = outer_;
+  log_held(held_);  // lines nobody took (an exception passed) are not lost
+}
+
+std::string LogCapture::take() { return std::exchange(held_, std::string()); }
+
+void log_held(const std::string& lines) {
+  if (lines.empty()) return;
+  if (t_capture)
+    t_capture->held_ += lines;
+  else
+    print_lines(lines);
 }
 
 Progress::Progress(std::string label, int64_t total, std::string unit, double line_seconds)

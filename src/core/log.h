@@ -14,6 +14,31 @@ void log_warn(const std::string& message);
 void set_quiet(bool quiet);
 bool is_quiet();
 
+// Holds back what this thread logs while it lives, for work done in
+// parallel whose messages should read in a fixed order: each task captures
+// its own and hands the text to its caller, which passes the tasks' texts to
+// log_held in task order. Captures nest (a thread that steals another task
+// while it waits captures that task's lines apart). Info lines are dropped
+// when quiet, as log_info would; lines not taken are logged when it ends.
+class LogCapture {
+ public:
+  LogCapture();
+  ~LogCapture();
+  LogCapture(const LogCapture&) = delete;
+  LogCapture& operator=(const LogCapture&) = delete;
+  std::string take();  // the lines held so far, and forgets them
+
+ private:
+  friend void log_info(const std::string&);
+  friend void log_warn(const std::string&);
+  friend void log_held(const std::string&);
+  std::string held_;
+  LogCapture* outer_;
+};
+
+// Logs lines a LogCapture took, as they were first logged.
+void log_held(const std::string& lines);
+
 class Progress {
  public:
   // `line_seconds`: how often a line is printed when stderr is not a terminal.

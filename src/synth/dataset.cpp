@@ -1,9 +1,12 @@
 #include "synth/dataset.h"
 
 #include <algorithm>
+#include <exception>
+#include <optional>
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/parallel.h"
 #include "motion/load.h"
 
 namespace strider {
@@ -31,28 +34,56 @@ std::vector<DatasetClip> load_clips(const std::filesystem::path& dir, const Data
   }
   std::sort(paths.begin(), paths.end());
   if (paths.empty()) fail(Where{dir.string()}, "no .amc, .bvh, .npz or .npy clips found");
-  std::vector<DatasetClip> clips;
+  // Clips load in parallel, one task each; what each task logged, its clip
+  // and its error are kept in its slot and taken in path order, so the clips,
+  // the messages and the error that stops a strict load are those of a
+  // serial load whatever the thread count.
+  struct Slot {
+    std::optional<DatasetClip> clip;
+    std::string log;
+    std::exception_ptr error;
+  };
+  std::vector<Slot> slots(paths.size());
   Progress progress("reading clips", int64_t(paths.size()), "clips");
+  parallel_for(long(paths.size()), 1, [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) {
+      const std::filesystem::path& p = paths[size_t(i)];
+      Slot& slot = slots[size_t(i)];
+      LogCapture capture;
+      LoadOptions lo;
+      std::string subject = subject_of(p);
+      auto sk = options.skeleton_for_subject.find(subject);
+      std::error_code ec;
+      bool own_asf = std::filesystem::exists(p.parent_path() / (subject + ".asf"), ec);
+      if (sk != options.skeleton_for_subject.end() && p.extension() == ".amc" && !own_asf) {
+        std::filesystem::path asf = sk->second;
+        lo.skeleton = (asf.is_absolute() ? asf : p.parent_path() / asf).string();
+      }
+      try {
+        JointMotion m = options.read_clip ? options.read_clip(p, lo) : load_motion(p, lo);
+        slot.clip = DatasetClip{p.stem().string(), subject, p, compute_features(m)};
+      } catch (...) {
+        slot.error = std::current_exception();
+      }
+      slot.log = capture.take();
+      progress.advance();
+    }
+  });
+  std::vector<DatasetClip> clips;
   int skipped = 0;
-  for (auto& p : paths) {
-    LoadOptions lo;
-    std::string subject = subject_of(p);
-    auto sk = options.skeleton_for_subject.find(subject);
-    std::error_code ec;
-    bool own_asf = std::filesystem::exists(p.parent_path() / (subject + ".asf"), ec);
-    if (sk != options.skeleton_for_subject.end() && p.extension() == ".amc" && !own_asf) {
-      std::filesystem::path asf = sk->second;
-      lo.skeleton = (asf.is_absolute() ? asf : p.parent_path() / asf).string();
+  for (Slot& slot : slots) {
+    log_held(slot.log);
+    if (slot.clip) {
+      clips.push_back(std::move(*slot.clip));
+      continue;
     }
     try {
-      JointMotion m = options.read_clip ? options.read_clip(p, lo) : load_motion(p, lo);
-      clips.push_back({p.stem().string(), subject, p, compute_features(m)});
+      std::rethrow_exception(slot.error);
     } catch (const InputError& e) {
       if (!options.skip_unreadable) throw;
       log_warn(std::string("skipping: ") + e.what());
       ++skipped;
     }
-    progress.advance();
   }
   progress.finish();
   if (clips.empty()) fail(Where{dir.string()}, "none of the " + std::to_string(paths.size()) + " clips could be read");

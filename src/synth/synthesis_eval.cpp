@@ -122,10 +122,12 @@ struct Syntheses {
 
 Syntheses synthesize_clips(const Synthesizer& synth, const std::vector<DatasetClip>& truth, const SynthesisOptions& o) {
   Syntheses out;
+  std::vector<MatrixF> controls;
   long frames = 0;
   for (auto& c : truth) {
+    controls.push_back(control_rows(c.features));
     auto t0 = std::chrono::steady_clock::now();
-    Synthesis s = synth.synthesize(control_rows(c.features), o);
+    Synthesis s = synth.synthesize(controls.back(), o);
     out.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.clips.push_back(std::move(s.features));
     frames += c.features.frames();
@@ -134,8 +136,7 @@ Syntheses synthesize_clips(const Synthesizer& synth, const std::vector<DatasetCl
   // clips are mostly shorter than one window, which has no seams).
   MatrixF all(frames, 3);
   Eigen::Index at = 0;
-  for (auto& c : truth) {
-    MatrixF m = control_rows(c.features);
+  for (const MatrixF& m : controls) {
     all.middleRows(at, m.rows()) = m;
     at += m.rows();
   }

@@ -1,6 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
 #include "core/error.h"
+#include "core/log.h"
+#include "core/parallel.h"
+#include "motion/load.h"
 #include "motion/features.h"
 #include "motion/motion_npz.h"
 #include "motion/synthetic.h"
@@ -85,4 +92,60 @@ TEST(Dataset, LoadsEveryClipOfAFolderAndSkipsUnreadableOnes) {
   strict.skip_unreadable = false;
   EXPECT_THROW(load_clips(dir.path(), strict), InputError);
   EXPECT_THROW(load_clips(dir / "missing"), InputError);
+}
+
+// Clips load in parallel (synth/dataset.cpp), yet the clips, what their
+// loading logged and the error that stops a strict load come in path order,
+// on any thread count: here the first clips are the slowest to read, so two
+// threads finish them last.
+TEST(Dataset, AParallelLoadKeepsPathOrderInClipsMessagesAndErrors) {
+  test::ScratchDir dir;
+  const std::vector<std::string> names{"01_01", "02_01", "03_01", "04_01", "05_01", "06_01"};
+  for (const std::string& name : names) {
+    JointMotion m = test::walking_motion(120);
+    write_motion_npz(dir / (name + ".npz"), m, compute_features(m));
+  }
+  DatasetOptions o;
+  o.read_clip = [&](const std::filesystem::path& p, const LoadOptions& lo) {
+    const std::string stem = p.stem().string();
+    const long i = std::find(names.begin(), names.end(), stem) - names.begin();
+    std::this_thread::sleep_for(std::chrono::milliseconds(30 * (6 - i)));
+    log_info("reading " + stem);
+    if (stem == "02_01" || stem == "05_01") fail(Where{p.string()}, "unreadable on purpose");
+    return load_motion(p, lo);
+  };
+  const bool quiet = is_quiet();
+  set_quiet(false);
+  std::string serial_log;
+  for (int threads : {1, 2}) {
+    set_thread_count(threads);
+    testing::internal::CaptureStderr();
+    std::vector<DatasetClip> clips = load_clips(dir.path(), o);
+    const std::string log = testing::internal::GetCapturedStderr();
+    ASSERT_EQ(clips.size(), 4u) << threads << " threads";
+    EXPECT_EQ(clips[0].name, "01_01");
+    EXPECT_EQ(clips[1].name, "03_01");
+    EXPECT_EQ(clips[3].name, "06_01");
+    size_t at = 0;
+    for (const char* line : {"reading 01_01", "reading 02_01", "skipping: ", "02_01.npz", "reading 03_01", "reading 04_01",
+                                    "reading 05_01", "05_01.npz", "reading 06_01"}) {
+      const size_t next = log.find(line, at);
+      ASSERT_NE(next, std::string::npos) << "'" << line << "' out of order with " << threads << " threads:\n" << log;
+      at = next;
+    }
+    if (threads == 1) serial_log = log;
+    EXPECT_EQ(log, serial_log) << "the log differs with " << threads << " threads";
+    DatasetOptions strict = o;
+    strict.skip_unreadable = false;
+    testing::internal::CaptureStderr();
+    try {
+      load_clips(dir.path(), strict);
+      ADD_FAILURE() << "a strict load of unreadable clips succeeded";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("02_01.npz"), std::string::npos) << e.what();
+    }
+    testing::internal::GetCapturedStderr();
+  }
+  set_thread_count(0);
+  set_quiet(quiet);
 }
