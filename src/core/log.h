@@ -20,6 +20,8 @@ bool is_quiet();
 // log_held in task order. Captures nest (a thread that steals another task
 // while it waits captures that task's lines apart). Info lines are dropped
 // when quiet, as log_info would; lines not taken are logged when it ends.
+// A line logged by a nested parallel loop's chunk goes to whatever the
+// thread running that chunk captures: log from the task's own thread.
 class LogCapture {
  public:
   LogCapture();
