@@ -10,8 +10,9 @@
 // this thread's scratch buffer, not a fresh allocation per block.
 //
 // The sanitized build compiles these two files without AddressSanitizer's
-// instrumentation (CMakeLists.txt): Eigen's inner loops under it were about
-// a third of the unit suite's time there. Each call instead asks ASan whether
+// instrumentation (CMakeLists.txt), which slowed Eigen's inner loops (the
+// demo's synthesis there: 25.7 s with it, 23.1 s without, docs/reliability.md).
+// Each call instead asks ASan whether
 // every byte of the three regions it reads or writes is addressable, and
 // reports the first one that is not as instrumentation would
 // (check_region), so a caller's wrong size or stride is still caught.

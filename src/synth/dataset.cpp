@@ -70,7 +70,6 @@ std::vector<DatasetClip> load_clips(const std::filesystem::path& dir, const Data
     }
   });
   std::vector<DatasetClip> clips;
-  int skipped = 0;
   for (Slot& slot : slots) {
     log_held(slot.log);
     if (slot.clip) {
@@ -82,7 +81,6 @@ std::vector<DatasetClip> load_clips(const std::filesystem::path& dir, const Data
     } catch (const InputError& e) {
       if (!options.skip_unreadable) throw;
       log_warn(std::string("skipping: ") + e.what());
-      ++skipped;
     }
   }
   progress.finish();
