@@ -27,6 +27,7 @@
 #include "shot/skeleton_scene.h"
 #include "synth/model_file.h"
 #include "synth/synthesize.h"
+#include "synth/transformer_ae.h"
 
 namespace strider::bench {
 namespace {
@@ -73,7 +74,7 @@ std::string strider_binary() { return (std::filesystem::read_symlink("/proc/self
 
 }  // namespace
 
-int bench_threads(const std::string& data, const std::string& models, int repeat) {
+int bench_threads(const std::string& data, const std::string& models, int repeat, const std::string& only) {
   namespace fs = std::filesystem;
   const fs::path clip_path = fs::path(data) / "asfamc" / "16_15.amc", body_path = "smpl/strider_neutral.npz";
   if (!fs::exists(clip_path)) fail(Where{clip_path.string(), 0, ""}, "needs the CMU clip 16_15 (../shared/mocap/cmu)");
@@ -108,19 +109,28 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
     };
   };
 
+  // One step of TAE training on a workspace kept from step to step, as
+  // training keeps it; `grouped` false runs each pass over the whole batch at
+  // once, the reference for the grouped passes (synth/transformer_ae.h).
+  std::unique_ptr<Autoencoder::Workspace> works[2] = {trainee.model->make_workspace(), trainee.model->make_workspace()};
+  auto training_step = [&](bool grouped) {
+    auto* tae_model = dynamic_cast<TransformerAE*>(trainee.model.get());
+    if (tae_model) tae_model->set_grouped(grouped);
+    MatrixF z, y, dz;
+    std::mt19937_64 rng(1);
+    std::unique_ptr<Autoencoder::Workspace>& work = works[grouped ? 1 : 0];
+    trainee.model->encode(windows, 8, z, *work, &rng);
+    trainee.model->decode(z, 8, y, *work, &rng);
+    trainee.model->decode_backward(y - windows, 8, dz, *work);
+    trainee.model->encode_backward(dz, 8, *work);
+    trainee.model->zero_grad();
+    if (tae_model) tae_model->set_grouped(true);
+  };
+
   std::vector<Stage> stages = {
       {"synthesis, 10 s TAE refined", [&] { synthesize(tae, control); }},
-      {"training step, 8 TAE windows",
-       [&] {
-         MatrixF z, y, dz;
-         std::mt19937_64 rng(1);
-         std::unique_ptr<Autoencoder::Workspace> work = trainee.model->make_workspace();
-         trainee.model->encode(windows, 8, z, *work, &rng);
-         trainee.model->decode(z, 8, y, *work, &rng);
-         trainee.model->decode_backward(y - windows, 8, dz, *work);
-         trainee.model->encode_backward(dz, 8, *work);
-         trainee.model->zero_grad();
-       }},
+      {"training step, 8 TAE windows", [&] { training_step(true); }},
+      {"training step, ungrouped", [&] { training_step(false); }},
       {"body fit, 120 frames", [&] { fit_body(body, short_clip); }},
       {"skinning, 30 frames",
        [&] {
@@ -132,6 +142,11 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
       {"cmd: view --body, 1 frame",
        command("view " + clip_path.string() + " --body --frames 200:200 --strip-only -o " + scratch + "-view")},
   };
+
+  if (!only.empty()) {
+    std::erase_if(stages, [&](const Stage& s) { return s.name.find(only) == std::string::npos; });
+    if (stages.empty()) fail(Where{"", 0, "--only"}, "no stage's name contains \"" + only + "\"");
+  }
 
   const int busy_counts[3] = {0, 2, 4};
   // seconds[stage][condition][threads - 1]

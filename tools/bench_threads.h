@@ -10,6 +10,6 @@
 
 namespace strider::bench {
 
-int bench_threads(const std::string& data, const std::string& models, int repeat);
+int bench_threads(const std::string& data, const std::string& models, int repeat, const std::string& only = "");
 
 }  // namespace strider::bench

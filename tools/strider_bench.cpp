@@ -6,7 +6,7 @@
 //   strider-bench synth [--script scenes/demo.toml] [--models models] [--no-nn]  control → motion ms
 //   strider-bench body [--body smpl/strider_neutral.npz]  skinning/fit ms, fit error, skating
 //   strider-bench shot [--frames 30] [--demo]  body frames vs the render targets; the demo end to end
-//   strider-bench threads [--repeat 3]         each stage with 1 and 2 threads, quiet and beside busy processes
+//   strider-bench threads [--repeat 3] [--only S] each stage with 1 and 2 threads, quiet and beside busy processes
 //   strider-bench nn-dump DIR                   tensors for tools/torch_check.py
 // Renders the skeleton scene and, in the same run, traces exactly the same
 // rays with bare Embree loops (one by one, and through the stream API the
@@ -197,13 +197,14 @@ int main(int argc, char** argv) {
   shot->add_option("--frames", shot_frames, "preview frames timed")->default_val(shot_frames)->check(CLI::Range(2, 600));
   shot->add_flag("--demo", shot_demo, "also render scenes/demo.toml end to end (about two minutes)");
   int threads_repeat = 3;
-  std::string threads_data = "../shared/mocap/cmu", threads_models = "models";
+  std::string threads_data = "../shared/mocap/cmu", threads_models = "models", threads_only;
   auto* threads_cmd = app.add_subcommand("threads",
                                          "each stage and two commands with 1 and 2 threads, quiet and beside 2 and 4 "
                                          "busy processes (issue 14: at most 4x slower, 2 threads never slower)");
   threads_cmd->add_option("--repeat", threads_repeat, "timed runs per cell; the median is reported")->default_val(3)->check(kPositive);
   threads_cmd->add_option("--data", threads_data, "CMU folder (its asfamc/16_15.amc is used)")->default_val(threads_data);
   threads_cmd->add_option("--models", threads_models, "folder with the shipped networks")->default_val(threads_models);
+  threads_cmd->add_option("--only", threads_only, "only the stages whose name contains this (e.g. \"training\")");
   CLI11_PARSE(app, argc, argv);
   try {
     set_thread_count(threads);
@@ -216,7 +217,7 @@ int main(int argc, char** argv) {
     if (*steps) return bench::bench_footsteps(steps_dir, steps_net);
     if (*body) return bench::bench_body(body_file, body_data, std::max(body_repeat, 1));
     if (*shot) return bench::bench_shot(shot_file, shot_frames, shot_demo);
-    if (*threads_cmd) return bench::bench_threads(threads_data, threads_models, threads_repeat);
+    if (*threads_cmd) return bench::bench_threads(threads_data, threads_models, threads_repeat, threads_only);
     if (*synth) return bench::bench_synth(synth_script, synth_models, synth_data, std::max(synth_repeat, 1), !no_nn);
   } catch (const InputError& e) {
     std::fprintf(stderr, "strider-bench: error: %s\n", printable(e.what()).c_str());

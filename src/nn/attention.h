@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "nn/grad_terms.h"
 #include "nn/linear.h"
 
 namespace strider::nn {
@@ -73,18 +74,23 @@ struct SelfAttention {
     proj.forward(att, y);
   }
 
-  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) { backward_impl(*this, x, dy, batch, dx, c); }
-  void backward_input(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) const {
-    backward_impl(*this, x, dy, batch, dx, c);
+  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) {
+    backward_input(x, dy, batch, dx, c);
+    for (const GradTerm<T>& t : grad_terms(x, dy, c)) t.accumulate(*t.x, *t.dy, batch);
+  }
+  // The parameter half of backward, after backward_input over the same x and
+  // dy (nn/grad_terms.h): the projections' accumulate_grads.
+  std::vector<GradTerm<T>> grad_terms(const Matrix<T>& x, const Matrix<T>& dy, const Cache& c) {
+    return {grad_term(proj, &c.att, &dy), grad_term(qkv, &x, &c.dqkv)};
   }
 
-  template <class Self>
-  static void backward_impl(Self& self, const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) {
+  // Keeps d(qkv) and d(att) in the cache for grad_terms.
+  void backward_input(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) const {
     const Matrix<T>&qkv_out = c.qkv_out, &probs = c.probs;
     Matrix<T>&dqkv = c.dqkv, &datt = c.datt;
-    const int heads = self.heads, dim = self.dim, time = int(x.rows()) / batch, dh = dim / heads;
+    const int time = int(x.rows()) / batch, dh = dim / heads;
     const T scale = T(1) / std::sqrt(T(dh));
-    backward_through(self.proj, c.att, dy, &datt);
+    proj.backward_input(c.att, dy, &datt);
     dqkv.resize(x.rows(), 3 * dim);
     parallel_for(
         batch * heads, 1,
@@ -107,7 +113,7 @@ struct SelfAttention {
           block_tn_add(ds, q, dk, scale);
         },
         Chunks::Short);
-    backward_through(self.qkv, x, dqkv, dx);
+    qkv.backward_input(x, dqkv, dx);
   }
 
   void params(std::vector<Param<T>*>& out) { out.insert(out.end(), {&qkv.weight, &qkv.bias, &proj.weight, &proj.bias}); }

@@ -47,9 +47,13 @@ struct LayerNorm {
         Chunks::Short);
   }
   void backward(const Matrix<T>& dy, Matrix<T>& dx, const Cache& cache) {
-    gamma.grad.row(0) += dy.cwiseProduct(cache.xhat).colwise().sum();
-    beta.grad.row(0) += dy.colwise().sum();
+    accumulate_grads(cache.xhat, dy);
     backward_input(dy, dx, cache);
+  }
+  // The parameter half, over the forward's x̂ (its cache) and dy.
+  void accumulate_grads(const Matrix<T>& xhat, const Matrix<T>& dy) {
+    gamma.grad.row(0) += dy.cwiseProduct(xhat).colwise().sum();
+    beta.grad.row(0) += dy.colwise().sum();
   }
   void backward_input(const Matrix<T>& dy, Matrix<T>& dx, const Cache& cache) const {
     const Matrix<T>& xhat = cache.xhat;

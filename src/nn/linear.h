@@ -1,7 +1,10 @@
 // Fully connected layer: y = x·Wᵀ + b.
 //   x (N, in), W (out, in), b (1, out), y (N, out)
 // backward: dW += dyᵀ·x, db += Σ_rows dy, dx = dy·W. No cache: backward
-// takes the forward's x.
+// takes the forward's x. Its two halves apart: accumulate_grads (the
+// parameters) and backward_input (dx), which a batch cut into groups of
+// rows runs per group before one accumulate_grads over all of them
+// (nn/grad_terms.h).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -34,9 +37,12 @@ struct Linear {
 
   // Accumulates parameter gradients; writes dx when given.
   void backward(const Matrix<T>& x, const Matrix<T>& dy, Matrix<T>* dx) {
+    accumulate_grads(x, dy);
+    backward_input(x, dy, dx);
+  }
+  void accumulate_grads(const Matrix<T>& x, const Matrix<T>& dy) {
     gemm_tn_add(dy, x, weight.grad);
     bias.grad.row(0) += dy.colwise().sum();
-    backward_input(x, dy, dx);
   }
   void backward_input(const Matrix<T>&, const Matrix<T>& dy, Matrix<T>* dx) const {
     if (dx) gemm_nn(dy, weight.value, *dx);

@@ -45,7 +45,8 @@ struct PositionalEncoding {
       y.middleRows(Eigen::Index(b) * time, time) = x.middleRows(Eigen::Index(b) * time, time) + table.value.topRows(time);
   }
   // dx = dy (identity), so only the table's gradient is accumulated here.
-  void backward(const Matrix<T>& dy, int batch) {
+  void backward(const Matrix<T>& dy, int batch) { accumulate_grads(dy, batch); }
+  void accumulate_grads(const Matrix<T>& dy, int batch) {
     if (!learned) return;
     const int time = int(dy.rows()) / batch;
     for (int b = 0; b < batch; ++b) table.grad.topRows(time) += dy.middleRows(Eigen::Index(b) * time, time);

@@ -24,7 +24,7 @@ struct EncoderLayer {
     typename LayerNorm<T>::Cache ln1, ln2;
     typename SelfAttention<T>::Cache attn;
     Matrix<T> n1, a_out, a, n2, h, g, f_out;  // forward
-    Matrix<T> dn, dtmp, dh;                   // backward workspaces
+    Matrix<T> dg, dh, dn2, dn, dn1;           // backward: d g, d h, d n2, d a, d n1
   };
 
   EncoderLayer() = default;
@@ -58,25 +58,34 @@ struct EncoderLayer {
   }
 
   // dy → dx (may alias nothing the layer keeps).
-  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) { backward_impl(*this, x, dy, batch, dx, c); }
-  void backward_input(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) const {
-    backward_impl(*this, x, dy, batch, dx, c);
+  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) {
+    backward_input(x, dy, batch, dx, c);
+    for (const GradTerm<T>& t : grad_terms(x, dy, c)) t.accumulate(*t.x, *t.dy, batch);
   }
-
-  template <class Self>
-  static void backward_impl(Self& self, const Matrix<T>&, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) {
-    backward_through(self.fc2, c.g, dy, &c.dtmp);     // dtmp = d g
-    gelu_backward(c.h, c.dtmp, c.dh);                 // dh = d h
-    backward_through(self.fc1, c.n2, c.dh, &c.dtmp);  // dtmp = d n2
-    backward_through(self.ln2, c.dtmp, c.dn, c.ln2);  // dn = d a from the FFN branch
-    c.dn += dy;                                       // plus the residual
-    if (!self.use_attention) {
+  // Keeps every gradient its parameter half takes in the cache, each in a
+  // buffer of its own (grad_terms).
+  void backward_input(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) const {
+    fc2.backward_input(c.g, dy, &c.dg);
+    gelu_backward(c.h, c.dg, c.dh);
+    fc1.backward_input(c.n2, c.dh, &c.dn2);
+    ln2.backward_input(c.dn2, c.dn, c.ln2);  // dn = d a from the FFN branch
+    c.dn += dy;                              // plus the residual
+    if (!use_attention) {
       dx = c.dn;
       return;
     }
-    backward_through(self.attn, c.n1, c.dn, batch, &c.dtmp, c.attn);  // dtmp = d n1
-    backward_through(self.ln1, c.dtmp, dx, c.ln1);
+    attn.backward_input(c.n1, c.dn, batch, &c.dn1, c.attn);
+    ln1.backward_input(c.dn1, dx, c.ln1);
     dx += c.dn;
+  }
+  // The parameter half of backward, after backward_input over the same x and
+  // dy (nn/grad_terms.h).
+  std::vector<GradTerm<T>> grad_terms(const Matrix<T>&, const Matrix<T>& dy, const Cache& c) {
+    std::vector<GradTerm<T>> t = {grad_term(fc2, &c.g, &dy), grad_term(fc1, &c.n2, &c.dh), grad_term(ln2, &c.ln2.xhat, &c.dn2)};
+    if (!use_attention) return t;
+    for (GradTerm<T>& a : attn.grad_terms(c.n1, c.dn, c.attn)) t.push_back(std::move(a));
+    t.push_back(grad_term(ln1, &c.ln1.xhat, &c.dn1));
+    return t;
   }
 
   void params(std::vector<Param<T>*>& out) {

@@ -1,5 +1,9 @@
 #include "synth/transformer_ae.h"
 
+#include <numeric>
+
+#include "core/check.h"
+#include "core/parallel.h"
 #include "motion/features.h"
 
 namespace strider {
@@ -110,47 +114,120 @@ void TransformerAE::Stack::params(std::vector<nn::Param<float>*>& p) {
   p.insert(p.end(), {&norm.gamma, &norm.beta, &out.weight, &out.bias});
 }
 
-void TransformerAE::Stack::forward(const MatrixF& x, int batch, MatrixF& y, Cache& c) const {
-  c.x_in = x;
-  in.forward(x, c.projected);
-  c.acts.resize(layers.size() + 1);
-  c.layers.resize(layers.size());
-  pos.forward(c.projected, batch, c.acts[0]);
-  for (size_t i = 0; i < layers.size(); ++i) layers[i].forward(c.acts[i], batch, c.acts[i + 1], c.layers[i]);
-  norm.forward(c.acts.back(), c.normed, c.norm);
-  out.forward(c.normed, y);
+// Groups of whole windows whose rows are a whole number of the products'
+// 32-row blocks (the last group: any number, as the batch's last block),
+// each product over a group at least the size that nn/gemm.h
+// cuts into blocks: every product of a group then cuts its rows where the
+// whole batch's product would, and the per-row and per-window work is the
+// same, so a grouped pass gives the ungrouped one's bits (nn/grad_terms.h;
+// tests/synth/test_models.cpp). Two windows of 240 frames: 480 rows.
+TransformerAE::Groups TransformerAE::Stack::plan_groups(int batch, int time, bool grouped) const {
+  if (!grouped) return {1, batch, time};
+  double smallest = double(in.weight.value.size());  // multiply-adds per row of the thinnest product
+  smallest = std::min(smallest, double(out.weight.value.size()));
+  for (const auto& l : layers)
+    for (const nn::Linear<float>* p : {&l.fc1, &l.fc2, &l.attn.qkv, &l.attn.proj}) smallest = std::min(smallest, double(p->weight.value.size()));
+  const int step = int(nn::kGemmRows / std::gcd(long(time), nn::kGemmRows));
+  int windows = step;
+  while (windows < batch && double(windows) * time * smallest < nn::kGemmSerialFlops) windows += step;
+  if (windows >= batch) return {1, batch, time};
+  return {batch / windows, windows, time};  // the last group also takes the rest: none is smaller
 }
 
-// Through a mutable stack (training) with parameter gradients, through a
-// const one (the frozen decoder) with the input gradient only.
-template <class Self>
-void TransformerAE::Stack::backward(Self& self, const MatrixF& dy, int batch, MatrixF* dx, Cache& c) {
-  nn::backward_through(self.out, c.normed, dy, &c.grad_a);
-  nn::backward_through(self.norm, c.grad_a, c.grad_b, c.norm);
-  for (size_t i = self.layers.size(); i-- > 0;) {
-    nn::backward_through(self.layers[i], c.acts[i], c.grad_b, batch, c.grad_a, c.layers[i]);
-    std::swap(c.grad_a, c.grad_b);
-  }
-  nn::backward_through(self.pos, c.grad_b, batch);
-  nn::backward_through(self.in, c.x_in, c.grad_b, dx);
+namespace {
+
+// f(group, its first row, its rows, its windows), one task per group.
+template <class Groups, class F>
+void for_each_group(const Groups& g, int batch, F&& f) {
+  parallel_for(g.count, 1, [&](long k, long) {
+    const int first = int(k) * g.windows, windows = k + 1 == g.count ? batch - first : g.windows;
+    f(size_t(k), Eigen::Index(first) * g.time, Eigen::Index(windows) * g.time, windows);
+  });
+}
+
+}  // namespace
+
+void TransformerAE::Stack::forward(const MatrixF& x, const Groups& g, int batch, MatrixF& y, std::vector<Cache>& caches) const {
+  caches.resize(size_t(g.count));
+  y.resize(x.rows(), out.weight.value.rows());
+  for_each_group(g, batch, [&](size_t k, Eigen::Index row0, Eigen::Index rows, int windows) {
+    Cache& c = caches[k];
+    c.x_in = x.middleRows(row0, rows);
+    in.forward(c.x_in, c.projected);
+    c.acts.resize(layers.size() + 1);
+    c.layers.resize(layers.size());
+    pos.forward(c.projected, windows, c.acts[0]);
+    for (size_t i = 0; i < layers.size(); ++i) layers[i].forward(c.acts[i], windows, c.acts[i + 1], c.layers[i]);
+    norm.forward(c.acts.back(), c.normed, c.norm);
+    out.forward(c.normed, c.y);
+    y.middleRows(row0, rows) = c.y;
+  });
+}
+
+// The input half of backward, group by group; each group's cache keeps the
+// gradients its parameter half takes (accumulate_grads).
+void TransformerAE::Stack::backward_input(const MatrixF& dy, const Groups& g, int batch, MatrixF* dx, std::vector<Cache>& caches) const {
+  STRIDER_CHECK(caches.size() == size_t(g.count) && dy.rows() == Eigen::Index(batch) * g.time,
+                "a transformer backward follows a forward over the same batch");
+  if (dx) dx->resize(dy.rows(), in.weight.value.cols());
+  for_each_group(g, batch, [&](size_t k, Eigen::Index row0, Eigen::Index rows, int windows) {
+    Cache& c = caches[k];
+    c.dy = dy.middleRows(row0, rows);
+    out.backward_input(c.normed, c.dy, &c.dnormed);
+    c.grads.resize(layers.size() + 1);
+    norm.backward_input(c.dnormed, c.grads.back(), c.norm);
+    for (size_t i = layers.size(); i-- > 0;) layers[i].backward_input(c.acts[i], c.grads[i + 1], windows, c.grads[i], c.layers[i]);
+    if (!dx) return;  // positions add: d projected = grads[0]
+    in.backward_input(c.x_in, c.grads[0], &c.dx);
+    dx->middleRows(row0, rows) = c.dx;
+  });
+}
+
+std::vector<nn::GradTerm<float>> TransformerAE::Stack::grad_terms(Cache& c) {
+  std::vector<nn::GradTerm<float>> t = {nn::grad_term(out, &c.normed, &c.dy), nn::grad_term(norm, &c.norm.xhat, &c.dnormed)};
+  for (size_t i = layers.size(); i-- > 0;)
+    for (nn::GradTerm<float>& l : layers[i].grad_terms(c.acts[i], c.grads[i + 1], c.layers[i])) t.push_back(std::move(l));
+  if (pos.learned) t.push_back({[this](const MatrixF&, const MatrixF& dy, int batch) { pos.accumulate_grads(dy, batch); }, nullptr, &c.grads[0]});
+  t.push_back(nn::grad_term(in, &c.x_in, &c.grads[0]));
+  return t;
+}
+
+// The parameter half over the whole batch, after backward_input.
+void TransformerAE::Stack::accumulate_grads(const Groups& g, int batch, std::vector<Cache>& caches, std::vector<MatrixF>& stacked) {
+  std::vector<std::vector<nn::GradTerm<float>>> terms;
+  for (size_t k = 0; k < size_t(g.count); ++k) terms.push_back(grad_terms(caches[k]));
+  nn::accumulate_grad_terms(terms, batch, stacked);
+}
+
+int TransformerAE::task_groups(int batch, int time) const {
+  return std::min(enc_.plan_groups(batch, time, grouped_).count, dec_.plan_groups(batch, time, grouped_).count);
 }
 
 std::unique_ptr<Autoencoder::Workspace> TransformerAE::make_workspace() const { return std::make_unique<Work>(); }
 
 void TransformerAE::encode(const MatrixF& x, int batch, MatrixF& z, Workspace& ws, std::mt19937_64*) const {
-  enc_.forward(x, batch, z, static_cast<Work&>(ws).enc);
+  Work& w = static_cast<Work&>(ws);
+  w.enc_groups = enc_.plan_groups(batch, int(x.rows()) / batch, grouped_);
+  enc_.forward(x, w.enc_groups, batch, z, w.enc);
 }
 void TransformerAE::decode(const MatrixF& z, int batch, MatrixF& y, Workspace& ws, std::mt19937_64*) const {
-  dec_.forward(z, batch, y, static_cast<Work&>(ws).dec);
+  Work& w = static_cast<Work&>(ws);
+  w.dec_groups = dec_.plan_groups(batch, int(z.rows()) / batch, grouped_);
+  dec_.forward(z, w.dec_groups, batch, y, w.dec);
 }
 void TransformerAE::decode_backward(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) {
-  Stack::backward(dec_, dy, batch, &dz, static_cast<Work&>(ws).dec);
+  Work& w = static_cast<Work&>(ws);
+  dec_.backward_input(dy, w.dec_groups, batch, &dz, w.dec);
+  dec_.accumulate_grads(w.dec_groups, batch, w.dec, w.stacked);
 }
 void TransformerAE::decode_input_gradient(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) const {
-  Stack::backward(dec_, dy, batch, &dz, static_cast<Work&>(ws).dec);
+  Work& w = static_cast<Work&>(ws);
+  dec_.backward_input(dy, w.dec_groups, batch, &dz, w.dec);
 }
 void TransformerAE::encode_backward(const MatrixF& dz, int batch, Workspace& ws) {
-  Stack::backward(enc_, dz, batch, nullptr, static_cast<Work&>(ws).enc);
+  Work& w = static_cast<Work&>(ws);
+  enc_.backward_input(dz, w.enc_groups, batch, nullptr, w.enc);
+  enc_.accumulate_grads(w.enc_groups, batch, w.enc, w.stacked);
 }
 
 }  // namespace strider

@@ -7,6 +7,7 @@
 #pragma once
 #include <vector>
 
+#include "nn/grad_terms.h"
 #include "nn/linear.h"
 #include "nn/positional.h"
 #include "nn/transformer.h"
@@ -41,28 +42,52 @@ class TransformerAE : public Autoencoder {
   void decode_backward(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) override;
   void decode_input_gradient(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) const override;
   void encode_backward(const MatrixF& dz, int batch, Workspace& ws) override;
+  // Passes over a batch run in groups of whole windows, one task each (the
+  // default), or over the whole batch at once: the same bits, the reference
+  // the grouped passes are tested and timed against.
+  void set_grouped(bool grouped) { grouped_ = grouped; }
+  // The tasks a pass over `batch` windows of `time` frames runs as (the
+  // fewer of the two stacks').
+  int task_groups(int batch, int time) const;
 
  private:
+  // Whole windows per task of a pass (synth/transformer_ae.cpp): a batch is
+  // cut into `count` groups of `windows` (the last also holds the rest), each run
+  // through the whole stack as one task on the pool.
+  struct Groups {
+    int count = 1, windows = 1, time = 0;
+  };
   struct Stack {  // projection in, positions, layers, final LN, projection out
     nn::Linear<float> in, out;
     nn::PositionalEncoding<float> pos;
     std::vector<nn::EncoderLayer<float>> layers;
     nn::LayerNorm<float> norm;
-    struct Cache {
+    struct Cache {  // one group's
       std::vector<nn::EncoderLayer<float>::Cache> layers;
       nn::LayerNorm<float>::Cache norm;
-      std::vector<MatrixF> acts;  // acts[i] = input of layer i; acts[n] = output of the last
-      MatrixF x_in, projected, normed, grad_a, grad_b;
+      std::vector<MatrixF> acts;   // acts[i] = input of layer i; acts[n] = output of the last
+      std::vector<MatrixF> grads;  // backward: d acts[i]
+      MatrixF x_in, projected, normed, y;
+      MatrixF dy, dnormed, dx;
     };
-    void forward(const MatrixF& x, int batch, MatrixF& y, Cache& c) const;
-    template <class Self>
-    static void backward(Self& self, const MatrixF& dy, int batch, MatrixF* dx, Cache& c);
+    Groups plan_groups(int batch, int time, bool grouped) const;
+    void forward(const MatrixF& x, const Groups& g, int batch, MatrixF& y, std::vector<Cache>& caches) const;
+    void backward_input(const MatrixF& dy, const Groups& g, int batch, MatrixF* dx, std::vector<Cache>& caches) const;
+    void accumulate_grads(const Groups& g, int batch, std::vector<Cache>& caches, std::vector<MatrixF>& stacked);
     void params(std::vector<nn::Param<float>*>& out_params);
+
+   private:
+    void forward_group(const MatrixF& x, Eigen::Index row0, int windows, Cache& c) const;
+    void backward_group(const MatrixF& dy, Eigen::Index row0, int windows, bool want_dx, Cache& c) const;
+    std::vector<nn::GradTerm<float>> grad_terms(Cache& c);
   };
   struct Work : Workspace {
-    Stack::Cache enc, dec;
+    Groups enc_groups, dec_groups;
+    std::vector<Stack::Cache> enc, dec;
+    std::vector<MatrixF> stacked;  // a term's rows of all groups (nn/grad_terms.h)
   };
   TransformerAEConfig c_;
+  bool grouped_ = true;
   Stack enc_, dec_;
 };
 

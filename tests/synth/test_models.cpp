@@ -101,6 +101,55 @@ TEST(Models, OneAndTwoThreadsGiveTheSameBits) {
   }
 }
 
+// A pass over a batch runs in groups of whole windows, one task each, and
+// the parameter gradients over all groups' rows afterwards
+// (synth/transformer_ae.cpp, nn/grad_terms.h). Every output and gradient
+// has the bits of the pass over the whole batch at once: the shipped
+// weights' training commands still reproduce them. Ragged last groups,
+// windows whose rows are not a multiple of the products' blocks (60
+// frames), sinusoidal positions and the feed-forward encoder included.
+TEST(Models, GroupedPassesGiveTheWholeBatchBits) {
+  struct Case {
+    int windows, time;
+    bool learned_positions, encoder_attention;
+  };
+  for (const Case& k : {Case{7, 240, true, true}, Case{26, 60, false, true}, Case{7, 240, true, false}}) {
+    TransformerAEConfig tc = small_tae();
+    tc.dim = 64;
+    tc.ff = 128;
+    tc.encoder_layers = tc.decoder_layers = 2;
+    tc.learned_positions = k.learned_positions;
+    tc.encoder_attention = k.encoder_attention;
+    TransformerAE m(tc);
+    m.init(7);
+    const std::string name = std::to_string(k.windows) + " windows of " + std::to_string(k.time);
+    ASSERT_GE(m.task_groups(k.windows, k.time), 3) << name << " runs in groups";
+    const MatrixF x = noise(k.windows * k.time, 8);
+    std::vector<MatrixF> out[2], grads[2];
+    for (bool grouped : {false, true}) {
+      m.set_grouped(grouped);
+      if (!grouped) {
+        EXPECT_EQ(m.task_groups(k.windows, k.time), 1) << "set_grouped(false) is one task";
+      }
+      m.zero_grad();
+      MatrixF z, y, dz, dz_frozen;
+      std::unique_ptr<Autoencoder::Workspace> work = m.make_workspace();
+      m.encode(x, k.windows, z, *work, nullptr);
+      m.decode(z, k.windows, y, *work, nullptr);
+      m.decode_input_gradient(y - x, k.windows, dz_frozen, *work);
+      m.decode_backward(y - x, k.windows, dz, *work);
+      m.encode_backward(dz, k.windows, *work);
+      out[grouped] = {z, y, dz_frozen, dz};
+      for (auto* p : m.params()) grads[grouped].push_back(p->grad);
+    }
+    for (size_t i = 0; i < out[0].size(); ++i) EXPECT_EQ(out[0][i], out[1][i]) << name << ", output " << i;
+    for (size_t i = 0; i < grads[0].size(); ++i) {
+      EXPECT_GT(grads[0][i].cwiseAbs().maxCoeff(), 0.f) << name << ", " << m.params()[i]->name;
+      EXPECT_EQ(grads[0][i], grads[1][i]) << name << ", " << m.params()[i]->name;
+    }
+  }
+}
+
 // DESIGN.md: weights are immutable after loading and each pass brings its
 // own workspace, so one model serves many threads. Two threads run
 // inference and the frozen decoder's input gradient at once on one model;
