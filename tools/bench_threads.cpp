@@ -68,6 +68,7 @@ struct BusyProcesses {
 struct Stage {
   std::string name;
   std::function<void()> run;
+  bool reference = false;  // an old way timed beside the new one: left out of the worst figures
 };
 
 std::string strider_binary() { return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "strider").string(); }
@@ -130,7 +131,7 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   std::vector<Stage> stages = {
       {"synthesis, 10 s TAE refined", [&] { synthesize(tae, control); }},
       {"training step, 8 TAE windows", [&] { training_step(true); }},
-      {"training step, ungrouped", [&] { training_step(false); }},
+      {"training step, ungrouped (ref)", [&] { training_step(false); }, true},
       {"body fit, 120 frames", [&] { fit_body(body, short_clip); }},
       {"skinning, 30 frames",
        [&] {
@@ -178,12 +179,14 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
     const double slowdown = t[2][1] / std::min(t[0][0], t[0][1]);
     double ratio = 0;
     for (int c = 0; c < 3; ++c) ratio = std::max(ratio, t[size_t(c)][1] / t[size_t(c)][0]);
-    worst_slowdown = std::max(worst_slowdown, slowdown);
-    worst_ratio = std::max(worst_ratio, ratio);
+    if (!stages[s].reference) {
+      worst_slowdown = std::max(worst_slowdown, slowdown);
+      worst_ratio = std::max(worst_ratio, ratio);
+    }
     std::printf("%-30s %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.2fx %8.2fx\n", stages[s].name.c_str(), t[0][0] * 1e3, t[0][1] * 1e3,
                 t[1][0] * 1e3, t[1][1] * 1e3, t[2][0] * 1e3, t[2][1] * 1e3, slowdown, ratio);
   }
-  std::printf("worst slowdown beside 4 busy processes: %.2fx (fair share about 3x, bound 4x); worst 2T/1T: %.2fx (bound 1.00x)\n",
+  std::printf("worst (the reference rows aside) slowdown beside 4 busy processes: %.2fx (fair share about 3x, bound 4x); worst 2T/1T: %.2fx (bound 1.00x)\n",
               worst_slowdown, worst_ratio);
   return 0;
 }

@@ -74,23 +74,25 @@ struct SelfAttention {
     proj.forward(att, y);
   }
 
-  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) {
-    backward_input(x, dy, batch, dx, c);
-    for (const GradTerm<T>& t : grad_terms(x, dy, c)) t.accumulate(*t.x, *t.dy, batch);
+  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) { backward_impl(*this, x, dy, batch, dx, c); }
+  void backward_input(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) const {
+    backward_impl(*this, x, dy, batch, dx, c);
   }
-  // The parameter half of backward, after backward_input over the same x and
-  // dy (nn/grad_terms.h): the projections' accumulate_grads.
+  // The parameter halves backward_input left out, over the same x and dy
+  // (nn/grad_terms.h): the projections'.
   std::vector<GradTerm<T>> grad_terms(const Matrix<T>& x, const Matrix<T>& dy, const Cache& c) {
     return {grad_term(proj, &c.att, &dy), grad_term(qkv, &x, &c.dqkv)};
   }
 
-  // Keeps d(qkv) and d(att) in the cache for grad_terms.
-  void backward_input(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) const {
+  // Written once over a mutable or const Self (nn/tensor.h); d(qkv) and
+  // d(att) stay in the cache for grad_terms.
+  template <class Self>
+  static void backward_impl(Self& self, const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>* dx, Cache& c) {
     const Matrix<T>&qkv_out = c.qkv_out, &probs = c.probs;
     Matrix<T>&dqkv = c.dqkv, &datt = c.datt;
-    const int time = int(x.rows()) / batch, dh = dim / heads;
+    const int heads = self.heads, dim = self.dim, time = int(x.rows()) / batch, dh = dim / heads;
     const T scale = T(1) / std::sqrt(T(dh));
-    proj.backward_input(c.att, dy, &datt);
+    backward_through(self.proj, c.att, dy, &datt);
     dqkv.resize(x.rows(), 3 * dim);
     parallel_for(
         batch * heads, 1,
@@ -113,7 +115,7 @@ struct SelfAttention {
           block_tn_add(ds, q, dk, scale);
         },
         Chunks::Short);
-    qkv.backward_input(x, dqkv, dx);
+    backward_through(self.qkv, x, dqkv, dx);
   }
 
   void params(std::vector<Param<T>*>& out) { out.insert(out.end(), {&qkv.weight, &qkv.bias, &proj.weight, &proj.bias}); }

@@ -9,13 +9,13 @@
 // owns. forward is const, so one loaded model serves many threads, each with
 // its own caches. backward accumulates the parameter gradients (training);
 // backward_input, same arguments, const, gives only the input gradient
-// (inference that differentiates through a frozen, shared network).
-// A composite layer's backward is its backward_input followed by its
-// grad_terms (nn/grad_terms.h), so the two cannot drift apart.
+// (inference that differentiates through a frozen, shared network). A batch
+// cut into groups defers the parameter half to the end (nn/grad_terms.h).
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -49,5 +49,16 @@ struct Param {
   void zero_grad() { grad.setZero(); }
   std::vector<int64_t> shape() const { return dims.empty() ? std::vector<int64_t>{int64_t(value.rows()), int64_t(value.cols())} : dims; }
 };
+
+// A composite layer writes its backward once, as a template over `Self`:
+// through a mutable layer this calls each part's backward (training), through
+// a const one its backward_input.
+template <class Layer, class... Args>
+void backward_through(Layer& layer, Args&&... args) {
+  if constexpr (std::is_const_v<Layer>)
+    layer.backward_input(std::forward<Args>(args)...);
+  else
+    layer.backward(std::forward<Args>(args)...);
+}
 
 }  // namespace strider::nn

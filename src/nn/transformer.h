@@ -57,29 +57,38 @@ struct EncoderLayer {
     y = c.a + c.f_out;
   }
 
-  // dy → dx (may alias nothing the layer keeps).
-  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) {
-    backward_input(x, dy, batch, dx, c);
-    for (const GradTerm<T>& t : grad_terms(x, dy, c)) t.accumulate(*t.x, *t.dy, batch);
-  }
-  // Keeps every gradient its parameter half takes in the cache, each in a
-  // buffer of its own (grad_terms).
+  // dy → dx (may alias nothing the layer keeps). Written once, over a
+  // mutable layer (each part's parameter half right after its input half,
+  // while its rows are in the CPU's caches) or a const one (input halves
+  // only, every gradient a parameter half takes left in the cache for
+  // grad_terms).
+  void backward(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) { backward_impl(*this, x, dy, batch, dx, c); }
   void backward_input(const Matrix<T>& x, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) const {
-    fc2.backward_input(c.g, dy, &c.dg);
+    backward_impl(*this, x, dy, batch, dx, c);
+  }
+  template <class Self>
+  static void backward_impl(Self& self, const Matrix<T>&, const Matrix<T>& dy, int batch, Matrix<T>& dx, Cache& c) {
+    // grad_terms, after an input-only pass, reads d n2 and d n1, so that
+    // pass keeps them apart; a mutable one is done with each as it goes and
+    // writes both into d g's buffer: a smaller working set (`strider
+    // --threads 1 train tae` 2-3% faster).
+    Matrix<T>& dn2 = std::is_const_v<Self> ? c.dn2 : c.dg;
+    Matrix<T>& dn1 = std::is_const_v<Self> ? c.dn1 : c.dg;
+    backward_through(self.fc2, c.g, dy, &c.dg);
     gelu_backward(c.h, c.dg, c.dh);
-    fc1.backward_input(c.n2, c.dh, &c.dn2);
-    ln2.backward_input(c.dn2, c.dn, c.ln2);  // dn = d a from the FFN branch
-    c.dn += dy;                              // plus the residual
-    if (!use_attention) {
+    backward_through(self.fc1, c.n2, c.dh, &dn2);
+    backward_through(self.ln2, dn2, c.dn, c.ln2);  // dn = d a from the FFN branch
+    c.dn += dy;                                      // plus the residual
+    if (!self.use_attention) {
       dx = c.dn;
       return;
     }
-    attn.backward_input(c.n1, c.dn, batch, &c.dn1, c.attn);
-    ln1.backward_input(c.dn1, dx, c.ln1);
+    backward_through(self.attn, c.n1, c.dn, batch, &dn1, c.attn);
+    backward_through(self.ln1, dn1, dx, c.ln1);
     dx += c.dn;
   }
-  // The parameter half of backward, after backward_input over the same x and
-  // dy (nn/grad_terms.h).
+  // The parameter halves backward_input left out, over the same x and dy
+  // (nn/grad_terms.h).
   std::vector<GradTerm<T>> grad_terms(const Matrix<T>&, const Matrix<T>& dy, const Cache& c) {
     std::vector<GradTerm<T>> t = {grad_term(fc2, &c.g, &dy), grad_term(fc1, &c.n2, &c.dh), grad_term(ln2, &c.ln2.xhat, &c.dn2)};
     if (!use_attention) return t;

@@ -122,7 +122,9 @@ void TransformerAE::Stack::params(std::vector<nn::Param<float>*>& p) {
 // same, so a grouped pass gives the ungrouped one's bits (nn/grad_terms.h;
 // tests/synth/test_models.cpp). Two windows of 240 frames: 480 rows.
 TransformerAE::Groups TransformerAE::Stack::plan_groups(int batch, int time, bool grouped) const {
-  if (!grouped) return {1, batch, time};
+  // One thread gains nothing from groups and would pay for stacking the
+  // gradient terms' rows.
+  if (!grouped || thread_count() == 1) return {1, batch, time};
   double smallest = double(in.weight.value.size());  // multiply-adds per row of the thinnest product
   smallest = std::min(smallest, double(out.weight.value.size()));
   for (const auto& l : layers)
@@ -164,8 +166,23 @@ void TransformerAE::Stack::forward(const MatrixF& x, const Groups& g, int batch,
   });
 }
 
+// Backward over one group's rows, c.dy set: through a mutable stack each
+// part's parameter half right after its input half (one group: the rows are
+// still in the CPU's caches; held to the end, `strider --threads 1 train
+// tae` took 3-4% longer), through a const one the input halves only.
+template <class Self>
+void TransformerAE::Stack::backward_rows(Self& self, int windows, MatrixF* dx, Cache& c) {
+  nn::backward_through(self.out, c.normed, c.dy, &c.dnormed);
+  c.grads.resize(self.layers.size() + 1);
+  nn::backward_through(self.norm, c.dnormed, c.grads.back(), c.norm);
+  for (size_t i = self.layers.size(); i-- > 0;)
+    nn::backward_through(self.layers[i], c.acts[i], c.grads[i + 1], windows, c.grads[i], c.layers[i]);
+  nn::backward_through(self.pos, c.grads[0], windows);  // positions add: d projected = grads[0]
+  nn::backward_through(self.in, c.x_in, c.grads[0], dx);
+}
+
 // The input half of backward, group by group; each group's cache keeps the
-// gradients its parameter half takes (accumulate_grads).
+// gradients its parameter half takes (grad_terms).
 void TransformerAE::Stack::backward_input(const MatrixF& dy, const Groups& g, int batch, MatrixF* dx, std::vector<Cache>& caches) const {
   STRIDER_CHECK(caches.size() == size_t(g.count) && dy.rows() == Eigen::Index(batch) * g.time,
                 "a transformer backward follows a forward over the same batch");
@@ -173,14 +190,24 @@ void TransformerAE::Stack::backward_input(const MatrixF& dy, const Groups& g, in
   for_each_group(g, batch, [&](size_t k, Eigen::Index row0, Eigen::Index rows, int windows) {
     Cache& c = caches[k];
     c.dy = dy.middleRows(row0, rows);
-    out.backward_input(c.normed, c.dy, &c.dnormed);
-    c.grads.resize(layers.size() + 1);
-    norm.backward_input(c.dnormed, c.grads.back(), c.norm);
-    for (size_t i = layers.size(); i-- > 0;) layers[i].backward_input(c.acts[i], c.grads[i + 1], windows, c.grads[i], c.layers[i]);
-    if (!dx) return;  // positions add: d projected = grads[0]
-    in.backward_input(c.x_in, c.grads[0], &c.dx);
-    dx->middleRows(row0, rows) = c.dx;
+    backward_rows(*this, windows, dx ? &c.dx : nullptr, c);
+    if (dx) dx->middleRows(row0, rows) = c.dx;
   });
+}
+
+// Training's backward: one group's parameter halves as they come, more
+// groups' over all their rows at the end.
+void TransformerAE::Stack::backward(const MatrixF& dy, const Groups& g, int batch, MatrixF* dx, std::vector<Cache>& caches,
+                                    std::vector<MatrixF>& stacked) {
+  if (g.count > 1) {
+    backward_input(dy, g, batch, dx, caches);
+    std::vector<std::vector<nn::GradTerm<float>>> terms;
+    for (Cache& c : caches) terms.push_back(grad_terms(c));
+    return nn::accumulate_grad_terms(terms, batch, stacked);
+  }
+  STRIDER_CHECK(caches.size() == 1 && dy.rows() == Eigen::Index(batch) * g.time, "a transformer backward follows a forward over the same batch");
+  caches[0].dy = dy;
+  backward_rows(*this, batch, dx, caches[0]);
 }
 
 std::vector<nn::GradTerm<float>> TransformerAE::Stack::grad_terms(Cache& c) {
@@ -190,13 +217,6 @@ std::vector<nn::GradTerm<float>> TransformerAE::Stack::grad_terms(Cache& c) {
   if (pos.learned) t.push_back({[this](const MatrixF&, const MatrixF& dy, int batch) { pos.accumulate_grads(dy, batch); }, nullptr, &c.grads[0]});
   t.push_back(nn::grad_term(in, &c.x_in, &c.grads[0]));
   return t;
-}
-
-// The parameter half over the whole batch, after backward_input.
-void TransformerAE::Stack::accumulate_grads(const Groups& g, int batch, std::vector<Cache>& caches, std::vector<MatrixF>& stacked) {
-  std::vector<std::vector<nn::GradTerm<float>>> terms;
-  for (size_t k = 0; k < size_t(g.count); ++k) terms.push_back(grad_terms(caches[k]));
-  nn::accumulate_grad_terms(terms, batch, stacked);
 }
 
 int TransformerAE::task_groups(int batch, int time) const {
@@ -217,8 +237,7 @@ void TransformerAE::decode(const MatrixF& z, int batch, MatrixF& y, Workspace& w
 }
 void TransformerAE::decode_backward(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) {
   Work& w = static_cast<Work&>(ws);
-  dec_.backward_input(dy, w.dec_groups, batch, &dz, w.dec);
-  dec_.accumulate_grads(w.dec_groups, batch, w.dec, w.stacked);
+  dec_.backward(dy, w.dec_groups, batch, &dz, w.dec, w.stacked);
 }
 void TransformerAE::decode_input_gradient(const MatrixF& dy, int batch, MatrixF& dz, Workspace& ws) const {
   Work& w = static_cast<Work&>(ws);
@@ -226,8 +245,7 @@ void TransformerAE::decode_input_gradient(const MatrixF& dy, int batch, MatrixF&
 }
 void TransformerAE::encode_backward(const MatrixF& dz, int batch, Workspace& ws) {
   Work& w = static_cast<Work&>(ws);
-  enc_.backward_input(dz, w.enc_groups, batch, nullptr, w.enc);
-  enc_.accumulate_grads(w.enc_groups, batch, w.enc, w.stacked);
+  enc_.backward(dz, w.enc_groups, batch, nullptr, w.enc, w.stacked);
 }
 
 }  // namespace strider

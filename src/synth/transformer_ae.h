@@ -73,12 +73,12 @@ class TransformerAE : public Autoencoder {
     Groups plan_groups(int batch, int time, bool grouped) const;
     void forward(const MatrixF& x, const Groups& g, int batch, MatrixF& y, std::vector<Cache>& caches) const;
     void backward_input(const MatrixF& dy, const Groups& g, int batch, MatrixF* dx, std::vector<Cache>& caches) const;
-    void accumulate_grads(const Groups& g, int batch, std::vector<Cache>& caches, std::vector<MatrixF>& stacked);
+    void backward(const MatrixF& dy, const Groups& g, int batch, MatrixF* dx, std::vector<Cache>& caches, std::vector<MatrixF>& stacked);
     void params(std::vector<nn::Param<float>*>& out_params);
 
    private:
-    void forward_group(const MatrixF& x, Eigen::Index row0, int windows, Cache& c) const;
-    void backward_group(const MatrixF& dy, Eigen::Index row0, int windows, bool want_dx, Cache& c) const;
+    template <class Self>
+    static void backward_rows(Self& self, int windows, MatrixF* dx, Cache& c);
     std::vector<nn::GradTerm<float>> grad_terms(Cache& c);
   };
   struct Work : Workspace {

@@ -122,6 +122,7 @@ TEST(Models, GroupedPassesGiveTheWholeBatchBits) {
     tc.encoder_attention = k.encoder_attention;
     TransformerAE m(tc);
     m.init(7);
+    set_thread_count(2);  // one thread runs a pass as one group
     const std::string name = std::to_string(k.windows) + " windows of " + std::to_string(k.time);
     ASSERT_GE(m.task_groups(k.windows, k.time), 3) << name << " runs in groups";
     const MatrixF x = noise(k.windows * k.time, 8);
@@ -142,6 +143,7 @@ TEST(Models, GroupedPassesGiveTheWholeBatchBits) {
       out[grouped] = {z, y, dz_frozen, dz};
       for (auto* p : m.params()) grads[grouped].push_back(p->grad);
     }
+    set_thread_count(0);
     for (size_t i = 0; i < out[0].size(); ++i) EXPECT_EQ(out[0][i], out[1][i]) << name << ", output " << i;
     for (size_t i = 0; i < grads[0].size(); ++i) {
       EXPECT_GT(grads[0][i].cwiseAbs().maxCoeff(), 0.f) << name << ", " << m.params()[i]->name;
