@@ -2,6 +2,7 @@
 
 #include "nn/activations.h"
 #include "nn/adam.h"
+#include "nn/grad_terms.h"
 #include "nn/gradcheck.h"
 #include "nn/linear.h"
 #include "nn/loss.h"
@@ -23,6 +24,33 @@ TEST(NnLinear, ForwardMatchesDefinition) {
   lin.forward(x, y);
   EXPECT_DOUBLE_EQ(y(0, 0), 1 + 2 + 6 + 0.5);
   EXPECT_DOUBLE_EQ(y(0, 1), -1 + 0 + 8 - 0.5);
+}
+
+// nn/grad_terms.h: a term held by each of three groups of rows runs once over
+// all their rows, stacked in group order, and gives the bits of the layer's
+// backward over the whole batch; one group runs on its own matrices.
+TEST(NnGradTerms, GroupsOfRowsGiveTheWholeBatchGradient) {
+  nn::Linear<float> whole("l", 24, 40), grouped("l", 24, 40);
+  std::mt19937_64 rng(3);
+  whole.init(rng);
+  grouped.weight.value = whole.weight.value, grouped.bias.value = whole.bias.value;
+  const Eigen::Index rows[3] = {96, 96, 37};
+  nn::Matrix<float> x = nn::Matrix<float>::Random(229, 24), dy = nn::Matrix<float>::Random(229, 40), dx;
+  whole.backward(x, dy, &dx);
+  std::vector<nn::Matrix<float>> xs, dys;
+  for (Eigen::Index g = 0, r0 = 0; g < 3; r0 += rows[g++]) xs.push_back(x.middleRows(r0, rows[g])), dys.push_back(dy.middleRows(r0, rows[g]));
+  std::vector<std::vector<nn::GradTerm<float>>> groups;
+  for (size_t g = 0; g < 3; ++g) groups.push_back({nn::grad_term(grouped, &xs[g], &dys[g])});
+  std::vector<nn::Matrix<float>> stacked;
+  nn::accumulate_grad_terms(groups, 3, stacked);
+  EXPECT_EQ(grouped.weight.grad, whole.weight.grad);
+  EXPECT_EQ(grouped.bias.grad, whole.bias.grad);
+  EXPECT_GT(whole.weight.grad.cwiseAbs().maxCoeff(), 0.f);
+
+  grouped.weight.zero_grad(), grouped.bias.zero_grad();
+  nn::accumulate_grad_terms(std::vector<std::vector<nn::GradTerm<float>>>{{nn::grad_term(grouped, &x, &dy)}}, 1, stacked);
+  EXPECT_EQ(grouped.weight.grad, whole.weight.grad);
+  EXPECT_EQ(grouped.bias.grad, whole.bias.grad);
 }
 
 TEST(NnLinear, GradientsMatchFiniteDifferences) {
