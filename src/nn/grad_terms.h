@@ -38,9 +38,10 @@ GradTerm<T> grad_term(Layer& layer, const Matrix<T>* x, const Matrix<T>* dy) {
 }
 
 // `groups[g]` the terms of group g (the same layers in the same order for
-// every group), `windows[g]` its sequences. Each term runs once, as one task,
-// over the rows of all groups in group order; `rows` keeps the stacked
-// copies between calls. One group runs its terms on its own matrices.
+// every group); `batch` the sequences of all groups together. Each term runs
+// once, as one task, over the rows of all groups in group order; `rows`
+// keeps the stacked copies between calls. One group runs its terms on its
+// own matrices.
 template <typename T>
 void accumulate_grad_terms(const std::vector<std::vector<GradTerm<T>>>& groups, int batch, std::vector<Matrix<T>>& rows) {
   if (groups.empty()) return;

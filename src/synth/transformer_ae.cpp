@@ -169,7 +169,7 @@ void TransformerAE::Stack::forward(const MatrixF& x, const Groups& g, int batch,
 // Backward over one group's rows, c.dy set: through a mutable stack each
 // part's parameter half right after its input half (one group: the rows are
 // still in the CPU's caches; held to the end, `strider --threads 1 train
-// tae` took 3-4% longer), through a const one the input halves only.
+// tae` took about 3% longer), through a const one the input halves only.
 template <class Self>
 void TransformerAE::Stack::backward_rows(Self& self, int windows, MatrixF* dx, Cache& c) {
   nn::backward_through(self.out, c.normed, c.dy, &c.dnormed);
