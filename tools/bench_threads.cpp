@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -34,15 +35,33 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double median_s(int repeat, const std::function<void()>& f) {
-  std::vector<double> s;
-  for (int i = 0; i < repeat; ++i) {
-    auto t0 = Clock::now();
-    f();
-    s.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-  }
+double median(std::vector<double> s) {
   std::nth_element(s.begin(), s.begin() + long(s.size() / 2), s.end());
   return s[s.size() / 2];
+}
+
+// One stage's seconds with 1 and 2 threads, the two taking turns run by run
+// so that both see the same neighbours (this machine's load drifts within a
+// minute); at least `repeat` runs each, and more until each thread count has
+// run 0.3 s, so that a 15 ms stage's median is not three samples' noise.
+std::array<double, 2> median_1t_2t(int repeat, const std::function<void()>& f) {
+  std::vector<double> s[2];
+  double total[2] = {0, 0};
+  for (int threads : {1, 2}) {
+    set_thread_count(threads);
+    f();  // warm up: caches, the pool's threads
+  }
+  while (int(s[1].size()) < repeat || std::min(total[0], total[1]) < 0.3) {
+    for (int threads : {1, 2}) {
+      set_thread_count(threads);
+      const auto t0 = Clock::now();
+      f();
+      const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+      s[threads - 1].push_back(t);
+      total[threads - 1] += t;
+    }
+  }
+  return {median(s[0]), median(s[1])};
 }
 
 // `n` processes that spin until stopped: the neighbours of a shared node.
@@ -113,13 +132,17 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   // One step of TAE training on a workspace kept from step to step, as
   // training keeps it; `grouped` false runs each pass over the whole batch at
   // once, the reference for the grouped passes (synth/transformer_ae.h).
-  std::unique_ptr<Autoencoder::Workspace> works[2] = {trainee.model->make_workspace(), trainee.model->make_workspace()};
+  // One workspace per way and thread count: the groups a pass cuts its batch
+  // into depend on the thread count, and the cells take turns.
+  std::unique_ptr<Autoencoder::Workspace> works[2][2];
+  for (auto& per_way : works)
+    for (auto& w : per_way) w = trainee.model->make_workspace();
   auto training_step = [&](bool grouped) {
     auto* tae_model = dynamic_cast<TransformerAE*>(trainee.model.get());
     if (tae_model) tae_model->set_grouped(grouped);
     MatrixF z, y, dz;
     std::mt19937_64 rng(1);
-    std::unique_ptr<Autoencoder::Workspace>& work = works[grouped ? 1 : 0];
+    std::unique_ptr<Autoencoder::Workspace>& work = works[grouped ? 1 : 0][thread_count() > 1 ? 1 : 0];
     trainee.model->encode(windows, 8, z, *work, &rng);
     trainee.model->decode(z, 8, y, *work, &rng);
     trainee.model->decode_backward(y - windows, 8, dz, *work);
@@ -152,17 +175,14 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   const int busy_counts[3] = {0, 2, 4};
   // seconds[stage][condition][threads - 1]
   std::vector<std::array<std::array<double, 2>, 3>> seconds(stages.size());
-  std::printf("threads benchmark: %s; median of %d runs per cell\n", describe_threads().c_str(), repeat);
+  std::printf("threads benchmark: %s; 1 and 2 threads in turn, median of at least %d runs (and 0.3 s) per cell\n", describe_threads().c_str(), repeat);
   for (int c = 0; c < 3; ++c) {
     BusyProcesses busy(busy_counts[c]);
-    for (int threads : {1, 2}) {
-      set_thread_count(threads);
-      for (size_t s = 0; s < stages.size(); ++s) {
-        stages[s].run();  // warm up: caches, the pool's threads
-        seconds[s][size_t(c)][size_t(threads - 1)] = median_s(repeat, stages[s].run);
-      }
-      std::fprintf(stderr, "  %d busy processes, %d threads: done\n", busy_counts[c], threads);
+    for (size_t s = 0; s < stages.size(); ++s) {
+      const std::array<double, 2> t = median_1t_2t(repeat, stages[s].run);
+      seconds[s][size_t(c)] = t;
     }
+    std::fprintf(stderr, "  %d busy processes: done\n", busy_counts[c]);
   }
   set_thread_count(0);
   std::error_code ec;

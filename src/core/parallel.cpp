@@ -188,24 +188,59 @@ bool cpus_contended() {
   return s.contended;
 }
 
+bool join_lost(double wall_ns, double work_ns, long lanes) {
+  constexpr double kNoticeNs = 1e6;  // a join under 1 ms cannot have waited out a time slice
+  return wall_ns > kNoticeNs && work_ns < 0.5 * wall_ns * double(lanes);
+}
+
+namespace {
+
+int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Per kind of loop (Chunks), the time until which its loops run serially:
+// set when a parallel loop of that kind took longer than its chunks' work
+// summed, the sign of a join that waited on a preempted worker. Timing the
+// join sees that at once, where the schedstat sample of cpus_contended needs
+// 50 ms of the calling thread's own waiting; short stages end before it.
+std::atomic<int64_t> g_serial_until_ns[2] = {0, 0};
+constexpr int64_t kSerialSpanNs = 50'000'000;  // then try threads again
+
+bool serial_for_now(Chunks kind) {
+  return steady_ns() < g_serial_until_ns[int(kind)].load(std::memory_order_relaxed) || (kind == Chunks::Short && cpus_contended());
+}
+
+void judge_join(Chunks kind, int64_t wall_ns, int64_t work_ns, long lanes) {
+  if (join_lost(double(wall_ns), double(work_ns), lanes))
+    g_serial_until_ns[int(kind)].store(steady_ns() + kSerialSpanNs, std::memory_order_relaxed);
+}
+
+}  // namespace
+
 void parallel_for(long n, long grain, const std::function<void(long, long)>& body, Chunks kind) {
   if (n <= 0) return;
   grain = std::max(1L, grain);
   const long chunks = (n + grain - 1) / grain;
   const int threads = thread_count();
-  if (chunks == 1 || threads == 1 || (kind == Chunks::Short && cpus_contended())) {
+  if (chunks == 1 || threads == 1 || serial_for_now(kind)) {
     for (long k = 0; k < chunks; ++k) body(k * grain, std::min(n, (k + 1) * grain));
     return;
   }
   if (g_pool_size.load() != threads) apply_pool_size(threads);
+  std::atomic<int64_t> work_ns{0};
+  const int64_t t0 = steady_ns();
   // One task per chunk (simple_partitioner, grain 1): which rows share a
   // chunk never depends on how many threads take them.
   tbb::parallel_for(
       tbb::blocked_range<long>(0, chunks, 1),
       [&](const tbb::blocked_range<long>& r) {
+        const int64_t c0 = steady_ns();
         for (long k = r.begin(); k < r.end(); ++k) body(k * grain, std::min(n, (k + 1) * grain));
+        work_ns.fetch_add(steady_ns() - c0, std::memory_order_relaxed);
       },
       tbb::simple_partitioner());
+  judge_join(kind, steady_ns() - t0, work_ns.load(), std::min<long>(threads, chunks));
 }
 
 std::string describe_threads() {

@@ -37,13 +37,23 @@ void set_thread_count(int n);
 // joins per synthesis). On a machine whose CPUs are contended, a join waits
 // for whichever worker the kernel has just preempted, for a whole time
 // slice; loops of short chunks then run serially on the caller instead
-// (measured, docs/rendering.md "Threads"), which changes no result.
+// (measured, docs/rendering.md "Threads"), which changes no result. Loops of
+// either kind also go serial for a while after one of them lost to its join
+// (join_lost below); each kind is judged on its own loops.
 enum class Chunks { Long, Short };
 
 // Calls body(begin, end) for the chunks [k·grain, min(n, (k+1)·grain)) of
 // [0, n), concurrently on the pool; returns when all are done. Nested calls
 // run on the same pool. grain < 1 counts as 1.
 void parallel_for(long n, long grain, const std::function<void(long begin, long end)>& body, Chunks chunks = Chunks::Long);
+
+// Whether a parallel loop lost to its join: it held `lanes` threads for
+// `wall_ns` (over 1 ms), and its chunks' run times summed to under half of
+// wall × lanes (with 2 lanes: under the wall time, so serial would have been
+// faster). parallel_for then runs the loops of that kind (Chunks) serially
+// for 50 ms and tries threads again; a preempted worker makes a join wait a
+// whole time slice, and this sees it at the first loop it delays.
+bool join_lost(double wall_ns, double work_ns, long lanes);
 
 // Whether the calling thread waits for a CPU: over the last ≥ 50 ms, more
 // than a quarter of the time it was runnable went waiting on a run queue

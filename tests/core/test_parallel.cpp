@@ -132,6 +132,17 @@ TEST(Parallel, ContentionIsTheShareOfRunnableTimeSpentWaiting) {
   EXPECT_FALSE(contended_between("2000 0 1", "1000 500 3")) << "a counter that went back";
 }
 
+// A loop lost to its join when serial would have been faster: its chunks'
+// work summed to under half of wall × lanes. Under 1 ms nothing is judged.
+TEST(Parallel, AJoinLostWhenItsChunksWorkedLessThanItsWallTimeOnTwoLanes) {
+  EXPECT_TRUE(join_lost(10e6, 9e6, 2)) << "10 ms of wall for 9 ms of work: serial would have taken 9";
+  EXPECT_FALSE(join_lost(10e6, 11e6, 2)) << "11 ms of work in 10: threads won, if barely";
+  EXPECT_FALSE(join_lost(10e6, 19e6, 2));
+  EXPECT_TRUE(join_lost(10e6, 14e6, 3)) << "three lanes must beat half of 30 ms";
+  EXPECT_FALSE(join_lost(0.9e6, 0.1e6, 2)) << "a join under 1 ms cannot have waited out a time slice";
+  EXPECT_FALSE(join_lost(2e6, 2e6, 1)) << "one lane is serial already";
+}
+
 // Whether it goes serial or not, a loop of short chunks gives the same result.
 TEST(Parallel, ShortChunksGiveTheSameResultEitherWay) {
   std::vector<long> a(1000, 0), b(1000, 0);
