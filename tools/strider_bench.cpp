@@ -201,7 +201,11 @@ int main(int argc, char** argv) {
   auto* threads_cmd = app.add_subcommand("threads",
                                          "each stage and two commands with 1 and 2 threads, quiet and beside 2 and 4 "
                                          "busy processes (issue 14: at most 4x slower, 2 threads never slower)");
-  threads_cmd->add_option("--repeat", threads_repeat, "timed runs per cell; the median is reported")->default_val(3)->check(kPositive);
+  threads_cmd
+      ->add_option("--repeat", threads_repeat,
+                   "timed runs per cell at least, more until it has run 0.3 s; 1 and 2 threads take turns; the median is reported")
+      ->default_val(3)
+      ->check(kPositive);
   threads_cmd->add_option("--data", threads_data, "CMU folder (its asfamc/16_15.amc is used)")->default_val(threads_data);
   threads_cmd->add_option("--models", threads_models, "folder with the shipped networks")->default_val(threads_models);
   threads_cmd->add_option("--only", threads_only, "only the stages whose name contains this (e.g. \"training\")");
