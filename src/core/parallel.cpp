@@ -204,6 +204,10 @@ int64_t steady_ns() {
 // summed, the sign of a join that waited on a preempted worker. Timing the
 // join sees that at once, where the schedstat sample of cpus_contended needs
 // 50 ms of the calling thread's own waiting; short stages end before it.
+// A nested loop (a product inside a group of windows) whose caller ran other
+// outer tasks while it waited counts them in its wall time and can be judged
+// lost; its kind then runs serially inside outer tasks that hold every
+// thread already, which costs nothing (the quiet times did not move).
 std::atomic<int64_t> g_serial_until_ns[2] = {0, 0};
 constexpr int64_t kSerialSpanNs = 50'000'000;  // then try threads again
 
