@@ -175,13 +175,11 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   const int busy_counts[3] = {0, 2, 4};
   // seconds[stage][condition][threads - 1]
   std::vector<std::array<std::array<double, 2>, 3>> seconds(stages.size());
-  std::printf("threads benchmark: %s; 1 and 2 threads in turn, median of at least %d runs (and 0.3 s) per cell\n", describe_threads().c_str(), repeat);
+  std::printf("threads benchmark: %s; 1 and 2 threads in turn, median of at least %d runs (and 0.3 s) per cell\n",
+              describe_threads().c_str(), repeat);
   for (int c = 0; c < 3; ++c) {
     BusyProcesses busy(busy_counts[c]);
-    for (size_t s = 0; s < stages.size(); ++s) {
-      const std::array<double, 2> t = median_1t_2t(repeat, stages[s].run);
-      seconds[s][size_t(c)] = t;
-    }
+    for (size_t s = 0; s < stages.size(); ++s) seconds[s][size_t(c)] = median_1t_2t(repeat, stages[s].run);
     std::fprintf(stderr, "  %d busy processes: done\n", busy_counts[c]);
   }
   set_thread_count(0);
