@@ -40,28 +40,36 @@ double median(std::vector<double> s) {
   return s[s.size() / 2];
 }
 
-// One stage's seconds with 1 and 2 threads, the two taking turns run by run
-// so that both see the same neighbours (this machine's load drifts within a
-// minute); at least `repeat` runs each, and more until each thread count has
-// run 0.3 s, so that a 15 ms stage's median is not three samples' noise.
-std::array<double, 2> median_1t_2t(int repeat, const std::function<void()>& f) {
-  std::vector<double> s[2];
-  double total[2] = {0, 0};
+// One stage's seconds with 1 thread, 2 threads and 1 thread again, the three
+// taking turns run by run so that all see the same neighbours (this
+// machine's load drifts within a minute); at least `repeat` runs each, and
+// more until each has run 0.3 s, so that a 15 ms stage's median is not three
+// samples' noise. The second 1-thread arm runs the same code as the first:
+// how far the two medians fall apart (A/A) is the cell's noise floor, the
+// yardstick for its 2T/1T.
+struct Arms {
+  double one = 0, two = 0, one_again = 0;
+};
+
+Arms median_arms(int repeat, const std::function<void()>& f) {
+  constexpr int kThreads[3] = {1, 2, 1};
+  std::vector<double> s[3];
+  double total[3] = {0, 0, 0};
   for (int threads : {1, 2}) {
     set_thread_count(threads);
     f();  // warm up: caches, the pool's threads
   }
-  while (int(s[1].size()) < repeat || std::min(total[0], total[1]) < 0.3) {
-    for (int threads : {1, 2}) {
-      set_thread_count(threads);
+  while (int(s[0].size()) < repeat || *std::min_element(total, total + 3) < 0.3) {
+    for (int arm = 0; arm < 3; ++arm) {
+      set_thread_count(kThreads[arm]);
       const auto t0 = Clock::now();
       f();
       const double t = std::chrono::duration<double>(Clock::now() - t0).count();
-      s[threads - 1].push_back(t);
-      total[threads - 1] += t;
+      s[arm].push_back(t);
+      total[arm] += t;
     }
   }
-  return {median(s[0]), median(s[1])};
+  return {median(s[0]), median(s[1]), median(s[2])};
 }
 
 // `n` processes that spin until stopped: the neighbours of a shared node.
@@ -173,13 +181,12 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   }
 
   const int busy_counts[3] = {0, 2, 4};
-  // seconds[stage][condition][threads - 1]
-  std::vector<std::array<std::array<double, 2>, 3>> seconds(stages.size());
-  std::printf("threads benchmark: %s; 1 and 2 threads in turn, median of at least %d runs (and 0.3 s) per cell\n",
+  std::vector<std::array<Arms, 3>> arms(stages.size());  // [stage][condition]
+  std::printf("threads benchmark: %s; 1 thread, 2 threads and 1 thread again in turn, median of at least %d runs (and 0.3 s) per cell\n",
               describe_threads().c_str(), repeat);
   for (int c = 0; c < 3; ++c) {
     BusyProcesses busy(busy_counts[c]);
-    for (size_t s = 0; s < stages.size(); ++s) seconds[s][size_t(c)] = median_1t_2t(repeat, stages[s].run);
+    for (size_t s = 0; s < stages.size(); ++s) arms[s][size_t(c)] = median_arms(repeat, stages[s].run);
     std::fprintf(stderr, "  %d busy processes: done\n", busy_counts[c]);
   }
   set_thread_count(0);
@@ -187,25 +194,38 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   fs::remove(scratch + ".glb", ec);
   fs::remove_all(scratch + "-view", ec);
 
-  std::printf("%-30s %9s %9s %9s %9s %9s %9s %10s %9s\n", "stage (ms)", "quiet 1T", "quiet 2T", "2 busy 1T", "2 busy 2T", "4 busy 1T",
-              "4 busy 2T", "4 busy / q", "2T / 1T");
+  std::printf("%-30s %9s %9s %9s %9s %9s %9s %10s %9s %7s\n", "stage (ms)", "quiet 1T", "quiet 2T", "2 busy 1T", "2 busy 2T", "4 busy 1T",
+              "4 busy 2T", "4 busy / q", "2T / 1T", "A / A");
   double worst_slowdown = 0, worst_ratio = 0;
+  int beyond_noise = 0;
   for (size_t s = 0; s < stages.size(); ++s) {
-    const auto& t = seconds[s];
+    // A cell's 1-thread time is the mean of its two 1-thread medians; its
+    // A/A the larger of their two ratios. Its 2 threads are slower than 1
+    // beyond noise when 2T/1T exceeds that A/A.
+    double one[3], two[3], ratio = 0, aa = 0;
+    for (int c = 0; c < 3; ++c) {
+      const Arms& t = arms[s][size_t(c)];
+      one[c] = 0.5 * (t.one + t.one_again);
+      two[c] = t.two;
+      const double r = two[c] / one[c], a = std::max(t.one / t.one_again, t.one_again / t.one);
+      ratio = std::max(ratio, r);
+      aa = std::max(aa, a);
+      if (!stages[s].reference && r > a) ++beyond_noise;
+    }
     // Slowdown: the default (2 threads) beside four busy processes against
-    // the best quiet time. 2T/1T: the worst over the three conditions.
-    const double slowdown = t[2][1] / std::min(t[0][0], t[0][1]);
-    double ratio = 0;
-    for (int c = 0; c < 3; ++c) ratio = std::max(ratio, t[size_t(c)][1] / t[size_t(c)][0]);
+    // the best quiet time. 2T/1T and A/A: the worst over the three conditions.
+    const double slowdown = two[2] / std::min(one[0], two[0]);
     if (!stages[s].reference) {
       worst_slowdown = std::max(worst_slowdown, slowdown);
       worst_ratio = std::max(worst_ratio, ratio);
     }
-    std::printf("%-30s %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.2fx %8.2fx\n", stages[s].name.c_str(), t[0][0] * 1e3, t[0][1] * 1e3,
-                t[1][0] * 1e3, t[1][1] * 1e3, t[2][0] * 1e3, t[2][1] * 1e3, slowdown, ratio);
+    std::printf("%-30s %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.2fx %8.2fx %6.2fx\n", stages[s].name.c_str(), one[0] * 1e3, two[0] * 1e3,
+                one[1] * 1e3, two[1] * 1e3, one[2] * 1e3, two[2] * 1e3, slowdown, ratio, aa);
   }
-  std::printf("worst (the reference rows aside) slowdown beside 4 busy processes: %.2fx (fair share about 3x, bound 4x); worst 2T/1T: %.2fx (bound 1.00x)\n",
-              worst_slowdown, worst_ratio);
+  std::printf(
+      "worst (the reference rows aside) slowdown beside 4 busy processes: %.2fx (fair share about 3x, bound 4x); worst 2T/1T: %.2fx "
+      "(bound 1.00x); cells where 2T/1T exceeds the same cell's A/A: %d\n",
+      worst_slowdown, worst_ratio, beyond_noise);
   return 0;
 }
 

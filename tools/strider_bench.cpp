@@ -203,7 +203,8 @@ int main(int argc, char** argv) {
                                          "busy processes (issue 14: at most 4x slower, 2 threads never slower)");
   threads_cmd
       ->add_option("--repeat", threads_repeat,
-                   "timed runs per cell at least, more until it has run 0.3 s; 1 and 2 threads take turns; the median is reported")
+                   "timed runs per cell at least, more until it has run 0.3 s; 1 thread, 2 threads and 1 thread again take turns "
+                   "(the second 1-thread arm gives the cell's noise floor, A/A); the median is reported")
       ->default_val(3)
       ->check(kPositive);
   threads_cmd->add_option("--data", threads_data, "CMU folder (its asfamc/16_15.amc is used)")->default_val(threads_data);
