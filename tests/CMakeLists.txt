@@ -3,7 +3,8 @@ include(GoogleTest)
 
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 add_executable(strider_tests ${test_sources} test_support.cpp)
-target_include_directories(strider_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# tests/ for test_support.h; the root for the header-only tools/bench_stats.h.
+target_include_directories(strider_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 # OpenEXR itself (under OpenImageIO) reads the EXR headers back, as a compositor would.
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 target_link_libraries(strider_tests PRIVATE strider_shot strider_nn PkgConfig::OPENEXR GTest::gtest GTest::gtest_main)

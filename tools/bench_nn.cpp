@@ -1,4 +1,5 @@
 #include "tools/bench_nn.h"
+#include "tools/bench_stats.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,11 +36,6 @@ MatrixF random_windows(int batch, uint64_t seed) {
   MatrixF x(batch * kTime, kFeatures);
   for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = n(rng);
   return x;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 // Multiply-adds ×2 of one window's forward pass.

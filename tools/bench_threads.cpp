@@ -1,4 +1,5 @@
 #include "tools/bench_threads.h"
+#include "tools/bench_stats.h"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -35,20 +36,16 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double median(std::vector<double> s) {
-  std::nth_element(s.begin(), s.begin() + long(s.size() / 2), s.end());
-  return s[s.size() / 2];
-}
-
 // One stage's seconds with 1 thread, 2 threads and 1 thread again, the three
 // taking turns run by run so that all see the same neighbours (this
 // machine's load drifts within a minute); at least `repeat` runs each, and
 // more until each has run 0.3 s, so that a 15 ms stage's median is not three
 // samples' noise. The second 1-thread arm runs the same code as the first:
-// how far the two medians fall apart (A/A) is the cell's noise floor, the
-// yardstick for its 2T/1T.
+// how far the two medians fall apart (A/A) is the cell's noise floor, and
+// the rounds give a sign test of 2 threads against 1 (tools/bench_stats.h).
 struct Arms {
   double one = 0, two = 0, one_again = 0;
+  TurnsSignTest turns;
 };
 
 Arms median_arms(int repeat, const std::function<void()>& f) {
@@ -69,7 +66,7 @@ Arms median_arms(int repeat, const std::function<void()>& f) {
       total[arm] += t;
     }
   }
-  return {median(s[0]), median(s[1]), median(s[2])};
+  return {median(s[0]), median(s[1]), median(s[2]), sign_test_in_turns(s[0], s[1], s[2])};
 }
 
 // `n` processes that spin until stopped: the neighbours of a shared node.
@@ -197,11 +194,10 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   std::printf("%-30s %9s %9s %9s %9s %9s %9s %10s %9s %7s\n", "stage (ms)", "quiet 1T", "quiet 2T", "2 busy 1T", "2 busy 2T", "4 busy 1T",
               "4 busy 2T", "4 busy / q", "2T / 1T", "A / A");
   double worst_slowdown = 0, worst_ratio = 0;
-  int beyond_noise = 0;
   for (size_t s = 0; s < stages.size(); ++s) {
     // A cell's 1-thread time is the mean of its two 1-thread medians; its
-    // A/A the larger of their two ratios. Its 2 threads are slower than 1
-    // beyond noise when 2T/1T exceeds that A/A.
+    // A/A the larger of their two ratios, how far two arms of the same code
+    // fall apart.
     double one[3], two[3], ratio = 0, aa = 0;
     for (int c = 0; c < 3; ++c) {
       const Arms& t = arms[s][size_t(c)];
@@ -210,7 +206,6 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
       const double r = two[c] / one[c], a = std::max(t.one / t.one_again, t.one_again / t.one);
       ratio = std::max(ratio, r);
       aa = std::max(aa, a);
-      if (!stages[s].reference && r > a) ++beyond_noise;
     }
     // Slowdown: the default (2 threads) beside four busy processes against
     // the best quiet time. 2T/1T and A/A: the worst over the three conditions.
@@ -222,10 +217,29 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
     std::printf("%-30s %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.2fx %8.2fx %6.2fx\n", stages[s].name.c_str(), one[0] * 1e3, two[0] * 1e3,
                 one[1] * 1e3, two[1] * 1e3, one[2] * 1e3, two[2] * 1e3, slowdown, ratio, aa);
   }
+  // The sign test per cell: in how many rounds 2 threads ran the slowest of
+  // the round's three runs; starred where that is unlikely (p < 0.01) if 2
+  // threads ran like 1. By chance alone a whole run's 21 cells star one in
+  // at most about one run of five.
+  constexpr double kStarP = 0.01;
+  int slower_cells = 0;
+  std::printf("\nrounds in which 2 threads were the slowest of the round's three runs (1T, 2T, 1T again) / rounds;\n"
+              "* where that is unlikely (p < %.2f, sign test, chance 1/3 a round) were 2 threads no slower than 1\n", kStarP);
+  std::printf("%-30s %9s %9s %9s\n", "stage", "quiet", "2 busy", "4 busy");
+  for (size_t s = 0; s < stages.size(); ++s) {
+    std::printf("%-30s", stages[s].name.c_str());
+    for (int c = 0; c < 3; ++c) {
+      const TurnsSignTest& t = arms[s][size_t(c)].turns;
+      const bool star = t.p_slower < kStarP;
+      if (star && !stages[s].reference) ++slower_cells;
+      std::printf(" %5d/%-2d%s", t.b_slowest, t.rounds, star ? "*" : " ");
+    }
+    std::printf("\n");
+  }
   std::printf(
-      "worst (the reference rows aside) slowdown beside 4 busy processes: %.2fx (fair share about 3x, bound 4x); worst 2T/1T: %.2fx "
-      "(bound 1.00x); cells where 2T/1T exceeds the same cell's A/A: %d\n",
-      worst_slowdown, worst_ratio, beyond_noise);
+      "\nworst (the reference rows aside) slowdown beside 4 busy processes: %.2fx (fair share about 3x, bound 4x); worst 2T/1T: %.2fx "
+      "(bound 1.00x); cells where 2 threads are slower than 1 by the sign test: %d\n",
+      worst_slowdown, worst_ratio, slower_cells);
   return 0;
 }
 

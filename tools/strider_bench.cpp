@@ -6,7 +6,7 @@
 //   strider-bench synth [--script scenes/demo.toml] [--models models] [--no-nn]  control → motion ms
 //   strider-bench body [--body smpl/strider_neutral.npz]  skinning/fit ms, fit error, skating
 //   strider-bench shot [--frames 30] [--demo]  body frames vs the render targets; the demo end to end
-//   strider-bench threads [--repeat 3] [--only S] each stage with 1 and 2 threads, quiet and beside busy processes
+//   strider-bench threads [--repeat 5] [--only S] each stage with 1 and 2 threads, quiet and beside busy processes
 //   strider-bench nn-dump DIR                   tensors for tools/torch_check.py
 // Renders the skeleton scene and, in the same run, traces exactly the same
 // rays with bare Embree loops (one by one, and through the stream API the
@@ -33,6 +33,7 @@
 #include "tools/bench_nn.h"
 #include "tools/bench_shot.h"
 #include "tools/bench_synth.h"
+#include "tools/bench_stats.h"
 #include "tools/bench_threads.h"
 #include "tools/cli_flags.h"
 
@@ -41,10 +42,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using strider::bench::median;
 
 // A standing figure walking in place, for when no clip is given.
 JointMotion default_motion() {
@@ -196,7 +194,7 @@ int main(int argc, char** argv) {
   shot->add_option("--shot", shot_file, "shot whose first synthesized subject is rendered")->default_val(shot_file);
   shot->add_option("--frames", shot_frames, "preview frames timed")->default_val(shot_frames)->check(CLI::Range(2, 600));
   shot->add_flag("--demo", shot_demo, "also render scenes/demo.toml end to end (about two minutes)");
-  int threads_repeat = 3;
+  int threads_repeat = 5;
   std::string threads_data = "../shared/mocap/cmu", threads_models = "models", threads_only;
   auto* threads_cmd = app.add_subcommand("threads",
                                          "each stage and two commands with 1 and 2 threads, quiet and beside 2 and 4 "
@@ -204,8 +202,9 @@ int main(int argc, char** argv) {
   threads_cmd
       ->add_option("--repeat", threads_repeat,
                    "timed runs per cell at least, more until it has run 0.3 s; 1 thread, 2 threads and 1 thread again take turns "
-                   "(the second 1-thread arm gives the cell's noise floor, A/A); the median is reported")
-      ->default_val(3)
+                   "(the second 1-thread arm gives the cell's noise floor, A/A, and the rounds a sign test, which needs 5 "
+                   "to say 2 threads are slower); the median is reported")
+      ->default_val(threads_repeat)
       ->check(kPositive);
   threads_cmd->add_option("--data", threads_data, "CMU folder (its asfamc/16_15.amc is used)")->default_val(threads_data);
   threads_cmd->add_option("--models", threads_models, "folder with the shipped networks")->default_val(threads_models);

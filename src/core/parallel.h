@@ -37,7 +37,7 @@ void set_thread_count(int n);
 // joins per synthesis). On a machine whose CPUs are contended, a join waits
 // for whichever worker the kernel has just preempted, for a whole time
 // slice; loops of short chunks then run serially on the caller instead
-// (measured, docs/rendering.md "Threads"), which changes no result. Loops of
+// (measured, docs/threads.md), which changes no result. Loops of
 // either kind also go serial for a while after one of them lost to its join
 // (join_lost below); each kind is judged on its own loops.
 enum class Chunks { Long, Short };
