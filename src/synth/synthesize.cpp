@@ -63,7 +63,7 @@ std::vector<float> blend_coefficients(const std::vector<int>& starts, int window
 // latent) → blended raw features (padded, 73), and the adjoint of the same.
 // Each window decodes on its own workspace and the windows run in parallel:
 // a refinement is thousands of products, and on a contended machine one
-// join per window beats one per product (issue 14, docs/rendering.md). A
+// join per window beats one per product (issue 14, docs/threads.md). A
 // window's bits do not depend on which thread takes it (test
 // Synthesis.RefinedWindowsGiveTheSameBitsOnAnyThreadCount); they differ in
 // the last bits (about 1e-6 of a feature) from decoding the windows as one
