@@ -167,6 +167,7 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
          for (int i = 0; i < 30; ++i) pose_body(body, shape, fit.poses[size_t(i)], posed);
        }},
       {"render, 640x360 4 spp", [&] { render_image(scene, camera, rs, uint32_t(frame)); }},
+      {"cmd: synth demo.toml", command("synth scenes/demo.toml --models " + models + " -o " + scratch + ".npz")},
       {"cmd: export 16_15 .glb", command("export " + clip_path.string() + " -o " + scratch + ".glb")},
       {"cmd: view --body, 1 frame",
        command("view " + clip_path.string() + " --body --frames 200:200 --strip-only -o " + scratch + "-view")},
@@ -189,6 +190,7 @@ int bench_threads(const std::string& data, const std::string& models, int repeat
   set_thread_count(0);
   std::error_code ec;
   fs::remove(scratch + ".glb", ec);
+  fs::remove(scratch + ".npz", ec);
   fs::remove_all(scratch + "-view", ec);
 
   std::printf("%-30s %9s %9s %9s %9s %9s %9s %10s %9s %7s\n", "stage (ms)", "quiet 1T", "quiet 2T", "2 busy 1T", "2 busy 2T", "4 busy 1T",

@@ -1,5 +1,5 @@
 // strider-bench threads: each stage (synthesis with refinement, a training
-// step, body fitting, skinning, a rendered frame) and two whole commands
+// step, body fitting, skinning, a rendered frame) and three whole commands
 // (export of a clip to glTF, a one-frame `view --body`), timed with 1 and 2
 // threads on a quiet machine and beside two and four busy processes that
 // this benchmark starts and stops itself. Prints the times, each stage's

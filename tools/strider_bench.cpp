@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
   int threads_repeat = 5;
   std::string threads_data = "../shared/mocap/cmu", threads_models = "models", threads_only;
   auto* threads_cmd = app.add_subcommand("threads",
-                                         "each stage and two commands with 1 and 2 threads, quiet and beside 2 and 4 "
+                                         "each stage and three commands with 1 and 2 threads, quiet and beside 2 and 4 "
                                          "busy processes (issue 14: at most 4x slower, 2 threads never slower)");
   threads_cmd
       ->add_option("--repeat", threads_repeat,
