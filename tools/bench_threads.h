@@ -1,6 +1,7 @@
 // strider-bench threads: each stage (synthesis with refinement, a training
 // step, body fitting, skinning, a rendered frame) and three whole commands
-// (export of a clip to glTF, a one-frame `view --body`), timed with 1 and 2
+// (synth of the demo script, export of a clip to glTF, a one-frame
+// `view --body`), timed with 1 and 2
 // threads on a quiet machine and beside two and four busy processes that
 // this benchmark starts and stops itself. Prints the times, each stage's
 // slowdown beside four busy processes (fair share on 2 cores is about 3×;
