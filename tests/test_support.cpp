@@ -12,6 +12,13 @@
 
 namespace strider::test {
 
+namespace {
+// The suite, and every strider it runs, keeps nothing in the user's cache
+// folder (core/files.h cache_directory): a test that wants a cache names
+// its own scratch folder.
+const bool g_cache_off = [] { return setenv("STRIDER_CACHE", "off", 1) == 0; }();
+}  // namespace
+
 ScratchDir::ScratchDir() {
   std::random_device rd;
   path_ = std::filesystem::temp_directory_path() / ("strider-test-" + std::to_string(getpid()) + "-" + std::to_string(rd()));

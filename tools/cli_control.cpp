@@ -39,7 +39,7 @@ std::function<bool()> add_control_command(CLI::App& app) {
       d.skeleton_for_subject["35"] = "09.asf";
       ControlRange range;
       std::string why;
-      if (trained_control_range(a->models, d, range, why)) {
+      if (trained_control_range(a->models, d, range, why, cache_directory())) {
         for (const std::string& w : range_warnings(s, range, a->script, a->models)) log_warn(w);
       } else {
         log_info("trained control range unknown: " + why);

@@ -5,6 +5,7 @@
 
 #include "control/script.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "core/log.h"
 #include "motion/bvh.h"
 #include "motion/motion_npz.h"
@@ -144,7 +145,7 @@ std::function<bool()> add_synth_command(CLI::App& app) {
     std::filesystem::path ae = std::filesystem::path(a->models) / "tae.safetensors";
     ControlRange range;
     std::string why;
-    if (std::filesystem::exists(ae, ec) && trained_control_range(ae, paths.data_options, range, why))
+    if (std::filesystem::exists(ae, ec) && trained_control_range(ae, paths.data_options, range, why, cache_directory()))
       for (const std::string& w : range_warnings(signal, range, a->script, ae.string())) log_warn(w);
     Synthesizer synth(a->model, paths);
     a->synth.lock_feet = !a->raw;

@@ -128,4 +128,14 @@ void ensure_directory(const fs::path& dir) {
   if (ec || !fs::is_directory(dir)) fail({dir.string()}, "cannot create folder: " + ec.message());
 }
 
+fs::path cache_directory() {
+  if (const char* own = std::getenv("STRIDER_CACHE")) {
+    const std::string v = own;
+    return v.empty() || v == "off" ? fs::path() : fs::path(v);
+  }
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && fs::path(xdg).is_absolute()) return fs::path(xdg) / "strider";
+  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache" / "strider";
+  return {};
+}
+
 }  // namespace strider

@@ -68,4 +68,11 @@ void write_file_atomic(const fs::path& path, std::string_view bytes);
 // Creates the folder (and parents) or fails naming it.
 void ensure_directory(const fs::path& dir);
 
+// Where strider keeps what it can always recompute (docs/reliability.md,
+// "The cache"): $STRIDER_CACHE, else $XDG_CACHE_HOME/strider, else
+// $HOME/.cache/strider (the XDG base directory rule). Empty, meaning no
+// cache, when STRIDER_CACHE is set to "" or "off", or no home is known; a
+// relative XDG_CACHE_HOME is ignored, as the rule says.
+fs::path cache_directory();
+
 }  // namespace strider

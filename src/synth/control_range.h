@@ -4,6 +4,7 @@
 // that ask for more.
 #pragma once
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,18 @@ ControlRange control_range_of(const std::vector<DatasetClip>& clips, const std::
 // The training range of a weights file, from the data folder and training
 // subjects its info records. False (with the reason in `why`) when the file
 // records none or the data is not here.
+// Reading the clips takes seconds (168 CMU clips: 1.7 s of a 2.8 s `strider
+// synth`), so with a `cache` folder (core/files.h cache_directory) the range
+// is kept there under a key of everything it follows from: this executable,
+// the data folder's every file (path, size, modification time), the training
+// subjects and the loading options. A change to any of them misses; a cache
+// that cannot be read or written is passed over, never an error.
 bool trained_control_range(const std::filesystem::path& weights, const DatasetOptions& options, ControlRange& range,
-                           std::string& why);
+                           std::string& why, const std::filesystem::path& cache = {});
+
+// The cache file trained_control_range keeps for these inputs under `cache`
+// (for tests and `--help` texts; it need not exist).
+std::filesystem::path control_range_cache_file(const std::filesystem::path& cache, const std::filesystem::path& data,
+                                               const std::set<std::string>& train, const DatasetOptions& options);
 
 }  // namespace strider

@@ -55,6 +55,20 @@ TEST(CliModels, TrainWritesWeightsLogAndCheckpointThenResumes) {
   auto fast = dir.write("fast.toml", "[[segment]]\nduration = 1\nforward = 9\n");
   ASSERT_EQ(test::run_strider("control " + fast.string() + " --model " + (dir / "m" / "tae.safetensors").string(), &out), 0) << out;
   EXPECT_NE(out.find("fast.toml:3: segment[0].forward: reaches 9.00 m/s, beyond the trained range"), std::string::npos) << out;
+  const std::string warned = out.substr(out.find("fast.toml:3:"));
+  // With a cache folder the range is read from the clips once and kept; the warning stays the same.
+  const std::filesystem::path cache = dir / "cache";
+  for (int run = 0; run < 2; ++run) {
+    ASSERT_EQ(test::run_shell("STRIDER_CACHE=" + cache.string() + " " + test::strider_binary() + " control " + fast.string() + " --model " +
+                                  (dir / "m" / "tae.safetensors").string(),
+                              &out),
+              0)
+        << out;
+    EXPECT_EQ(out.substr(std::min(out.size(), out.find("fast.toml:3:"))), warned) << "run " << run;
+  }
+  int kept = 0;
+  for (const auto& e : std::filesystem::directory_iterator(cache / "control-range")) kept += e.path().extension() == ".json";
+  EXPECT_EQ(kept, 1);
   ASSERT_EQ(test::run_strider(args.substr(0, args.size() - 1) + "3 --resume", &out), 0) << out;
   csv = read_file(dir / "m" / "tae.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << "resume continues the log at epoch 3";

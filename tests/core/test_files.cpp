@@ -1,8 +1,10 @@
-// core/files.h: what a killed run leaves is recognised by its writer's PID.
+// core/files.h: what a killed run leaves is recognised by its writer's PID; where the cache lives.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "core/files.h"
@@ -52,4 +54,37 @@ TEST(Files, AnEmptyPathIsTheWorkingFolder) {
   EXPECT_TRUE(path_inside("", std::filesystem::current_path()));
   EXPECT_TRUE(path_inside("shot.toml", std::filesystem::current_path()));
   EXPECT_FALSE(path_inside("/etc", std::filesystem::current_path()));
+}
+
+// The cache folder follows the XDG base directory rule, and STRIDER_CACHE
+// overrides it or turns it off.
+TEST(Files, CacheDirectoryFollowsStriderCacheThenXdgThenHome) {
+  struct Env {  // sets a variable for the test, puts the old value back
+    std::string name;
+    std::optional<std::string> old;
+    Env(std::string n, const char* v) : name(std::move(n)) {
+      if (const char* o = std::getenv(name.c_str())) old = o;
+      v ? setenv(name.c_str(), v, 1) : unsetenv(name.c_str());
+    }
+    ~Env() { old ? setenv(name.c_str(), old->c_str(), 1) : unsetenv(name.c_str()); }
+  };
+  {
+    Env own("STRIDER_CACHE", "/scratch/c"), xdg("XDG_CACHE_HOME", "/x"), home("HOME", "/h");
+    EXPECT_EQ(cache_directory(), fs::path("/scratch/c"));
+  }
+  for (const char* off : {"", "off"}) {
+    Env own("STRIDER_CACHE", off), home("HOME", "/h");
+    EXPECT_TRUE(cache_directory().empty()) << "STRIDER_CACHE='" << off << "'";
+  }
+  Env own("STRIDER_CACHE", nullptr), home("HOME", "/h");
+  {
+    Env xdg("XDG_CACHE_HOME", "/x");
+    EXPECT_EQ(cache_directory(), fs::path("/x/strider"));
+  }
+  {
+    Env xdg("XDG_CACHE_HOME", "relative/dir");
+    EXPECT_EQ(cache_directory(), fs::path("/h/.cache/strider")) << "a relative XDG_CACHE_HOME is ignored";
+  }
+  Env xdg("XDG_CACHE_HOME", nullptr), no_home("HOME", nullptr);
+  EXPECT_TRUE(cache_directory().empty());
 }
