@@ -19,6 +19,15 @@ namespace {
 const bool g_cache_off = [] { return setenv("STRIDER_CACHE", "off", 1) == 0; }();
 }  // namespace
 
+ScopedEnv::ScopedEnv(std::string name, const char* value) : name_(std::move(name)) {
+  if (const char* old = std::getenv(name_.c_str())) {
+    had_ = true;
+    old_ = old;
+  }
+  value ? setenv(name_.c_str(), value, 1) : unsetenv(name_.c_str());
+}
+ScopedEnv::~ScopedEnv() { had_ ? setenv(name_.c_str(), old_.c_str(), 1) : unsetenv(name_.c_str()); }
+
 ScratchDir::ScratchDir() {
   std::random_device rd;
   path_ = std::filesystem::temp_directory_path() / ("strider-test-" + std::to_string(getpid()) + "-" + std::to_string(rd()));

@@ -33,6 +33,20 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
+// Sets an environment variable (or, with nullptr, unsets it) for one scope,
+// and puts the old value back.
+class ScopedEnv {
+ public:
+  ScopedEnv(std::string name, const char* value);
+  ~ScopedEnv();
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  std::string name_, old_;
+  bool had_ = false;
+};
+
 // ../shared/mocap/cmu beside the checkout, or empty when it is not there.
 std::filesystem::path cmu_dir();
 

@@ -76,7 +76,7 @@ std::filesystem::path control_range_cache_file(const std::filesystem::path& cach
   std::vector<std::string> files;
   for (auto it = fs::recursive_directory_iterator(data, fs::directory_options::skip_permission_denied, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-    if (it->is_regular_file(ec)) files.push_back(fs::relative(it->path(), data, ec).string() + " " + size_and_time(it->path()));
+    if (it->is_regular_file(ec)) files.push_back(it->path().lexically_relative(data).string() + " " + size_and_time(it->path()));
   std::sort(files.begin(), files.end());
   for (const std::string& f : files) add("file " + f);
   for (const std::string& s : train) add("train " + s);

@@ -28,7 +28,7 @@ bool trained_control_range(const std::filesystem::path& weights, const DatasetOp
                            std::string& why, const std::filesystem::path& cache = {});
 
 // The cache file trained_control_range keeps for these inputs under `cache`
-// (for tests and `--help` texts; it need not exist).
+// (for tests; it need not exist).
 std::filesystem::path control_range_cache_file(const std::filesystem::path& cache, const std::filesystem::path& data,
                                                const std::set<std::string>& train, const DatasetOptions& options);
 

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
-#include <cstdlib>
 #include <string>
 
 #include "compose/video.h"
@@ -13,31 +12,6 @@
 #include "test_support.h"
 
 using namespace strider;
-
-namespace {
-
-// Sets PATH for one scope.
-class ScopedPath {
- public:
-  explicit ScopedPath(const std::string& value) {
-    const char* old = std::getenv("PATH");
-    had_ = old != nullptr;
-    if (had_) old_ = old;
-    setenv("PATH", value.c_str(), 1);
-  }
-  ~ScopedPath() {
-    if (had_)
-      setenv("PATH", old_.c_str(), 1);
-    else
-      unsetenv("PATH");
-  }
-
- private:
-  bool had_ = false;
-  std::string old_;
-};
-
-}  // namespace
 
 TEST(Video, FfmpegFailingMidEncodeIsALocatedErrorAndLeavesNothing) {
   test::ScratchDir dir;
@@ -53,7 +27,7 @@ TEST(Video, FfmpegFailingMidEncodeIsALocatedErrorAndLeavesNothing) {
   std::filesystem::create_directories(dir / "out");
   const std::filesystem::path video = dir / "out" / "walk.mp4";
   {
-    ScopedPath path((dir / "bin").string());
+    test::ScopedEnv path("PATH", (dir / "bin").c_str());
     ASSERT_EQ(find_ffmpeg(), stub);
     try {
       encode_video((dir / "frames" / "frame_%05d.png").string(), video);

@@ -3,8 +3,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
-#include <optional>
 #include <string>
 
 #include "core/files.h"
@@ -59,15 +57,7 @@ TEST(Files, AnEmptyPathIsTheWorkingFolder) {
 // The cache folder follows the XDG base directory rule, and STRIDER_CACHE
 // overrides it or turns it off.
 TEST(Files, CacheDirectoryFollowsStriderCacheThenXdgThenHome) {
-  struct Env {  // sets a variable for the test, puts the old value back
-    std::string name;
-    std::optional<std::string> old;
-    Env(std::string n, const char* v) : name(std::move(n)) {
-      if (const char* o = std::getenv(name.c_str())) old = o;
-      v ? setenv(name.c_str(), v, 1) : unsetenv(name.c_str());
-    }
-    ~Env() { old ? setenv(name.c_str(), old->c_str(), 1) : unsetenv(name.c_str()); }
-  };
+  using Env = test::ScopedEnv;
   {
     Env own("STRIDER_CACHE", "/scratch/c"), xdg("XDG_CACHE_HOME", "/x"), home("HOME", "/h");
     EXPECT_EQ(cache_directory(), fs::path("/scratch/c"));
