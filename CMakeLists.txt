@@ -45,7 +45,9 @@ if(STRIDER_SANITIZE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_compile_options(-Wno-restrict -Wno-maybe-uninitialized)
+  # GCC 12 at -O3 warns of overflows inside libstdc++'s std::string that
+  # cannot happen (more often once a precompiled header puts <string> first).
+  add_compile_options(-Wno-restrict -Wno-maybe-uninitialized -Wno-stringop-overflow)
 endif()
 
 # ---- dependencies: Debian packages, see DESIGN.md "Dependencies" ----
@@ -63,11 +65,18 @@ find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
 # ---- the library: one static library per stage, dependencies flow one way ----
+# Eigen's headers are most of what a stage's source costs to compile: each
+# stage parses them once, as a precompiled header (docs/build.md). nn/ has
+# none: its AVX-512 kernels include Eigen under another name.
+set(strider_pch_headers <Eigen/Dense> <Eigen/Geometry> <algorithm> <filesystem> <functional> <map> <string> <vector>)
 function(strider_stage name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(strider_${name} STATIC ${srcs})
   target_include_directories(strider_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(strider_${name} PUBLIC ${ARGN})
+  if(NOT name STREQUAL "nn")
+    target_precompile_headers(strider_${name} PRIVATE ${strider_pch_headers})
+  endif()
 endfunction()
 
 # core/parallel.h is the process's one thread pool, on TBB (Embree's own);
@@ -83,7 +92,11 @@ strider_stage(motion strider_control tomlplusplus::tomlplusplus)
 # product kernels, one translation unit per ISA; its products and
 # per-(batch, head) loops run on core's pool.
 strider_stage(nn strider_core)
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/nn/gemm_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
+# Without exceptions (the kernels throw none): clang would otherwise emit
+# std::bad_alloc's inline constructor, from Eigen's throw path, as a weak
+# symbol built for AVX-512 that the linker may pick for the whole program
+# (tools/check_isa_goldens.sh checks the object for such symbols).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/nn/gemm_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4;-fno-exceptions")
 if(STRIDER_SANITIZE)
   # Eigen's product loops without ASan's instrumentation: each kernel call
   # checks its three regions with ASan's interface instead (gemm_kernels_impl.h).
@@ -95,19 +108,38 @@ endif()
 strider_stage(synth strider_motion strider_nn)
 strider_stage(body strider_motion)
 strider_stage(render strider_core embree TBB::tbb)
-strider_stage(compose strider_render strider_body PkgConfig::OIIO tinygltf)
+strider_stage(compose strider_render strider_body tinygltf ${CMAKE_DL_LIBS})
 target_include_directories(strider_compose PUBLIC /usr/include/stb)
+# OpenImageIO lives in a module of its own, loaded with the first image
+# (src/compose/image_module.h): commands that write no image never load its
+# libraries. It sits beside the strider binary, which looks there first.
+add_library(strider_oiio MODULE src/compose/oiio/oiio_module.cpp)
+target_include_directories(strider_oiio PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(strider_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(strider_oiio PROPERTIES PREFIX lib LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden)
+add_dependencies(strider_compose strider_oiio)
+set_property(SOURCE ${CMAKE_SOURCE_DIR}/src/compose/image_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  STRIDER_IMAGE_MODULE_NAME="$<TARGET_FILE_NAME:strider_oiio>" STRIDER_IMAGE_MODULE_PATH="$<TARGET_FILE:strider_oiio>")
 strider_stage(shot strider_motion strider_synth strider_body strider_render strider_compose)
 
 # ---- executables ----
-add_executable(strider tools/strider_main.cpp tools/cli_flags.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp tools/cli_body.cpp tools/cli_render.cpp tools/cli_metrics.cpp)
-target_include_directories(strider PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
-target_link_libraries(strider PRIVATE strider_shot)
+# The flags both front ends share (cli_flags.cpp) are built once. CLI11 is a
+# header-only parser whose headers cost more to compile than most of
+# strider's sources: each front end parses them once, as a precompiled header.
+add_library(strider_cli STATIC tools/cli_flags.cpp)
+target_include_directories(strider_cli PUBLIC ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
+target_link_libraries(strider_cli PUBLIC strider_motion)
+target_precompile_headers(strider_cli PRIVATE <CLI/CLI.hpp> ${strider_pch_headers})
 
-add_executable(strider-bench tools/strider_bench.cpp tools/cli_flags.cpp tools/bench_nn.cpp tools/bench_footsteps.cpp tools/bench_synth.cpp tools/bench_body.cpp tools/bench_shot.cpp tools/bench_threads.cpp)
-target_include_directories(strider-bench PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
-target_link_libraries(strider-bench PRIVATE strider_shot)
-target_compile_definitions(strider-bench PRIVATE STRIDER_BUILD_ARCH="${STRIDER_BUILD_ARCH}")
+add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp tools/cli_body.cpp tools/cli_render.cpp tools/cli_metrics.cpp)
+target_link_libraries(strider PRIVATE strider_cli strider_shot)
+target_precompile_headers(strider REUSE_FROM strider_cli)
+
+add_executable(strider-bench tools/strider_bench.cpp tools/bench_nn.cpp tools/bench_footsteps.cpp tools/bench_synth.cpp tools/bench_body.cpp tools/bench_shot.cpp tools/bench_threads.cpp)
+target_link_libraries(strider-bench PRIVATE strider_cli strider_shot)
+target_precompile_headers(strider-bench REUSE_FROM strider_cli)
+set_property(SOURCE tools/bench_nn.cpp APPEND PROPERTY COMPILE_DEFINITIONS STRIDER_BUILD_ARCH="${STRIDER_BUILD_ARCH}")
 
 if(STRIDER_BUILD_TESTS)
   enable_testing()

@@ -12,6 +12,8 @@ target_compile_definitions(strider_tests PRIVATE
   STRIDER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STRIDER_BINARY="$<TARGET_FILE:strider>")
 add_dependencies(strider_tests strider strider-bench)
+# GoogleTest and Eigen parsed once for the 77 test sources (docs/build.md).
+target_precompile_headers(strider_tests PRIVATE <gtest/gtest.h> ${strider_pch_headers})
 # ctest's limit per test: 600 s, and 1,800 s in the ASan + UBSan build, where
 # the same work takes 10-30x longer (docs/reliability.md). A hang still ends.
 if(STRIDER_SANITIZE)
@@ -34,8 +36,15 @@ set_tests_properties(TorchCrossCheck.LayersAndModels PROPERTIES SKIP_RETURN_CODE
 # Kill trials (issue 13): renders and batches killed with SIGKILL at random
 # moments, rerun, compared byte for byte with an uninterrupted run; the
 # script runs 20 and more by hand (docs/reliability.md "Faults").
+# Three trials each in the release suite; one in the sanitized build, where
+# each trial's uninterrupted run and rerun take 10-30x longer.
+if(STRIDER_SANITIZE)
+  set(kill_trials 1)
+else()
+  set(kill_trials 3)
+endif()
 foreach(mode render batch)
   add_test(NAME KillTrials.${mode}
-    COMMAND ${CMAKE_COMMAND} -E env STRIDER_BINARY=$<TARGET_FILE:strider> bash ${CMAKE_SOURCE_DIR}/tools/kill_trials.sh 3 ${mode})
+    COMMAND ${CMAKE_COMMAND} -E env STRIDER_BINARY=$<TARGET_FILE:strider> bash ${CMAKE_SOURCE_DIR}/tools/kill_trials.sh ${kill_trials} ${mode})
   set_tests_properties(KillTrials.${mode} PROPERTIES TIMEOUT ${strider_test_timeout})
 endforeach()

@@ -4,10 +4,39 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 
 namespace strider::test {
+
+// True in the ASan + UBSan build (tools/check_sanitized.sh), where the same
+// work takes 10-30x longer. A heavy test takes fewer clips, frames or shots
+// there, chosen by the test itself, and goes through the same code paths; an
+// assertion on a figure of the whole set (a model card's mean) holds in the
+// release suite, where the test takes the whole set.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
+// `all` in the release build; in the sanitized one `keep` of them, evenly
+// spread (the first, and every n/keep-th after it), so the part spans the
+// whole: both test subjects, walks and runs.
+template <class T>
+std::vector<T> fewer_when_sanitized(const std::vector<T>& all, size_t keep) {
+  if (!kSanitized || all.size() <= keep) return all;
+  std::vector<T> part;
+  for (size_t i = 0; i < keep; ++i) part.push_back(all[i * all.size() / keep]);
+  return part;
+}
 
 // The message of the InputError `f` throws, or "(no error)".
 template <class F>

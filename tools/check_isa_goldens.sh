@@ -4,8 +4,10 @@
 # tests on it, with the matrix products dispatched as usual (AVX-512 where
 # this CPU has it) and forced to the build's own baseline.
 #   tools/check_isa_goldens.sh [x86-64-v2|x86-64-v4 ...]   (default: both)
-# Each build goes to build-isa-ARCH/ (about 10 minutes on 2 cores). Exit 1
-# when a golden fails; the report is build-isa-ARCH/golden_report/.
+# Each build goes to build-isa-ARCH/ (about 10 minutes on 2 cores);
+# STRIDER_ISA_BUILD_DIR=DIR uses a build for that one baseline that exists
+# already (CI: the sanitized build-asan/, made for x86-64-v2). Exit 1 when a
+# golden fails; the report is BUILD/golden_report/.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 archs=("$@")
@@ -15,13 +17,21 @@ filter='Golden.*:GoldenShots.*:NeutralBody.*:Gemm*'
 status=0
 for arch in "${archs[@]}"; do
   case "$arch" in x86-64-v2 | x86-64-v3 | x86-64-v4) ;; *) echo "check_isa_goldens: unknown arch '$arch' (expected x86-64-v2, -v3 or -v4)" >&2; exit 2 ;; esac
-  build="$root/build-isa-${arch#x86-64-}"
-  echo "== $arch: building into $build"
-  mkdir -p "$build"
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTRIDER_NATIVE=OFF -DSTRIDER_ARCH="$arch" >"$build/configure.log" 2>&1 ||
-    { tail -n 20 "$build/configure.log" >&2; exit 2; }
-  cmake --build "$build" -j "$jobs" --target strider strider_tests >"$build/build.log" 2>&1 ||
-    { grep -E "error" "$build/build.log" | head -n 20 >&2; exit 2; }
+  if [[ -n "${STRIDER_ISA_BUILD_DIR:-}" ]]; then
+    # A build that exists already (CI: the sanitized one), for this baseline.
+    build="$(cd "$STRIDER_ISA_BUILD_DIR" && pwd)"
+    grep -qx "STRIDER_ARCH:STRING=$arch" "$build/CMakeCache.txt" 2>/dev/null && ! grep -qx "STRIDER_NATIVE:BOOL=ON" "$build/CMakeCache.txt" ||
+      { echo "check_isa_goldens: $build is not a portable build for $arch" >&2; exit 2; }
+    echo "== $arch: the build in $build"
+  else
+    build="$root/build-isa-${arch#x86-64-}"
+    echo "== $arch: building into $build"
+    mkdir -p "$build"
+    cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTRIDER_NATIVE=OFF -DSTRIDER_ARCH="$arch" >"$build/configure.log" 2>&1 ||
+      { tail -n 20 "$build/configure.log" >&2; exit 2; }
+  fi
+  cmake --build "$build" -j "$jobs" --target strider strider_tests >"$build/isa-build.log" 2>&1 ||
+    { grep -E "error" "$build/isa-build.log" | head -n 20 >&2; exit 2; }
   # The AVX-512 kernels must share no inline symbol with the rest: the linker
   # keeps one body per weak symbol, and an AVX-512 one would run everywhere.
   obj="$build/CMakeFiles/strider_nn.dir/src/nn/gemm_kernels_avx512.cpp.o"

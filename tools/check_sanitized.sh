@@ -6,6 +6,7 @@
 # tools/sanitized_test_costs.txt, so the two cores never end on one long
 # test. Tests may take 1,800 s in this build (tests/CMakeLists.txt).
 #   tools/check_sanitized.sh [ctest args]
+# STRIDER_SANITIZE_BUILD_ONLY=1 builds and stops there.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${STRIDER_SANITIZE_BUILD_DIR:-$root/build-asan}"
@@ -15,6 +16,7 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 echo "check_sanitized: building the unit suite with ASan + UBSan ..." >&2
 cmake --build "$build" -j "$jobs" >"$build/build.log" 2>&1 ||
   { grep -E "error|Stop" "$build/build.log" | head -n 20 >&2 || true; echo "check_sanitized: build failed (log: $build/build.log)" >&2; exit 2; }
+[[ -n "${STRIDER_SANITIZE_BUILD_ONLY:-}" ]] && exit 0  # .ci/run: build, fuzz, then test
 echo "check_sanitized: the unit suite under ASan + UBSan ..." >&2
 # Leaks are findings; a UBSan report stops the test (-fno-sanitize-recover).
 export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1"

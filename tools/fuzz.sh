@@ -54,7 +54,10 @@ fi
 "$root/tools/strider" deps  # the product's Debian packages
 mkdir -p "$build"
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
-  CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTRIDER_SANITIZE=ON >"$build/configure.log" 2>&1 ||
+  # For the x86-64-v2 baseline: the same build then runs the goldens with
+  # that baseline's kernels (tools/check_isa_goldens.sh), no third build.
+  CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTRIDER_SANITIZE=ON -DSTRIDER_ARCH=x86-64-v2 \
+    >"$build/configure.log" 2>&1 ||
     { tail -n 20 "$build/configure.log" >&2; exit 2; }
 fi
 jobs="$(nproc 2>/dev/null || echo 2)"

@@ -1,9 +1,8 @@
 #include "compose/exr_aovs.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 
+#include "compose/image_module.h"
 #include "core/error.h"
 #include "core/files.h"
 
@@ -26,23 +25,24 @@ void write_exr_aovs(const std::filesystem::path& path, const Image& beauty, cons
     o[3] = aovs.depth[i];
     o[10] = float(aovs.id[i]);
   }
+  const ImageModule& io = image_module();
   AtomicOutput out(path);
-  auto writer = OIIO::ImageOutput::create(out.temp().string());
-  if (!writer) fail({path.string()}, "no EXR writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(beauty.width, beauty.height, int(nc), OIIO::TypeDesc::FLOAT);
-  spec.channelnames = names;
-  spec.z_channel = 3;
-  spec.attribute("compression", "zip");
-  spec.attribute("Software", "strider");
+  ImageData im;
+  im.width = beauty.width, im.height = beauty.height, im.channels = int(nc);
+  im.f32 = std::move(px);
+  im.channel_names = names;
+  im.z_channel = 3;
+  im.strings["compression"] = "zip";
+  im.strings["Software"] = "strider";
   // No write time in the header: the same frame must be the same bytes (goldens, batch shards).
-  spec.attribute("DateTime", "");
+  im.strings["DateTime"] = "";
   // By their OpenEXR names: OpenImageIO passes them through as m44f.
   const ExrCameraMatrices m = exr_camera_matrices(camera, beauty.width, beauty.height);
-  spec.attribute("worldToCamera", OIIO::TypeMatrix44, m.world_to_camera.data());
-  spec.attribute("worldToNDC", OIIO::TypeMatrix44, m.world_to_ndc.data());
-  spec.attribute("strider:verticalFov", camera.vfov_deg);
-  if (!writer->open(out.temp().string(), spec) || !writer->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !writer->close())
-    fail({path.string()}, "cannot write EXR: " + writer->geterror());
+  im.matrices["worldToCamera"] = std::vector<float>(m.world_to_camera.begin(), m.world_to_camera.end());
+  im.matrices["worldToNDC"] = std::vector<float>(m.world_to_ndc.begin(), m.world_to_ndc.end());
+  im.floats["strider:verticalFov"] = camera.vfov_deg;
+  const std::string error = io.write(out.temp().string(), im);
+  if (!error.empty()) fail({path.string()}, error);
   out.commit();
 }
 
@@ -53,24 +53,16 @@ float ExrChannels::at(int x, int y, const std::string& channel) const {
 }
 
 ExrChannels read_exr_channels(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) fail({path.string()}, "cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
+  ImageData im;
+  const std::string error = image_module().read(path.string(), true, im);
+  if (!error.empty()) fail({path.string()}, error);
   ExrChannels e;
-  e.width = spec.width;
-  e.height = spec.height;
-  e.names = spec.channelnames;
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    if (p.type() == OIIO::TypeMatrix44) {
-      const float* v = static_cast<const float*>(p.data());
-      e.matrices[p.name().string()] = std::vector<float>(v, v + 16);
-    } else if (p.type() == OIIO::TypeFloat) {
-      e.floats[p.name().string()] = p.get_float();
-    }
-  }
-  e.pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, e.pixels.data()))
-    fail({path.string()}, "cannot decode image: " + in->geterror());
+  e.width = im.width;
+  e.height = im.height;
+  e.names = std::move(im.channel_names);
+  e.matrices = std::move(im.matrices);
+  e.floats = std::move(im.floats);
+  e.pixels = std::move(im.f32);
   return e;
 }
 

@@ -1,5 +1,6 @@
 // 8-bit sRGB pictures: what the compositor arranges and the PNG writer saves.
-// Reading and writing go through OpenImageIO; writes are atomic.
+// Reading and writing go through OpenImageIO, loaded with the first image
+// (compose/image_module.h); writes are atomic.
 #pragma once
 #include <cstdint>
 #include <filesystem>

@@ -1,7 +1,9 @@
 #include "core/safetensors.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -104,33 +106,70 @@ void write_safetensors(const std::filesystem::path& path, const SafeTensors& fil
   write_file_atomic(path, out);
 }
 
-SafeTensors read_safetensors(const std::filesystem::path& path) {
-  const std::string ctx = path.string();
-  std::string raw = read_file(path);
-  if (raw.size() < 8) fail(Where{ctx, 0, "header"}, "file shorter than the 8-byte header length");
+namespace {
+
+// The header's length from the file's first 8 bytes, checked against the
+// `file_size` bytes the file has.
+uint64_t header_length(const std::string& ctx, const char* first8, uint64_t file_size) {
+  if (file_size < 8) fail(Where{ctx, 0, "header"}, "file shorter than the 8-byte header length");
   uint64_t n = 0;
-  for (int i = 0; i < 8; ++i) n |= uint64_t(uint8_t(raw[size_t(i)])) << (8 * i);
-  if (n > raw.size() - 8 || n > (100u << 20)) fail(Where{ctx, 0, "header"}, "header length " + std::to_string(n) + " exceeds the file");
+  for (int i = 0; i < 8; ++i) n |= uint64_t(uint8_t(first8[i])) << (8 * i);
+  if (n > file_size - 8 || n > (100u << 20)) fail(Where{ctx, 0, "header"}, "header length " + std::to_string(n) + " exceeds the file");
+  return n;
+}
+
+nlohmann::json parse_header(const std::string& ctx, const char* json, uint64_t n) {
   nlohmann::json header;
   try {
-    header = nlohmann::json::parse(raw.begin() + 8, raw.begin() + 8 + std::ptrdiff_t(n));
+    header = nlohmann::json::parse(json, json + n);
   } catch (const std::exception& e) {
     fail(Where{ctx, 0, "header"}, "invalid JSON: " + json_message(e));
   }
   if (!header.is_object()) fail(Where{ctx, 0, "header"}, "expected a JSON object");
+  return header;
+}
+
+std::map<std::string, std::string> metadata_of(const std::string& ctx, const nlohmann::json& header) {
+  std::map<std::string, std::string> metadata;
+  auto it = header.find("__metadata__");
+  if (it == header.end()) return metadata;
+  if (!it->is_object()) fail(Where{ctx, 0, "__metadata__"}, "expected an object of strings");
+  for (auto& [k, v] : it->items()) {
+    if (!v.is_string()) fail(Where{ctx, 0, "__metadata__." + k}, "expected a string");
+    metadata[k] = v.get<std::string>();
+  }
+  return metadata;
+}
+
+}  // namespace
+
+std::map<std::string, std::string> read_safetensors_metadata(const std::filesystem::path& path) {
+  const std::string ctx = path.string();
+  require_regular_file(path);
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  if (!in || ec) fail({ctx}, "cannot open for reading");
+  char first8[8] = {};
+  in.read(first8, std::streamsize(std::min<uint64_t>(size, 8)));
+  const uint64_t n = header_length(ctx, first8, size);
+  std::string json(n, '\0');
+  if (!in.read(json.data(), std::streamsize(n))) fail({ctx}, "cannot read the header");
+  return metadata_of(ctx, parse_header(ctx, json.data(), n));
+}
+
+SafeTensors read_safetensors(const std::filesystem::path& path) {
+  const std::string ctx = path.string();
+  std::string raw = read_file(path);
+  const uint64_t n = header_length(ctx, raw.data(), raw.size());
+  const nlohmann::json header = parse_header(ctx, raw.data() + 8, n);
   const uint64_t data_size = raw.size() - 8 - n;
   const char* data = raw.data() + 8 + n;
   SafeTensors file;
+  file.metadata = metadata_of(ctx, header);
   uint64_t covered = 0;
   for (auto& [name, entry] : header.items()) {
-    if (name == "__metadata__") {
-      if (!entry.is_object()) fail(Where{ctx, 0, name}, "expected an object of strings");
-      for (auto& [k, v] : entry.items()) {
-        if (!v.is_string()) fail(Where{ctx, 0, "__metadata__." + k}, "expected a string");
-        file.metadata[k] = v.get<std::string>();
-      }
-      continue;
-    }
+    if (name == "__metadata__") continue;
     try {
       StTensor t;
       t.dtype = entry.at("dtype").get<std::string>();

@@ -40,5 +40,8 @@ void write_safetensors(const std::filesystem::path& path, const SafeTensors& fil
 // Validates the header length, the JSON, dtypes, shapes and that the byte
 // ranges tile the data exactly; errors name the file and the tensor.
 SafeTensors read_safetensors(const std::filesystem::path& path);
+// The header's metadata alone, with the same checks of the header; the
+// tensors are not read (a model's training info without its megabytes).
+std::map<std::string, std::string> read_safetensors_metadata(const std::filesystem::path& path);
 
 }  // namespace strider

@@ -1,12 +1,12 @@
 #include "shot/shot_sidecar.h"
 
-#include <OpenImageIO/oiioversion.h>
 #include <embree3/rtcore_config.h>
 
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "compose/image_module.h"
 #include "compose/video.h"
 #include "core/files.h"
 #include "core/hash.h"
@@ -115,7 +115,7 @@ void write_shot_json(const std::filesystem::path& path, const ShotSpec& shot, co
   if (uses_nn(shot)) inputs.push_back({{"path", paths.data.string()}, {"listing_sha256", listing_hash(paths.data)}});
   j["inputs"] = inputs;
   j["versions"] = {
-      {"strider", STRIDER_VERSION}, {"embree", RTC_VERSION_STRING}, {"embree_isa", embree_isa()}, {"openimageio", OIIO_VERSION_STRING}};
+      {"strider", STRIDER_VERSION}, {"embree", RTC_VERSION_STRING}, {"embree_isa", embree_isa()}, {"openimageio", image_module().library_version}};
   if (!shot.output.video.empty()) j["versions"]["ffmpeg"] = ffmpeg_version();
   j["settings"] = settings_json(shot);
   nlohmann::json subjects = nlohmann::json::array();

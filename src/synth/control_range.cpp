@@ -107,10 +107,10 @@ ControlRange control_range_of(const std::vector<DatasetClip>& clips, const std::
 
 bool trained_control_range(const std::filesystem::path& weights, const DatasetOptions& options, ControlRange& range,
                            std::string& why, const std::filesystem::path& cache) {
-  SafeTensors st = read_safetensors(weights);
+  const std::map<std::string, std::string> metadata = read_safetensors_metadata(weights);
   nlohmann::json info;
   try {
-    info = nlohmann::json::parse(st.metadata.count("info") ? st.metadata.at("info") : "{}");
+    info = nlohmann::json::parse(metadata.count("info") ? metadata.at("info") : "{}");
   } catch (const nlohmann::json::exception&) {
     why = weights.string() + " has unreadable training info";
     return false;

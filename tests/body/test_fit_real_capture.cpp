@@ -24,8 +24,9 @@ TEST(BodyFit, EveryTestClipOfRealCaptureFitsWithinTheDocumentedError) {
   DatasetOptions o;
   o.skeleton_for_subject["35"] = "09.asf";
   const std::vector<DatasetClip> clips = load_clips(test::cmu_dir(), o);
-  const std::vector<int> test_clips = clips_with_role(clips, Split{}, "test");
+  std::vector<int> test_clips = clips_with_role(clips, Split{}, "test");
   ASSERT_EQ(test_clips.size(), 12u) << "the test subjects 09 and 35 have 12 clips";
+  test_clips = test::fewer_when_sanitized(test_clips, 3);
   double weighted = 0, worst = 0;
   long frames = 0;
   for (int id : test_clips) {
@@ -64,7 +65,7 @@ TEST(BodyFit, PlantedSolesRestOnTheFloor) {
   ASSERT_GT(soles.right.size(), 50u);
   double worst_on = 0, worst_off = 0, deepest = 0, body_accel = 0, hips_accel = 0;
   long planted = 0, feet = 0, within = 0, carried = 0, steps = 0;
-  for (int id : clips_with_role(clips, Split{}, "test")) {
+  for (int id : test::fewer_when_sanitized(clips_with_role(clips, Split{}, "test"), 3)) {
     JointMotion m = integrate_features(clips[size_t(id)].features);
     lock_feet(m, detect_contacts(m));
     const auto contacts = detect_contacts(m);

@@ -47,6 +47,23 @@ TEST(Cli, HelpListsSubcommands) {
   }
 }
 
+// OpenImageIO's libraries load with the first image (compose/image_module.h):
+// --help and a command that writes no image never map them, and the same
+// command asked for a plot does (the dynamic loader's own log says which).
+TEST(Cli, OpenImageIoLoadsOnlyWithAnImage) {
+  test::ScratchDir dir;
+  const std::string script = (std::filesystem::path(STRIDER_TEST_DIR) / ".." / "scenes" / "demo.toml").string();
+  auto loads_oiio = [&](const std::string& args) {
+    std::string out;
+    EXPECT_EQ(test::run_shell("LD_DEBUG=files " + test::strider_binary() + " " + args, &out), 0) << out;
+    return out.find("libOpenImageIO") != std::string::npos;
+  };
+  EXPECT_FALSE(loads_oiio("--help"));
+  EXPECT_FALSE(loads_oiio("control " + script + " --model \"\" -o " + (dir / "c.csv").string()));
+  EXPECT_TRUE(loads_oiio("control " + script + " --model \"\" --plot " + (dir / "c.png").string()));
+  EXPECT_GT(std::filesystem::file_size(dir / "c.png"), 1000u);
+}
+
 TEST(Cli, ViewWritesFramesAndStrip) {
   test::ScratchDir dir;
   auto bvh = walk_bvh(dir);

@@ -81,6 +81,10 @@ TEST(CliSynth, EveryControlFormSynthesizes) {
   std::string left_out;
   for (auto& e : std::filesystem::directory_iterator(kRoot / "scenes")) {
     if (e.path().extension() != ".toml") continue;
+    // The sanitized build synthesizes one scene per control form: the demo's
+    // segments and the control_*.toml keyframes, path, replay and trace.
+    const std::string stem = e.path().stem().string();
+    if (test::kSanitized && stem != "demo" && stem.rfind("control_", 0) != 0) continue;
     if (read_file(e.path()).find("replay") != std::string::npos && test::cmu_dir().empty()) {
       left_out += " " + e.path().filename().string();
       continue;
@@ -158,9 +162,13 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
   test::ScratchDir dir;
   std::string out;
-  ASSERT_EQ(
-      test::run_strider("eval --synthesis only" + models_arg() + " --cmu " + test::cmu_dir().string() + " -o " + dir.path().string(), &out),
-      0)
+  // The sanitized build takes subject 09's three clips (a run, a jog and the
+  // sideways walk 09_12) of the twelve; the bounds below hold on them too.
+  const std::string subjects = test::kSanitized ? " --test-subjects 09" : "";
+  ASSERT_EQ(test::run_strider("eval --synthesis only" + models_arg() + subjects + " --cmu " + test::cmu_dir().string() + " -o " +
+                                  dir.path().string(),
+                              &out),
+            0)
       << out;
   std::string md = read_file(dir / "synthesis.md");
   for (const char* row :

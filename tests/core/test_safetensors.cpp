@@ -75,3 +75,30 @@ TEST(Safetensors, BadFilesNameTheProblem) {
     }
   }
 }
+
+// The header alone: the same metadata as the whole read, from a file whose
+// tensors are cut off (so their bytes are not what it reads), and the same
+// located errors for a broken header.
+TEST(Safetensors, MetadataAloneReadsTheHeaderOnly) {
+  test::ScratchDir dir;
+  SafeTensors st;
+  st.tensors["w"] = st_float32(std::vector<float>(1000, 0.5f), {1000});
+  st.metadata["info"] = "{\"data\":\"/d\"}";
+  st.metadata["config"] = "{}";
+  write_safetensors(dir / "m.safetensors", st);
+  EXPECT_EQ(read_safetensors_metadata(dir / "m.safetensors"), read_safetensors(dir / "m.safetensors").metadata);
+  std::string raw = read_file(dir / "m.safetensors");
+  write_file_atomic(dir / "cut.safetensors", raw.substr(0, raw.size() - 2000));
+  EXPECT_THROW(read_safetensors(dir / "cut.safetensors"), InputError);
+  EXPECT_EQ(read_safetensors_metadata(dir / "cut.safetensors"), st.metadata);
+  for (const auto& [bytes, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"abc", "shorter than"},
+           {std::string(8, '\xff'), "exceeds"},
+           {std::string("\x06\0\0\0\0\0\0\0{\"x\": ", 14), "invalid JSON"},
+           {std::string("\x18\0\0\0\0\0\0\0{\"__metadata__\":{\"a\":3}}", 32), "__metadata__.a: expected a string"}}) {
+    write_file_atomic(dir / "bad.safetensors", bytes);
+    const std::string message = test::input_error_of([&] { read_safetensors_metadata(dir / "bad.safetensors"); });
+    EXPECT_NE(message.find(needle), std::string::npos) << message;
+    EXPECT_NE(message.find("bad.safetensors"), std::string::npos) << message;
+  }
+}

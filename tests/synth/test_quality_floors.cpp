@@ -8,6 +8,7 @@
 // for another CPU's rounding, not for a regression.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -30,6 +31,10 @@ void check(const std::map<std::string, std::map<std::string, double>>& table, co
   ASSERT_NE(row, table.end()) << "no row " << f.row;
   auto value = row->second.find(f.column);
   ASSERT_NE(value, row->second.end()) << "no " << f.column << " for " << f.row;
+  ASSERT_TRUE(std::isfinite(value->second)) << f.row << " " << f.column;
+  // The card's figures are over all twelve test clips, which only the
+  // release suite evaluates (the sanitized build scores three: same tables).
+  if (test::kSanitized) return;
   if (f.at_least) {
     EXPECT_GE(value->second, f.bound) << f.row << " " << f.column << " is " << value->second << ", the model card says " << f.card;
     return;
@@ -43,8 +48,9 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
   test::ScratchDir dir;
   std::string out;
-  ASSERT_EQ(test::run_strider("eval -q --models " + (std::filesystem::path(STRIDER_SOURCE_DIR) / "models").string() + " --cmu " +
-                                  test::cmu_dir().string() + " -o " + (dir / "eval").string(),
+  const std::string subjects = test::kSanitized ? " --test-subjects 09" : "";
+  ASSERT_EQ(test::run_strider("eval -q --models " + (std::filesystem::path(STRIDER_SOURCE_DIR) / "models").string() + subjects +
+                                  " --cmu " + test::cmu_dir().string() + " -o " + (dir / "eval").string(),
                               &out),
             0)
       << out;
