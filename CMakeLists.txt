@@ -45,9 +45,10 @@ if(STRIDER_SANITIZE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # GCC 12 at -O3 warns of overflows inside libstdc++'s std::string that
-  # cannot happen (more often once a precompiled header puts <string> first).
-  add_compile_options(-Wno-restrict -Wno-maybe-uninitialized -Wno-stringop-overflow)
+  # GCC 12 at -O3 warns of overflows inside libstdc++'s std::string and
+  # Eigen's fixed-size vectors that cannot happen (more often once a
+  # precompiled header puts <string> first); ASan checks every access for real.
+  add_compile_options(-Wno-restrict -Wno-maybe-uninitialized -Wno-stringop-overflow -Wno-array-bounds)
 endif()
 
 # ---- dependencies: Debian packages, see DESIGN.md "Dependencies" ----

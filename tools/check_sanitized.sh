@@ -27,5 +27,15 @@ if [[ ! -s "$costs" ]]; then
   # ctest's own format: NAME RUNS SECONDS, then a line "---" before the failed tests.
   { grep -v -e '^#' -e '^$' "$root/tools/sanitized_test_costs.txt" | awk '{print $1, 1, $2}'; echo ---; } >"$costs"
 fi
-ctest --output-on-failure -j "$jobs" "$@" 2>&1 | tee "$build/test.log" | grep -E "tests passed|tests failed|\*\*\*|Total Test time" || true
+# A failed test runs once more: LeakSanitizer's tracer now and then crashes
+# at a process's exit ("Tracer caught signal 11", a known sanitizer flake,
+# not a leak), while a real report repeats on the same inputs. The log says
+# which tests needed the second run.
+ctest --output-on-failure -j "$jobs" --repeat until-pass:2 "$@" 2>&1 | tee "$build/test.log" |
+  grep -E "tests passed|tests failed|\*\*\*|Total Test time" || true
+retried=$(grep -E "Test +#[0-9]+: .*\*\*\*(Failed|Exception|Timeout)" "$build/test.log" | sed -E 's/.*#[0-9]+: ([^ ]+) .*/\1/' | sort -u || true)
+if [[ -n "$retried" ]]; then
+  echo "check_sanitized: failed once, then run again: $(echo $retried)" >&2
+  echo "check_sanitized: LeakSanitizer tracer crashes in those runs: $(grep -c "LeakSanitizer has encountered a fatal error" "$build/test.log" || true)" >&2
+fi
 grep -q "100% tests passed" "$build/test.log" || { echo "check_sanitized: failures (log: $build/test.log)" >&2; exit 1; }

@@ -110,7 +110,9 @@ TEST(BodyFit, PlantedSolesRestOnTheFloor) {
       "feet within 5 mm of the floor %.1f %%, deepest %.2f mm; root vertical acceleration %.3f cm/frame^2 (capture hips %.3f)\n",
       planted, worst_on * 1000, worst_off * 1000, 100.0 * double(carried) / double(planted), 100.0 * double(within) / double(feet),
       deepest * 1000, body_accel * 100, hips_accel * 100);
-  EXPECT_GT(planted, 1000);
+  // Enough planted frames for the shares below to mean something: the 12
+  // clips hold over 1,000, the sanitized build's 3 short ones over 100.
+  EXPECT_GT(planted, test::kSanitized ? 100 : 1000);
   // Measured: 96.9 % within 5 mm, worst 11.0 mm, root acceleration 0.96x the hips'.
   EXPECT_GT(double(carried) / double(planted), 0.95);
   EXPECT_LT(worst_on, 0.015);

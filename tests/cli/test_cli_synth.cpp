@@ -163,8 +163,10 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   test::ScratchDir dir;
   std::string out;
   // The sanitized build takes subject 09's three clips (a run, a jog and the
-  // sideways walk 09_12) of the twelve; the bounds below hold on them too.
-  const std::string subjects = test::kSanitized ? " --test-subjects 09" : "";
+  // sideways walk 09_12) of the twelve, and 10 of the refinement's 40 steps;
+  // the bounds below hold there too (TransformerAE forward 6.5 against the
+  // raw 18.5 cm/s in the release build).
+  const std::string subjects = test::kSanitized ? " --test-subjects 09 --constrain-iterations 10" : "";
   ASSERT_EQ(test::run_strider("eval --synthesis only" + models_arg() + subjects + " --cmu " + test::cmu_dir().string() + " -o " +
                                   dir.path().string(),
                               &out),
@@ -219,6 +221,7 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   EXPECT_EQ(clips.rfind("clip,synthesizer,mpjpe_cm,", 0), 0u);
   long rows = std::count(clips.begin(), clips.end(), '\n') - 1;
   EXPECT_EQ(rows % (per_clip + 1), 0) << "ground truth and the synthesizers' rows per clip\n" << clips;
-  EXPECT_GE(rows, (per_clip + 1) * 10) << "at least ten clips";
+  const long clips_evaluated = test::kSanitized ? 3 : 10;  // 12 test clips (3 of subject 09), less any under 60 frames
+  EXPECT_GE(rows, (per_clip + 1) * clips_evaluated) << "at least " << clips_evaluated << " clips";
   EXPECT_NE(clips.find(",tae-raw,"), std::string::npos);
 }

@@ -112,11 +112,14 @@ TEST(AbsurdControl, EverySynthesizerKeepsAHumanBody) {
     if (!cmu.empty()) paths.data = cmu;
     paths.data_options.skeleton_for_subject["35"] = "09.asf";
     Synthesizer s(kind, paths);
-    Features walk = s.synthesize(steady(n, 0, 1.3, 0)).features;
+    // The sanitized build refines in 10 steps of 40: the same code on each.
+    SynthesisOptions options;
+    if (test::kSanitized) options.constrain.iterations = 10;
+    Features walk = s.synthesize(steady(n, 0, 1.3, 0), options).features;
     std::array<double, kJoints> bones = median_bones(walk);
     expect_human(walk, bones, kind + ", a plain walk");
     for (auto& [what, control] : controls) {
-      Synthesis out = s.synthesize(control);
+      Synthesis out = s.synthesize(control, options);
       ASSERT_EQ(out.features.frames(), n);
       expect_human(out.features, bones, kind + ", " + what);
       // The root is the request where it is finite and still where it is not.

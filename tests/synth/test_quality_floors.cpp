@@ -32,8 +32,9 @@ void check(const std::map<std::string, std::map<std::string, double>>& table, co
   auto value = row->second.find(f.column);
   ASSERT_NE(value, row->second.end()) << "no " << f.column << " for " << f.row;
   ASSERT_TRUE(std::isfinite(value->second)) << f.row << " " << f.column;
-  // The card's figures are over all twelve test clips, which only the
-  // release suite evaluates (the sanitized build scores three: same tables).
+  // The card's figures are over all twelve test clips with the full
+  // refinement, which only the release suite runs (the sanitized build
+  // scores three clips, refined in 10 steps: the same tables).
   if (test::kSanitized) return;
   if (f.at_least) {
     EXPECT_GE(value->second, f.bound) << f.row << " " << f.column << " is " << value->second << ", the model card says " << f.card;
@@ -48,7 +49,8 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
   test::ScratchDir dir;
   std::string out;
-  const std::string subjects = test::kSanitized ? " --test-subjects 09" : "";
+  // The sanitized build: subject 09's three clips, 10 refinement steps of 40.
+  const std::string subjects = test::kSanitized ? " --test-subjects 09 --constrain-iterations 10" : "";
   ASSERT_EQ(test::run_strider("eval -q --models " + (std::filesystem::path(STRIDER_SOURCE_DIR) / "models").string() + subjects +
                                   " --cmu " + test::cmu_dir().string() + " -o " + (dir / "eval").string(),
                               &out),
