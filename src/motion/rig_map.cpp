@@ -18,6 +18,19 @@ RigMap make(const char* name, std::array<std::string, kJoints> s, double units =
   return r;
 }
 
+// A joint of `s` by name, case-insensitively; failing that, the first whose
+// name after a namespace ("mixamorig:", "Armature|") is `name`.
+int find_joint(const Skeleton& s, const std::string& name) {
+  if (int j = s.find(name); j >= 0) return j;
+  const std::string want = to_lower(name);
+  for (int j = 0; j < s.size(); ++j) {
+    const std::string& full = s.names[size_t(j)];
+    const size_t cut = full.find_last_of(":|");
+    if (cut != std::string::npos && to_lower(full.substr(cut + 1)) == want) return j;
+  }
+  return -1;
+}
+
 // Resolves "Name" / "Name:end" to (joint index, is_end); joint -1 if absent.
 std::pair<int, bool> resolve(const Skeleton& s, const std::string& source) {
   std::string name = source;
@@ -26,8 +39,13 @@ std::pair<int, bool> resolve(const Skeleton& s, const std::string& source) {
     end = true;
     name.resize(name.size() - 4);
   }
-  return {s.find(name), end};
+  return {find_joint(s, name), end};
 }
+
+// A hand's tip past the wrist, as a share of the forearm, where a rig's End
+// Site has no length (Bandai's hands): CMU's hand tips lie 0.63-0.69 of the
+// forearm past the wrist (16_15, both hands).
+constexpr double kTipOfParentBone = 0.65;
 
 }  // namespace
 
@@ -45,6 +63,38 @@ const std::vector<RigMap>& builtin_rigs() {
       make("cgspeed_3dsmax", {"Hips",       "LeftHip",   "LeftKnee",  "LeftAnkle",     "LeftToe",    "RightHip",   "RightKnee",
                               "RightAnkle", "RightToe",  "Chest",     "Chest2",        "Neck",       "Head",       "LeftShoulder",
                               "LeftElbow",  "LeftWrist", "lhand:end", "RightShoulder", "RightElbow", "RightWrist", "rhand:end"}),
+      // Bandai Namco Research's motion datasets 1 and 2 (one aligned rig;
+      // the hands end in a zero-length End Site).
+      make("bandai",
+           {"Hips",       "UpperLeg_L", "LowerLeg_L", "Foot_L",     "Toes_L",     "UpperLeg_R", "LowerLeg_R",
+            "Foot_R",     "Toes_R",     "Spine",      "Chest",      "Neck",       "Head",       "UpperArm_L",
+            "LowerArm_L", "Hand_L",     "Hand_L:end", "UpperArm_R", "LowerArm_R", "Hand_R",     "Hand_R:end"}),
+      // Ubisoft's LAFAN1 and the rigs of Holden's Motion-Matching.
+      make("lafan1",
+           {"Hips",        "LeftUpLeg",    "LeftLeg",  "LeftFoot", "LeftToe",      "RightUpLeg", "RightLeg",
+            "RightFoot",   "RightToe",     "Spine",    "Spine2",   "Neck",         "Head",       "LeftArm",
+            "LeftForeArm", "LeftHand",     "LeftHand:end", "RightArm", "RightForeArm", "RightHand", "RightHand:end"}),
+      // Mixamo, any namespace ("mixamorig:", "mixamorig1:"); with fingers, the
+      // middle finger's base is the tip, without them the hand's end.
+      make("mixamo",
+           {"Hips",        "LeftUpLeg",    "LeftLeg",         "LeftFoot", "LeftToeBase",  "RightUpLeg", "RightLeg",
+            "RightFoot",   "RightToeBase", "Spine",           "Spine2",   "Neck",         "Head",       "LeftArm",
+            "LeftForeArm", "LeftHand",     "LeftHandMiddle1", "RightArm", "RightForeArm", "RightHand",  "RightHandMiddle1"}),
+      make("mixamo_no_fingers",
+           {"Hips",        "LeftUpLeg",    "LeftLeg",      "LeftFoot", "LeftToeBase",  "RightUpLeg", "RightLeg",
+            "RightFoot",   "RightToeBase", "Spine",        "Spine2",   "Neck",         "Head",       "LeftArm",
+            "LeftForeArm", "LeftHand",     "LeftHand:end", "RightArm", "RightForeArm", "RightHand",  "RightHand:end"}),
+      // Unreal Engine's mannequin (UE4 and UE5 names). For the three- and
+      // five-bone spines here, lower_back is the first spine bone above the
+      // pelvis and spine the chest's, as CMU's upperback and thorax are.
+      make("unreal",
+           {"pelvis",     "thigh_l",    "calf_l",      "foot_l",     "ball_l",     "thigh_r",    "calf_r",
+            "foot_r",     "ball_r",     "spine_01",    "spine_03",   "neck_01",    "head",       "upperarm_l",
+            "lowerarm_l", "hand_l",     "middle_01_l", "upperarm_r", "lowerarm_r", "hand_r",     "middle_01_r"}),
+      make("unreal_no_fingers",
+           {"pelvis",     "thigh_l",    "calf_l",     "foot_l",     "ball_l",     "thigh_r",    "calf_r",
+            "foot_r",     "ball_r",     "spine_01",   "spine_03",   "neck_01",    "head",       "upperarm_l",
+            "lowerarm_l", "hand_l",     "hand_l:end", "upperarm_r", "lowerarm_r", "hand_r",     "hand_r:end"}),
       make("iclone_cc_base",
            {"CC_Base_Hip",       "CC_Base_L_Thigh",    "CC_Base_L_Calf",    "CC_Base_L_Foot",  "CC_Base_L_ToeBase", "CC_Base_R_Thigh",
             "CC_Base_R_Calf",    "CC_Base_R_Foot",     "CC_Base_R_ToeBase", "CC_Base_Spine01", "CC_Base_Spine02",   "CC_Base_NeckTwist02",
@@ -191,8 +241,10 @@ JointMotion extract_joints(const Clip& clip, const RigMap& rig) {
         out.at(f, j) = pos[k];
       else if (end_child[j] >= 0)
         out.at(f, j) = pos[end_child[j]];
-      else
+      else if (glm::length(s.end_sites[k]) > 0 || s.parents[k] < 0)
         out.at(f, j) = pos[k] + glob[k] * s.end_sites[k];
+      else  // an End Site without length: the bone before it, continued
+        out.at(f, j) = pos[k] + (pos[k] - pos[s.parents[k]]) * kTipOfParentBone;
     }
   }
   return out;

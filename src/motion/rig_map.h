@@ -2,9 +2,16 @@
 // a joint name (its origin) or "Name:end" (its first child's origin, or its
 // End Site when it has no child). Names match case-insensitively.
 //
+// A joint named "ns:Name" or "ns|Name" answers to "Name" (Mixamo's
+// "mixamorig:" and other exporters' namespaces). An End Site of no length
+// continues the bone before it (0.65 of it, a CMU hand's share of the
+// forearm): Bandai's hands end so.
+//
 // Built in: the CMU ASF bones, the two public cgspeed BVH namings of the CMU
-// skeleton ("3dsMax-friendly" and "MotionBuilder-friendly"), and the
-// iClone/Character Creator CC_Base rig. Any other rig: a joint-map file
+// skeleton ("3dsMax-friendly" and "MotionBuilder-friendly"), Bandai Namco's
+// datasets, LAFAN1 (and Motion-Matching's), Mixamo and Unreal's mannequin
+// (with fingers or without), and the iClone/Character Creator CC_Base rig;
+// the first that fits is taken. Any other rig: a joint-map file
 // (TOML, docs/joint-maps.md):
 //   units = 0.01            # metres per file unit (optional; guessed otherwise)
 //   [joints]

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <array>
+#include <stdexcept>
+
 #include "core/error.h"
 #include "motion/bvh.h"
 #include "motion/load.h"
@@ -133,4 +136,131 @@ TEST(RigMap, DetectsTheCgspeed3dsMaxNaming) {
   JointMotion m = extract_joints(c, rig);
   // 'lhand:end' is the End Site of lhand: 5 cm past the hand joint along the arm.
   EXPECT_NEAR(glm::length(m.at(0, kLHandTip) - m.at(0, kLWrist)), 0.10 + 0.05, 0.03);
+}
+
+namespace {
+
+// The synthetic walk's skeleton (pose_fit.h's node names) renamed node by
+// node; nodes not named keep theirs.
+Clip renamed_walk(const std::vector<std::pair<std::string, std::string>>& rename, const std::string& prefix = "") {
+  Clip c = joints_to_clip(test::walking_motion(30));
+  for (auto& name : c.skeleton.names) {
+    for (const auto& [from, to] : rename)
+      if (name == from) {
+        name = to;
+        break;
+      }
+    name = prefix + name;
+  }
+  return c;
+}
+
+// `c` less the leaf joint `leaf`, whose parent then ends in an End Site of
+// no length, as Bandai's hands do.
+Clip without_leaf(const Clip& c, int leaf) {
+  Clip out = c;
+  Skeleton& s = out.skeleton;
+  const int n = c.skeleton.size();
+  s.names.erase(s.names.begin() + leaf);
+  s.parents.erase(s.parents.begin() + leaf);
+  s.offsets.erase(s.offsets.begin() + leaf);
+  s.end_sites.erase(s.end_sites.begin() + leaf);
+  s.has_end_site.erase(s.has_end_site.begin() + leaf);
+  for (int& p : s.parents) p -= p > leaf;
+  const int parent = c.skeleton.parents[size_t(leaf)];
+  s.has_end_site[size_t(parent)] = true;
+  s.end_sites[size_t(parent)] = Vec3(0);
+  out.translations.clear();
+  out.rotations.clear();
+  for (int f = 0; f < c.frames(); ++f)
+    for (int j = 0; j < n; ++j)
+      if (j != leaf) {
+        out.translations.push_back(c.translation(f, j));
+        out.rotations.push_back(c.rotation(f, j));
+      }
+  return out;
+}
+
+const RigMap& builtin_rig(const std::string& name) {
+  for (const RigMap& r : builtin_rigs())
+    if (r.name == name) return r;
+  throw std::runtime_error("no built-in rig " + name);
+}
+
+// Writes `c` as a BVH in centimetres, reads it back as a user would (no
+// joint map), and checks the rig it was taken for and that every joint lands
+// where it lies on the synthetic walk's own skeleton (the hand tips too
+// unless `tips` is false).
+void expect_detected(const Clip& c, const std::string& rig, bool tips = true) {
+  test::ScratchDir dir;
+  Clip cm = c;
+  scale_clip(cm, 100.0);
+  write_bvh(dir / "rig.bvh", cm);
+  const LoadedClip loaded = load_clip(dir / "rig.bvh");
+  EXPECT_EQ(loaded.rig.name, rig);
+  EXPECT_DOUBLE_EQ(guess_metres_per_unit(read_bvh(dir / "rig.bvh").skeleton, loaded.rig), 0.01) << rig;
+  const JointMotion got = extract_joints(loaded.clip, loaded.rig);
+  const JointMotion want = extract_joints(joints_to_clip(test::walking_motion(30)), builtin_rig("cgspeed_motionbuilder"));
+  ASSERT_EQ(got.frames(), want.frames()) << rig;
+  double worst = 0;
+  for (int f = 0; f < want.frames(); ++f)
+    for (int j = 0; j < kJoints; ++j)
+      if (tips || (j != kLHandTip && j != kRHandTip)) worst = std::max(worst, double(glm::length(got.at(f, j) - want.at(f, j))));
+  EXPECT_LT(worst, 1e-4) << rig << ": a joint moved " << worst << " m";
+}
+
+}  // namespace
+
+// Every common humanoid naming reads without a joint map, each from a BVH
+// written here with that family's names on the synthetic walk's skeleton.
+TEST(RigMap, DetectsBandaiWithItsLengthlessHandEnds) {
+  Clip c = renamed_walk({{"LeftUpLeg", "UpperLeg_L"},  {"LeftLeg", "LowerLeg_L"},   {"LeftFoot", "Foot_L"},      {"LeftToeBase", "Toes_L"},
+                         {"RightUpLeg", "UpperLeg_R"}, {"RightLeg", "LowerLeg_R"},  {"RightFoot", "Foot_R"},     {"RightToeBase", "Toes_R"},
+                         {"LowerBack", "Spine_helper"}, {"Spine", "Spine"},         {"Spine1", "Chest"},         {"Neck1", "Neck"},
+                         {"LeftShoulder", "Shoulder_L"}, {"LeftArm", "UpperArm_L"}, {"LeftForeArm", "LowerArm_L"}, {"LeftHand", "Hand_L"},
+                         {"RightShoulder", "Shoulder_R"}, {"RightArm", "UpperArm_R"}, {"RightForeArm", "LowerArm_R"}, {"RightHand", "Hand_R"}});
+  // Bandai's hands have no joint past the wrist: drop the tips (right first,
+  // so the left one's index holds), and the forearm continues instead.
+  c = without_leaf(without_leaf(c, c.skeleton.find("RightHandIndex1")), c.skeleton.find("LeftHandIndex1"));
+  expect_detected(c, "bandai", false);
+  const JointMotion walk = extract_joints(joints_to_clip(test::walking_motion(30)), builtin_rig("cgspeed_motionbuilder"));
+  const JointMotion m = extract_joints(c, detect_rig(c.skeleton, "bandai.bvh"));
+  for (int f = 0; f < m.frames(); ++f)
+    for (auto [tip, wrist, elbow] : {std::array<int, 3>{kLHandTip, kLWrist, kLElbow}, std::array<int, 3>{kRHandTip, kRWrist, kRElbow}}) {
+      const Vec3 want = walk.at(f, wrist) + (walk.at(f, wrist) - walk.at(f, elbow)) * 0.65;
+      EXPECT_LT(glm::length(m.at(f, tip) - want), 1e-9) << "frame " << f;
+    }
+}
+
+TEST(RigMap, DetectsLafan1) {
+  expect_detected(renamed_walk({{"LeftToeBase", "LeftToe"}, {"RightToeBase", "RightToe"}, {"LowerBack", "Hips_spine"}, {"Spine1", "Spine2"},
+                                {"Neck1", "Neck"}, {"LeftHandIndex1", "LeftHandEnd"}, {"RightHandIndex1", "RightHandEnd"}}),
+                  "lafan1");
+}
+
+TEST(RigMap, DetectsMixamoInAnyNamespace) {
+  const std::vector<std::pair<std::string, std::string>> mixamo = {{"LowerBack", "Hips_spine"},
+                                                                    {"Spine1", "Spine2"},
+                                                                    {"Neck1", "Neck"},
+                                                                    {"LeftHandIndex1", "LeftHandMiddle1"},
+                                                                    {"RightHandIndex1", "RightHandMiddle1"}};
+  expect_detected(renamed_walk(mixamo, "mixamorig:"), "mixamo");
+  expect_detected(renamed_walk(mixamo, "mixamorig1:"), "mixamo");
+  auto no_fingers = mixamo;
+  no_fingers[3].second = "LeftHand_end", no_fingers[4].second = "RightHand_end";
+  expect_detected(renamed_walk(no_fingers, "mixamorig:"), "mixamo_no_fingers");
+}
+
+TEST(RigMap, DetectsTheUnrealMannequin) {
+  std::vector<std::pair<std::string, std::string>> unreal = {
+      {"Hips", "pelvis"},        {"LeftUpLeg", "thigh_l"},       {"LeftLeg", "calf_l"},          {"LeftFoot", "foot_l"},
+      {"LeftToeBase", "ball_l"}, {"RightUpLeg", "thigh_r"},      {"RightLeg", "calf_r"},         {"RightFoot", "foot_r"},
+      {"RightToeBase", "ball_r"}, {"LowerBack", "pelvis_spine"}, {"Spine", "spine_01"},          {"Spine1", "spine_03"},
+      {"Neck1", "neck_01"},      {"Head", "head"},               {"LeftShoulder", "clavicle_l"}, {"LeftArm", "upperarm_l"},
+      {"LeftForeArm", "lowerarm_l"}, {"LeftHand", "hand_l"},     {"LeftHandIndex1", "middle_01_l"}, {"RightShoulder", "clavicle_r"},
+      {"RightArm", "upperarm_r"}, {"RightForeArm", "lowerarm_r"}, {"RightHand", "hand_r"},       {"RightHandIndex1", "middle_01_r"}};
+  expect_detected(renamed_walk(unreal), "unreal");
+  for (auto& [from, to] : unreal)  // no middle finger: the tip is the hand's first child
+    if (to == "middle_01_l" || to == "middle_01_r") to = to == "middle_01_l" ? "index_01_l" : "index_01_r";
+  expect_detected(renamed_walk(unreal), "unreal_no_fingers");
 }
