@@ -70,13 +70,34 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 # stage parses them once, as a precompiled header (docs/build.md). nn/ has
 # none: its AVX-512 kernels include Eigen under another name.
 set(strider_pch_headers <Eigen/Dense> <Eigen/Geometry> <algorithm> <filesystem> <functional> <map> <string> <vector>)
+# Unity builds: a stage's sources compile in batches of a few files, so the
+# Eigen and toml++ templates they share are instantiated once per batch, not
+# once per file (docs/build.md has the measurement). A fresh build of the
+# strider binary is what a new user waits for; -DSTRIDER_UNITY=OFF compiles
+# file by file, which rebuilds less after an edit to one source.
+# The sanitized build compiles file by file: its coverage ignore list
+# (tests/fuzz/coverage_ignorelist.txt) names source files.
+if(STRIDER_SANITIZE)
+  option(STRIDER_UNITY "compile each stage's sources in unity batches" OFF)
+else()
+  option(STRIDER_UNITY "compile each stage's sources in unity batches" ON)
+endif()
+# Batches of 6 for the stage libraries; 4 for the front ends, whose seven
+# heavy CLI sources then split 4 + 3 over two cores instead of 6 + 1.
+function(strider_unity target batch)
+  if(STRIDER_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  endif()
+endfunction()
 function(strider_stage name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(strider_${name} STATIC ${srcs})
   target_include_directories(strider_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(strider_${name} PUBLIC ${ARGN})
+  # nn/ compiles file by file: each matrix-kernel file is built for its own ISA.
   if(NOT name STREQUAL "nn")
     target_precompile_headers(strider_${name} PRIVATE ${strider_pch_headers})
+    strider_unity(strider_${name} 6)
   endif()
 endfunction()
 
@@ -120,6 +141,7 @@ target_link_libraries(strider_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(strider_oiio PROPERTIES PREFIX lib LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden)
 add_dependencies(strider_compose strider_oiio)
+set_property(SOURCE ${CMAKE_SOURCE_DIR}/src/compose/image_module.cpp tools/bench_nn.cpp PROPERTY SKIP_UNITY_BUILD_INCLUSION ON)
 set_property(SOURCE ${CMAKE_SOURCE_DIR}/src/compose/image_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   STRIDER_IMAGE_MODULE_NAME="$<TARGET_FILE_NAME:strider_oiio>" STRIDER_IMAGE_MODULE_PATH="$<TARGET_FILE:strider_oiio>")
 strider_stage(shot strider_motion strider_synth strider_body strider_render strider_compose)
@@ -136,10 +158,12 @@ target_precompile_headers(strider_cli PRIVATE <CLI/CLI.hpp> ${strider_pch_header
 add_executable(strider tools/strider_main.cpp tools/cli_models.cpp tools/cli_control.cpp tools/cli_synth.cpp tools/cli_body.cpp tools/cli_render.cpp tools/cli_metrics.cpp)
 target_link_libraries(strider PRIVATE strider_cli strider_shot)
 target_precompile_headers(strider REUSE_FROM strider_cli)
+strider_unity(strider 4)
 
 add_executable(strider-bench tools/strider_bench.cpp tools/bench_nn.cpp tools/bench_footsteps.cpp tools/bench_synth.cpp tools/bench_body.cpp tools/bench_shot.cpp tools/bench_threads.cpp)
 target_link_libraries(strider-bench PRIVATE strider_cli strider_shot)
 target_precompile_headers(strider-bench REUSE_FROM strider_cli)
+strider_unity(strider-bench 4)
 set_property(SOURCE tools/bench_nn.cpp APPEND PROPERTY COMPILE_DEFINITIONS STRIDER_BUILD_ARCH="${STRIDER_BUILD_ARCH}")
 
 if(STRIDER_BUILD_TESTS)

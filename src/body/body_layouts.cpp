@@ -10,7 +10,7 @@ const std::array<int, 22> kBodyParents = {-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9
 const std::array<const char*, 22> kBodyNames = {
     "pelvis",  "l_hip",   "r_hip",  "spine1", "l_knee",   "r_knee",   "spine2",     "l_ankle",    "r_ankle", "spine3",  "l_foot",
     "r_foot",  "neck",    "l_collar", "r_collar", "head", "l_shoulder", "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist"};
-constexpr int kLWrist = 20, kRWrist = 21, kHead = 15;
+constexpr int kSmplLWrist = 20, kSmplRWrist = 21, kSmplHead = 15;
 
 BodyLayout body_part(BodyFamily family, const char* name) {
   BodyLayout l{family, name, {kBodyParents.begin(), kBodyParents.end()}, {kBodyNames.begin(), kBodyNames.end()}, {-1, -1}};
@@ -36,20 +36,20 @@ void add_hand(BodyLayout& l, const char* side, int wrist, int& middle1) {
 
 std::vector<BodyLayout> make_layouts() {
   BodyLayout smpl = body_part(BodyFamily::Smpl, "SMPL");
-  add(smpl, "l_hand", kLWrist);
-  add(smpl, "r_hand", kRWrist);
+  add(smpl, "l_hand", kSmplLWrist);
+  add(smpl, "r_hand", kSmplRWrist);
   smpl.hand[0] = 22, smpl.hand[1] = 23;
 
   BodyLayout smplh = body_part(BodyFamily::SmplH, "SMPL+H");
-  add_hand(smplh, "l_", kLWrist, smplh.hand[0]);
-  add_hand(smplh, "r_", kRWrist, smplh.hand[1]);
+  add_hand(smplh, "l_", kSmplLWrist, smplh.hand[0]);
+  add_hand(smplh, "r_", kSmplRWrist, smplh.hand[1]);
 
   BodyLayout smplx = body_part(BodyFamily::SmplX, "SMPL-X");
-  add(smplx, "jaw", kHead);
-  add(smplx, "l_eye", kHead);
-  add(smplx, "r_eye", kHead);
-  add_hand(smplx, "l_", kLWrist, smplx.hand[0]);
-  add_hand(smplx, "r_", kRWrist, smplx.hand[1]);
+  add(smplx, "jaw", kSmplHead);
+  add(smplx, "l_eye", kSmplHead);
+  add(smplx, "r_eye", kSmplHead);
+  add_hand(smplx, "l_", kSmplLWrist, smplx.hand[0]);
+  add_hand(smplx, "r_", kSmplRWrist, smplx.hand[1]);
   return {smpl, smplh, smplx};
 }
 

@@ -13,6 +13,8 @@ using Quat = glm::dquat;
 using Mat3 = glm::dmat3;
 
 constexpr double kPi = 3.14159265358979323846;
+// Metrics and costs are reported in centimetres of the metres strider works in.
+constexpr double kCm = 100.0;
 inline double deg_to_rad(double d) { return d * kPi / 180.0; }
 inline double rad_to_deg(double r) { return r * 180.0 / kPi; }
 // Smooth 0→1 ramp with zero slope at both ends, t clamped to [0, 1].

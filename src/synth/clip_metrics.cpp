@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
+
 namespace strider {
 
 namespace {
 
-constexpr double kCm = 100, kFootDown = 0.05;
+constexpr double kFootDown = 0.05;
 
 Features first_frames(const Features& f, int frames) {
   Features out = f;

@@ -11,7 +11,6 @@
 namespace strider {
 namespace {
 
-constexpr double kCm = 100;
 constexpr double kFacingSigma = 20;  // frames, as compute_features smooths the facing
 constexpr int kFeet[4] = {kLAnkle, kLToe, kRAnkle, kRToe};
 constexpr double kLowFootCm = 5;  // DESIGN.md's skating gate
