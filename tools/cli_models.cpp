@@ -17,6 +17,7 @@
 #include "shot/eval_report.h"
 #include "shot/synthesis_report.h"
 #include "synth/control_mapper_file.h"
+#include "synth/dataset_sources.h"
 #include "synth/footstep_net.h"
 #include "synth/mapper_training.h"
 #include "synth/model_file.h"
@@ -32,6 +33,9 @@ namespace strider::cli {
 namespace {
 
 const Split kDefaultSplit;  // one object: its sets' iterators must come from the same set
+// eval holds out the default validation subjects too: motion matching's
+// database is the training subjects alone, as in training.
+const std::vector<std::string> kDefaultValidation{kDefaultSplit.validation.begin(), kDefaultSplit.validation.end()};
 
 struct TrainArgs {
   std::string kind, data = "../shared/mocap/cmu", out, checkpoint;
@@ -46,6 +50,7 @@ struct TrainArgs {
   double l2 = 1e-4, mapper_sigma = 4, constraint_loss = 0;
   std::vector<std::string> constraint_weights;
   bool no_mirror = false, resume = false, reversed_walks = false, mask_padding = false;
+  bool split_given = false;  // --validation-subjects or --test-subjects on the command line
   int run_repeats = 1;
   // The model kinds' config fields as given on the command line (model_registry.h):
   // key → text, and the option each came from.
@@ -109,6 +114,22 @@ std::string join_args(int argc, char** argv) {
   return s;
 }
 
+// The split: a dataset description's own (synth/dataset_sources.h), else the
+// subjects on the command line. A description with subjects given as well
+// fails: two splits would disagree about what was held out.
+Split split_for(const std::string& data, const std::vector<std::string>& validation, const std::vector<std::string>& test,
+                bool given) {
+  if (is_dataset_description(data)) {
+    if (given)
+      fail(Where{data, 0, "--test-subjects"}, "a dataset description names its own split (validation and test of each [[source]])");
+    return split_of(read_dataset_description(data));
+  }
+  Split split;
+  split.validation = {validation.begin(), validation.end()};
+  split.test = {test.begin(), test.end()};
+  return split;
+}
+
 // The training clips, and with --reversed-walks every walk among them played backwards.
 std::vector<DatasetClip> training_clips(const TrainArgs& a) {
   std::vector<DatasetClip> clips = load_clips(a.data, dataset_options(a.skeleton_for));
@@ -122,9 +143,7 @@ std::vector<DatasetClip> training_clips(const TrainArgs& a) {
 
 void run_train_footsteps(const TrainArgs& a, const std::string& command) {
   std::vector<DatasetClip> clips = training_clips(a);
-  Split split;
-  split.validation = {a.validation.begin(), a.validation.end()};
-  split.test = {a.test.begin(), a.test.end()};
+  const Split split = split_for(a.data, a.validation, a.test, a.split_given);
   FootstepTraining t;
   t.config = {a.hidden, a.width1, a.width2};
   t.epochs = a.epochs;
@@ -162,9 +181,7 @@ void run_train_footsteps(const TrainArgs& a, const std::string& command) {
 void run_train_mapper(const TrainArgs& a, const std::string& command) {
   if (a.autoencoder.empty()) fail(Where{"", 0, "--autoencoder"}, "train mapper needs the frozen autoencoder's weights");
   std::vector<DatasetClip> clips = training_clips(a);
-  Split split;
-  split.validation = {a.validation.begin(), a.validation.end()};
-  split.test = {a.test.begin(), a.test.end()};
+  const Split split = split_for(a.data, a.validation, a.test, a.split_given);
   MapperTraining t;
   t.autoencoder = a.autoencoder;
   t.out = a.out;
@@ -215,8 +232,7 @@ void run_train(const TrainArgs& a, const std::string& command) {
   TrainingRun run;
   run.data = a.data;
   run.data_options = dataset_options(a.skeleton_for);
-  run.split.validation = {a.validation.begin(), a.validation.end()};
-  run.split.test = {a.test.begin(), a.test.end()};
+  run.split = split_for(a.data, a.validation, a.test, a.split_given);
   const ModelKind& kind = *find_model_kind(a.kind);
   nlohmann::json given = nlohmann::json::object();
   for (const auto& [key, option] : a.field_option) {
@@ -264,6 +280,7 @@ struct EvalArgs {
   bool phase_from_control = true;
   std::string synthesis = "auto";
   std::string cmu = "../shared/mocap/cmu";  // its test subjects are evaluated, its training ones form the nn database
+  bool split_given = false;                  // --test-subjects on the command line
 };
 
 // Control → motion on the same clips: every pipeline whose files are in
@@ -274,7 +291,7 @@ std::string run_synthesis_eval(const EvalArgs& a, const EvalData& data) {
   paths.models = a.models;
   paths.data = a.cmu;
   paths.data_options = dataset_options(a.skeleton_for);
-  paths.split.test = {a.test.begin(), a.test.end()};
+  paths.split = split_for(a.cmu, kDefaultValidation, a.test, a.split_given);
   std::error_code ec;
   if (!std::filesystem::exists(paths.models / "footsteps.safetensors", ec)) {
     if (a.synthesis == "on") fail(Where{(paths.models / "footsteps.safetensors").string(), 0, "--synthesis"}, "no FootstepNet here");
@@ -342,8 +359,7 @@ void run_eval(const EvalArgs& a) {
       fail(Where{a.models, 0, "--models"}, "no autoencoder weights (.safetensors) in this folder");
   }
   DatasetOptions dopt = dataset_options(a.skeleton_for);
-  Split split;
-  split.test = {a.test.begin(), a.test.end()};
+  const Split split = split_for(a.cmu, kDefaultValidation, a.test, a.split_given);
   bool unseen = !a.data.empty();
   EvalData data = load_eval_data(unseen ? a.data : a.cmu, dopt, split, unseen);
   if (a.time_reverse) {
@@ -434,7 +450,10 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   t->add_option("MODEL", a->kind, kinds + "footsteps (FootstepNet) or mapper (ControlMapper for --autoencoder)")
       ->required()
       ->check(CLI::IsMember(trainable));
-  t->add_option("--data", a->data, "folder of clips (.amc/.bvh/.npz, recursive)")->default_val(a->data);
+  t->add_option("--data", a->data,
+                "folder of clips (.amc/.bvh/.npz, recursive), or a dataset description (.toml: several folders and their split, "
+                "docs/models.md)")
+      ->default_val(a->data);
   t->add_option("--out", a->out, "weights file (.safetensors is added); the CSV log goes beside it")->required();
   t->add_option("--checkpoint", a->checkpoint, "checkpoint file (default OUT.ckpt.safetensors)");
   t->add_flag("--resume", a->resume, "continue from the checkpoint");
@@ -453,8 +472,8 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   t->add_flag("--reversed-walks", a->reversed_walks,
               "footsteps and mapper: also train on every walk played backwards, as backward walking (docs/synthesis.md)");
   t->add_option("--skeleton-for", a->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")->default_str("35=09.asf");
-  t->add_option("--validation-subjects", a->validation, "subjects held out for early stopping")->default_str("13 49");
-  t->add_option("--test-subjects", a->test, "subjects never trained on (strider eval)")->default_str("09 35");
+  auto* validation = t->add_option("--validation-subjects", a->validation, "subjects held out for early stopping (a folder's)")->default_str("13 49");
+  auto* test = t->add_option("--test-subjects", a->test, "subjects never trained on (strider eval; a folder's)")->default_str("09 35");
   add_model_field_options(*t, *a);
   auto* steps = t->add_option_group("FootstepNet");
   steps->add_option("--hidden", a->hidden, "hidden channels")->default_val(a->hidden)->check(kPositive);
@@ -487,7 +506,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
   ev->add_option("--models", e->models, "folder of weights (.safetensors)")->default_val(e->models);
   ev->add_option("--weights", e->weights, "weights files to evaluate instead of --models");
   ev->add_option("-o,--out", e->out, "output folder for eval.md, eval.csv and the figures")->default_val(e->out);
-  ev->add_option("--test-subjects", e->test, "subjects of the test split")->default_str("09 35");
+  auto* eval_test = ev->add_option("--test-subjects", e->test, "subjects of the test split (of a --cmu folder)")->default_str("09 35");
   ev->add_option("--skeleton-for", e->skeleton_for, "SUBJECT=FILE.asf for AMC subjects without their own ASF")->default_str("35=09.asf");
   ev->add_option("--synthesis", e->synthesis,
                  "control → motion table: auto (when --models has the pipeline files), "
@@ -495,7 +514,7 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
       ->default_val(e->synthesis)
       ->check(CLI::IsMember({"auto", "on", "off", "only"}));
   ev->add_option("--cmu", e->cmu,
-                 "the split's folder: its test subjects are evaluated (without --data) and its "
+                 "the split's folder or dataset description (.toml): its test subjects are evaluated (without --data) and its "
                  "training subjects form the motion-matching database")
       ->default_val(e->cmu);
   ev->add_option("--extra-latent-sigma", e->latent_sigma, "ablation: more smoothing of the mapped latent (frames)")
@@ -522,7 +541,9 @@ std::function<bool()> add_model_commands(CLI::App& app, int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   std::string command = join_args(argc, argv);
-  return [a, t, e, ev, minfo, info_file, command]() {
+  return [a, t, e, ev, minfo, info_file, command, validation, test, eval_test]() {
+    a->split_given = validation->count() + test->count() > 0;
+    e->split_given = eval_test->count() > 0;
     if (*t)
       run_train(*a, command);
     else if (*ev)

@@ -25,13 +25,13 @@ std::string model_label(const ModelEval& m) {
 }
 
 const char* kCsvHeader =
-    "model,kind,mpjpe_cm,mae_cm,rmse_cm,mae_norm,rmse_norm,msd_cm2,mac_cm,accel_cm,skate_cm_s,skate_ratio,ms_per_window\n";
+    "model,kind,mpjpe_cm,mae_cm,rmse_cm,mae_norm,rmse_norm,msd_cm2,mac_cm,accel_cm,skate_cm_s,skate_ratio,skate_ratio_gmd,ms_per_window\n";
 
 std::string csv_row(const std::string& name, const std::string& kind, const MotionMetrics& m, double ms) {
   auto err = [&](double v) { return m.has_reference ? fmt(v, "%.5g") : std::string(); };
   return name + "," + kind + "," + err(m.mpjpe_cm) + "," + err(m.mae_cm) + "," + err(m.rmse_cm) + "," + err(m.mae_norm) + "," +
          err(m.rmse_norm) + "," + fmt(m.msd_cm2, "%.5g") + "," + err(m.mac_cm) + "," + fmt(m.accel_cm, "%.5g") + "," +
-         fmt(m.skate_cm_s, "%.5g") + "," + fmt(m.skate_ratio, "%.5g") + "," + (ms > 0 ? fmt(ms, "%.3f") : "") + "\n";
+         fmt(m.skate_cm_s, "%.5g") + "," + fmt(m.skate_ratio, "%.5g") + "," + fmt(m.skate_ratio_gmd, "%.5g") + "," + (ms > 0 ? fmt(ms, "%.3f") : "") + "\n";
 }
 
 std::vector<float> transpose_errors(const MatrixF& e) {  // (T × 21) → rows = joints
@@ -72,13 +72,13 @@ std::string metrics_markdown(const EvalData& data, const std::vector<ModelEval>&
   MotionMetrics truth = reference_metrics(data.windows);
   std::string md = "Reconstruction of " + std::to_string(data.windows.count()) + " windows of 240 frames (" +
                    std::to_string(data.clips.size()) + " clips read; " + data.description + ").\n\n";
-  md += "| model | MPJPE cm | MAE cm | RMSE cm | MAE norm | RMSE norm | MSD cm² | MAC cm/f² | accel cm/f² | skate cm/s | skate ratio |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md += "| model | MPJPE cm | MAE cm | RMSE cm | MAE norm | RMSE norm | MSD cm² | MAC cm/f² | accel cm/f² | skate cm/s | skate ratio | GMD skate ratio |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto row = [&](const std::string& label, const MotionMetrics& m) {
     auto err = [&](double v) { return m.has_reference ? fmt(v) : std::string("–"); };
     md += "| " + label + " | " + err(m.mpjpe_cm) + " | " + err(m.mae_cm) + " | " + err(m.rmse_cm) + " | " + err(m.mae_norm) + " | " +
           err(m.rmse_norm) + " | " + fmt(m.msd_cm2) + " | " + err(m.mac_cm) + " | " + fmt(m.accel_cm) + " | " + fmt(m.skate_cm_s, "%.2f") +
-          " | " + fmt(m.skate_ratio) + " |\n";
+          " | " + fmt(m.skate_ratio) + " | " + fmt(m.skate_ratio_gmd) + " |\n";
   };
   row("ground truth", truth);
   for (auto& m : models) row(model_label(m), m.metrics);

@@ -28,6 +28,7 @@ const std::vector<Column>& columns() {
       {"jerk_cm", "jerk cm/f³", false, [](const ClipMetrics& m) { return m.jerk_cm; }},
       {"skate_cm_s", "skate cm/s", false, [](const ClipMetrics& m) { return m.motion.skate_cm_s; }},
       {"skate_ratio", "skate ratio", false, [](const ClipMetrics& m) { return m.motion.skate_ratio; }},
+      {"skate_ratio_gmd", "GMD skate ratio", false, [](const ClipMetrics& m) { return m.motion.skate_ratio_gmd; }},
       {"feet_down", "feet down", false, [](const ClipMetrics& m) { return m.motion.feet_down; }},
       {"penetration_cm", "penetration cm", false, [](const ClipMetrics& m) { return m.penetration_cm; }},
       {"float_cm", "float cm", false, [](const ClipMetrics& m) { return m.float_cm; }},

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/text.h"
+#include "shot/content_report.h"
 #include "synth/footstep_net.h"
 
 namespace strider {
@@ -19,12 +20,12 @@ std::string fmt(double v, const char* f = "%.3f") { return format_number(v, f); 
 // The metric columns both CSVs share, and their values; ground truth leaves
 // the error columns empty (they are zero by definition).
 constexpr const char* kMetricColumns =
-    "mpjpe_cm,msd_cm2,mac_cm,accel_cm,skate_cm_s,skate_ratio,feet_down,sideways_rmse_cm_s,forward_rmse_cm_s,"
+    "mpjpe_cm,msd_cm2,mac_cm,accel_cm,skate_cm_s,skate_ratio,skate_ratio_gmd,feet_down,sideways_rmse_cm_s,forward_rmse_cm_s,"
     "turn_rmse_deg_s";
 std::string metric_fields(const MotionMetrics& m, const ControlFollowing& c, bool reference) {
   auto v = [&](double x) { return reference ? std::string("") : fmt(x, "%.6g"); };
   return v(m.mpjpe_cm) + "," + fmt(m.msd_cm2, "%.6g") + "," + v(m.mac_cm) + "," + fmt(m.accel_cm, "%.6g") + "," +
-         fmt(m.skate_cm_s, "%.6g") + "," + fmt(m.skate_ratio, "%.6g") + "," + fmt(m.feet_down, "%.6g") + "," + v(c.sideways_cm_s) + "," + v(c.forward_cm_s) +
+         fmt(m.skate_cm_s, "%.6g") + "," + fmt(m.skate_ratio, "%.6g") + "," + fmt(m.skate_ratio_gmd, "%.6g") + "," + fmt(m.feet_down, "%.6g") + "," + v(c.sideways_cm_s) + "," + v(c.forward_cm_s) +
          "," + v(c.turn_deg_s);
 }
 
@@ -39,15 +40,15 @@ std::string synthesis_markdown(const std::vector<DatasetClip>& clips, const Synt
   std::string md = "Control → motion on " + std::to_string(clips.size()) + " held-out clips (" + std::to_string(frames) +
                    " frames, " + fmt(frames / 60.0, "%.0f") +
                    " s): each clip's own control replayed through each synthesizer, scored against the clip.\n\n";
-  md += "| synthesizer | MPJPE cm | MSD cm² | MAC cm/f² | accel cm/f² | skate cm/s | skate ratio | feet down | sideways "
+  md += "| synthesizer | MPJPE cm | MSD cm² | MAC cm/f² | accel cm/f² | skate cm/s | skate ratio | GMD skate ratio | feet down | sideways "
         "RMSE cm/s | forward RMSE cm/s | turn RMSE deg/s | seam accel ratio | seam MSD ratio | ms per 10 s |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto row = [&](const SynthesisEval& e, bool reference) {
     auto err = [&](double v, const char* f = "%.2f") { return reference ? std::string("–") : fmt(v, f); };
     auto seam = [&](double v) { return e.has_seams && v > 0 ? fmt(v) : std::string("–"); };
     md += "| " + e.label + " | " + err(e.motion.mpjpe_cm) + " | " + fmt(e.motion.msd_cm2) + " | " + err(e.motion.mac_cm, "%.3f") +
           " | " + fmt(e.motion.accel_cm) + " | " + fmt(e.motion.skate_cm_s, "%.2f") + " | " + fmt(e.motion.skate_ratio) + " | " +
-          fmt(e.motion.feet_down) + " | " + err(e.control.sideways_cm_s, "%.1f") + " | " + err(e.control.forward_cm_s, "%.1f") + " | " +
+          fmt(e.motion.skate_ratio_gmd) + " | " + fmt(e.motion.feet_down) + " | " + err(e.control.sideways_cm_s, "%.1f") + " | " + err(e.control.forward_cm_s, "%.1f") + " | " +
           err(e.control.turn_deg_s, "%.1f") + " | " + seam(e.seams.accel) + " | " + seam(e.seams.msd) + " | " +
           err(e.ms_per_10s, "%.1f") + " |\n";
   };
@@ -58,7 +59,7 @@ std::string synthesis_markdown(const std::vector<DatasetClip>& clips, const Synt
         "frames where two decoder windows mix, divided by the same frames synthesized with the window grid shifted by "
         "half a hop (where they lie inside windows), both ways round, in one long synthesis from all the clips' "
         "controls in a row; 1 means no seam shows. Feet down is the share of heel and toe frames below 5 cm, where skating is measured: feet that hover "
-        "escape the skate ratio, and a share far below ground truth's shows it. Control RMSE re-derives the root from the synthesized joints "
+        "escape the skate ratio, and a share far below ground truth's shows it. The GMD skate ratio is the figure GMD, OmniControl and MotionLCM publish (toes only, 20 fps, a 5-pair mean, over all frames; docs/models.md, Two skate ratios). Control RMSE re-derives the root from the synthesized joints "
         "(hips projection and smoothed facing, as for mocap); ground truth's is zero by construction. Foot locking "
         "moves only the legs, so it leaves the control columns as they are.\n";
   return md;
@@ -95,9 +96,10 @@ std::string worst_clips_markdown(const std::vector<SynthesisEval>& evals, int co
 }
 
 std::string synthesis_clips_csv(const SynthesisEval& truth, const std::vector<SynthesisEval>& evals) {
-  std::string csv = "clip,synthesizer," + std::string(kMetricColumns) + "\n";
+  std::string csv = "clip,content,synthesizer," + std::string(kMetricColumns) + "\n";
   auto rows = [&](const SynthesisEval& e, bool reference) {
-    for (auto& c : e.per_clip) csv += csv_field(c.clip) + "," + e.name + "," + metric_fields(c.motion, c.control, reference) + "\n";
+    for (auto& c : e.per_clip)
+      csv += csv_field(c.clip) + "," + c.content + "," + e.name + "," + metric_fields(c.motion, c.control, reference) + "\n";
   };
   rows(truth, true);
   for (auto& e : evals) rows(e, false);
@@ -109,11 +111,16 @@ SynthesisReport write_synthesis_report(const std::vector<DatasetClip>& clips, co
                                        int figure_clip) {
   ensure_directory(out_dir);
   SynthesisReport r;
-  r.markdown = synthesis_markdown(clips, truth, evals);
+  const ContentTables by_content = content_tables(clips, truth, evals);
+  r.markdown = synthesis_markdown(clips, truth, evals) + by_content.markdown;
   write_file_atomic(out_dir / "synthesis.md", r.markdown);
   write_file_atomic(out_dir / "synthesis.csv", synthesis_csv(truth, evals));
   write_file_atomic(out_dir / "synthesis_clips.csv", synthesis_clips_csv(truth, evals));
   r.files = {out_dir / "synthesis.md", out_dir / "synthesis.csv", out_dir / "synthesis_clips.csv"};
+  if (!by_content.csv.empty()) {
+    write_file_atomic(out_dir / "synthesis_content.csv", by_content.csv);
+    r.files.push_back(out_dir / "synthesis_content.csv");
+  }
   if (clips.empty() || evals.empty()) return r;
   int c = figure_clip;
   if (c < 0) {

@@ -8,6 +8,7 @@
 #include "core/log.h"
 #include "core/parallel.h"
 #include "motion/load.h"
+#include "synth/dataset_sources.h"
 
 namespace strider {
 
@@ -22,7 +23,9 @@ std::string Split::role(const std::string& subject) const {
   return "train";
 }
 
-std::vector<DatasetClip> load_clips(const std::filesystem::path& dir, const DatasetOptions& options) {
+namespace {
+
+std::vector<DatasetClip> load_folder(const std::filesystem::path& dir, const DatasetOptions& options) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) fail(Where{dir.string()}, "expected a folder of motion clips");
   std::vector<std::filesystem::path> paths;
@@ -85,6 +88,30 @@ std::vector<DatasetClip> load_clips(const std::filesystem::path& dir, const Data
   }
   progress.finish();
   if (clips.empty()) fail(Where{dir.string()}, "none of the " + std::to_string(paths.size()) + " clips could be read");
+  return clips;
+}
+
+}  // namespace
+
+std::vector<DatasetClip> load_clips(const std::filesystem::path& data, const DatasetOptions& options) {
+  if (!is_dataset_description(data)) return load_folder(data, options);
+  const DatasetDescription d = read_dataset_description(data);
+  std::vector<DatasetClip> clips;
+  for (const DataSource& src : d.sources) {
+    DatasetOptions o = options;
+    for (const auto& [subject, asf] : src.skeleton_for) o.skeleton_for_subject[subject] = asf;
+    log_info("source " + src.name + ": " + src.folder.string());
+    for (DatasetClip& c : load_folder(src.folder, o)) {
+      const std::string group = name_field(c.path, src.group_field);
+      if (group.empty())
+        fail(Where{c.path.string()}, "its name has no field " + std::to_string(src.group_field) + " (group_field of source '" + src.name +
+                                         "', " + data.string() + ":" + std::to_string(src.line) + ")");
+      c.source = src.name;
+      c.subject = src.name + ":" + group;
+      if (src.content_field >= 0) c.content = name_field(c.path, src.content_field);
+      clips.push_back(std::move(c));
+    }
+  }
   return clips;
 }
 

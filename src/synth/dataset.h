@@ -18,9 +18,10 @@ namespace strider {
 using MatrixF = nn::Matrix<float>;
 
 struct DatasetClip {
-  std::string name, subject;  // "16_15", "16"
+  std::string name, subject;  // "16_15", "16"; from a dataset description "cmu:16" (synth/dataset_sources.h)
   std::filesystem::path path;
   Features features;
+  std::string source, content;  // a description's source name and the clip's content ("walk-left"); else empty
 };
 
 struct DatasetOptions {
@@ -39,8 +40,9 @@ struct DatasetOptions {
 // a name without '_' is its own subject.
 std::string subject_of(const std::filesystem::path& path);
 
-// Every .amc / .bvh / motion .npz under `dir` (recursively), sorted by path.
-std::vector<DatasetClip> load_clips(const std::filesystem::path& dir, const DatasetOptions& options = {});
+// Every .amc / .bvh / motion .npz under `data` (recursively), sorted by
+// path; or, for a dataset description (.toml), every source's clips in turn.
+std::vector<DatasetClip> load_clips(const std::filesystem::path& data, const DatasetOptions& options = {});
 
 // Subjects per split. The default, for ../shared/mocap/cmu: test 09 and 35
 // (runs and walks), validation 13 and 49 (jumps, hops, leaps); everything

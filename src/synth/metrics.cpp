@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "core/math.h"
 #include "motion/features.h"
 
 namespace strider {
 
 namespace {
 
-constexpr double kCm = 100.0;
 constexpr double kFootHeight = 0.05, kSkateSpeed = 0.5, kFps = 60.0;
 // Skating is measured between frames 1/20 s apart: GMD and OmniControl score
 // it on HumanML3D at 20 fps, and at 60 fps marker jitter alone triples the
@@ -18,6 +18,7 @@ constexpr int kSkateStep = 3;
 struct Smoothness {
   double msd = 0, accel = 0, skate_speed = 0;
   long frames = 0, accel_frames = 0, skate_pairs = 0, skating = 0, foot_frames = 0, feet_down = 0;
+  GmdSkating gmd;
 };
 
 void add_smoothness(const std::vector<Vec3>& p, int length, Smoothness& s) {
@@ -48,6 +49,9 @@ void add_smoothness(const std::vector<Vec3>& p, int length, Smoothness& s) {
       s.skating += speed > kSkateSpeed;
       ++s.skate_pairs;
     }
+  GmdSkating g = gmd_skating(p, length);
+  s.gmd.skating += g.skating;
+  s.gmd.pairs += g.pairs;
 }
 
 void finish_smoothness(const Smoothness& s, MotionMetrics& m) {
@@ -56,9 +60,38 @@ void finish_smoothness(const Smoothness& s, MotionMetrics& m) {
   m.skate_cm_s = s.skate_pairs ? s.skate_speed / double(s.skate_pairs) : 0;
   m.skate_ratio = s.skate_pairs ? double(s.skating) / double(s.skate_pairs) : 0;
   m.feet_down = s.foot_frames ? double(s.feet_down) / double(s.foot_frames) : 0;
+  m.skate_ratio_gmd = s.gmd.pairs ? double(s.gmd.skating) / double(s.gmd.pairs) : 0;
 }
 
 }  // namespace
+
+GmdSkating gmd_skating(const std::vector<Vec3>& p, int length) {
+  // Every third frame of 60 fps is their 20 fps; speeds are per 1/20 s pair.
+  const int n = length > 0 ? (length - 1) / kSkateStep + 1 : 0;
+  GmdSkating out;
+  if (n < 2) return out;
+  const int pairs = n - 1;
+  std::vector<char> skating(size_t(pairs), 0);
+  for (int j : {kLToe, kRToe}) {
+    std::vector<double> speed(static_cast<size_t>(pairs));
+    for (int i = 0; i < pairs; ++i) {
+      const Vec3& a = p[size_t(i * kSkateStep) * kJoints + j];
+      const Vec3& b = p[size_t((i + 1) * kSkateStep) * kJoints + j];
+      speed[size_t(i)] = std::hypot(b.x - a.x, b.z - a.z) * (kFps / kSkateStep);
+    }
+    for (int i = 0; i < pairs; ++i) {
+      double sum = 0;
+      for (int k = i - 2; k <= i + 2; ++k)
+        if (k >= 0 && k < pairs) sum += speed[size_t(k)];
+      const bool contact = p[size_t(i * kSkateStep) * kJoints + j].y < kFootHeight &&
+                           p[size_t((i + 1) * kSkateStep) * kJoints + j].y < kFootHeight;
+      if (contact && speed[size_t(i)] > kSkateSpeed && sum / 5 > kSkateSpeed) skating[size_t(i)] = 1;
+    }
+  }
+  out.pairs = pairs;
+  for (char c : skating) out.skating += c;
+  return out;
+}
 
 std::vector<Vec3> window_world_joints(const MatrixF& window) {
   Features f;

@@ -4,13 +4,15 @@
 #include <cmath>
 
 #include "core/log.h"
+#include "core/math.h"
 #include "motion/features.h"
 #include "synth/footstep_net.h"
+#include "synth/motion_content.h"
 
 namespace strider {
 
 namespace {
-constexpr double kFps = 60, kCm = 100, kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kFps = 60, kDeg = 180.0 / kPi;
 
 }  // namespace
 
@@ -105,7 +107,7 @@ SynthesisEval evaluate_truth(const std::vector<DatasetClip>& truth) {
   }
   e.motion = reference_metrics(whole_clip_windows(fs, length));
   for (size_t i = 0; i < truth.size(); ++i)
-    e.per_clip.push_back({truth[i].name, reference_metrics(whole_clip_windows({fs[i]}, fs[i].frames())), {}});
+    e.per_clip.push_back({truth[i].name, reference_metrics(whole_clip_windows({fs[i]}, fs[i].frames())), {}, content_group(truth[i])});
   e.clips = fs;
   return e;
 }
@@ -179,7 +181,7 @@ SynthesisEval score(const Synthesizer& synth, const SynthesisOptions& o, bool lo
     e.per_clip.push_back({c.name,
                           motion_metrics(whole_clip_windows({c.features}, c.features.frames()),
                                          whole_clip_windows({f}, c.features.frames()).data, norm),
-                          cf});
+                          cf, content_group(c)});
     // Frame-weighted mean square over clips.
     const int n = c.features.frames();
     following[0] += cf.sideways_cm_s * cf.sideways_cm_s * n;
@@ -206,6 +208,36 @@ SynthesisEval score(const Synthesizer& synth, const SynthesisOptions& o, bool lo
 }
 
 }  // namespace
+
+SynthesisEval subset_of(const SynthesisEval& e, const std::vector<DatasetClip>& truth, const std::vector<int>& which,
+                        const Normalization& norm) {
+  SynthesisEval out;
+  out.name = e.name;
+  out.label = e.label;
+  std::vector<Features> truth_fs, made;
+  int length = 0;
+  long frames = 0;
+  double following[3] = {0, 0, 0};
+  for (int i : which) {
+    const Features& t = truth[size_t(i)].features;
+    truth_fs.push_back(t);
+    made.push_back(e.clips[size_t(i)]);
+    out.per_clip.push_back(e.per_clip[size_t(i)]);
+    const ControlFollowing& cf = e.per_clip[size_t(i)].control;
+    const int n = t.frames();
+    following[0] += cf.sideways_cm_s * cf.sideways_cm_s * n;
+    following[1] += cf.forward_cm_s * cf.forward_cm_s * n;
+    following[2] += cf.turn_deg_s * cf.turn_deg_s * n;
+    frames += n;
+    length = std::max(length, n);
+  }
+  if (which.empty()) return out;
+  const WindowSet windows = whole_clip_windows(truth_fs, length);
+  out.motion = e.name == "truth" ? reference_metrics(windows) : motion_metrics(windows, whole_clip_windows(made, length).data, norm);
+  out.control = {std::sqrt(following[0] / frames), std::sqrt(following[1] / frames), std::sqrt(following[2] / frames)};
+  out.clips = std::move(made);
+  return out;
+}
 
 SynthesisEval evaluate_synthesizer(const Synthesizer& synth, const std::vector<DatasetClip>& truth, const Normalization& norm,
                                    const SynthesisOptions& o) {

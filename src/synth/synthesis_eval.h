@@ -54,6 +54,7 @@ struct ClipScore {
   std::string clip;
   MotionMetrics motion;
   ControlFollowing control;
+  std::string content;  // its kind of motion (synth/motion_content.h)
 };
 
 struct SynthesisEval {
@@ -82,6 +83,13 @@ std::pair<SynthesisEval, SynthesisEval> evaluate_synthesizer_and_locked(const Sy
 // Ground truth's own smoothness and skating (control errors are zero by
 // construction, and it has no seams).
 SynthesisEval evaluate_truth(const std::vector<DatasetClip>& truth);
+
+// The rows of `e` over some of its clips (`which`, indices into `truth` and
+// e.per_clip): the motion metrics re-scored on those clips' stored
+// syntheses, the control RMSE pooled over their frames, no seams or time.
+// Ground truth's row (e.name "truth") gets its own smoothness and skating.
+SynthesisEval subset_of(const SynthesisEval& e, const std::vector<DatasetClip>& truth, const std::vector<int>& which,
+                        const Normalization& norm);
 
 // One window per clip (length = the longest clip, shorter ones padded):
 // how whole clips go through the window-based motion metrics.

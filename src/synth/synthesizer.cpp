@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "motion/foot_lock.h"
+#include "synth/dataset_sources.h"
 #include "synth/model_registry.h"
 #include "synth/training_run.h"
 
@@ -34,7 +35,9 @@ Synthesizer::Synthesizer(const std::string& kind, const SynthesizerPaths& paths)
   if (kind == "nn") {
     footsteps_ = load_footstep_net(steps);
     std::vector<DatasetClip> clips = load_clips(paths.data, paths.data_options);
-    std::vector<int> train = clips_with_role(clips, paths.split, "train");
+    // A dataset description names its own split; a folder takes the caller's.
+    const Split split = is_dataset_description(paths.data) ? split_of(read_dataset_description(paths.data)) : paths.split;
+    std::vector<int> train = clips_with_role(clips, split, "train");
     if (train.empty()) fail(Where{paths.data.string(), 0, "synthesizer.data"}, "no training clips for the motion-matching database");
     matcher_ = std::make_unique<MotionMatcher>(clips, train);
     log_info("motion matching over " + std::to_string(matcher_->frames()) + " frames (" + std::to_string(train.size()) +

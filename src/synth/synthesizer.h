@@ -22,7 +22,7 @@ namespace strider {
 struct SynthesizerPaths {
   std::filesystem::path models = "models", data = "../shared/mocap/cmu";
   DatasetOptions data_options;  // for "nn"
-  Split split;                  // "nn" searches the "train" subjects
+  Split split;                  // "nn" searches the "train" subjects (a dataset description as `data` brings its own)
 };
 
 // Every synthesizer kind: the registry's model kinds in its order, then "nn".

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/parallel.h"
+#include "synth/dataset_sources.h"
 #include "synth/model_file.h"
 
 namespace strider {
@@ -23,7 +24,7 @@ nlohmann::json describe_split(const std::vector<DatasetClip>& clips, const Split
     std::vector<std::string> paths;
     for (int i : clips_with_role(clips, split, role)) {
       people.insert(clips[size_t(i)].subject);
-      paths.push_back(std::filesystem::path(clips[size_t(i)].path).lexically_relative(data).generic_string());
+      paths.push_back(std::filesystem::path(clips[size_t(i)].path).lexically_relative(dataset_root(data)).generic_string());
     }
     counts[role] = paths.size();
     subjects[role] = std::vector<std::string>(people.begin(), people.end());

@@ -218,7 +218,14 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   EXPECT_TRUE(std::filesystem::exists(dir / "synthesis_control.png"));
   // One row per clip and synthesizer, ground truth included.
   std::string clips = read_file(dir / "synthesis_clips.csv");
-  EXPECT_EQ(clips.rfind("clip,synthesizer,mpjpe_cm,", 0), 0u);
+  EXPECT_EQ(clips.rfind("clip,content,synthesizer,mpjpe_cm,", 0), 0u);
+  // The same syntheses by kind of motion: subject 09's runs are a group with
+  // ground truth and every synthesizer (docs/synthesis.md "By kind of motion").
+  const std::string content = read_file(dir / "synthesis_content.csv");
+  EXPECT_EQ(content.rfind("content,clips,sources,synthesizer,mpjpe_cm,skate_ratio,skate_ratio_gmd,", 0), 0u) << content;
+  EXPECT_NE(content.find("\nrun,"), std::string::npos) << content;
+  for (const std::string& kind : kinds) EXPECT_NE(content.find("," + kind + ","), std::string::npos) << kind << "\n" << content;
+  EXPECT_NE(read_file(dir / "synthesis.md").find("| **run** ("), std::string::npos);
   long rows = std::count(clips.begin(), clips.end(), '\n') - 1;
   EXPECT_EQ(rows % (per_clip + 1), 0) << "ground truth and the synthesizers' rows per clip\n" << clips;
   const long clips_evaluated = test::kSanitized ? 3 : 10;  // 12 test clips (3 of subject 09), less any under 60 frames

@@ -93,3 +93,42 @@ TEST(Metrics, PaddingOfShortClipsIsLeftOut) {
   p.bottomRows(140).array() += 1.0f;  // garbage in the padding does not count
   EXPECT_NEAR(motion_metrics(padded, p, unit_norm()).mpjpe_cm, 0, 1e-9);
 }
+
+// GMD's calculate_skating_ratio on a clip built by hand: 61 frames at 60 fps
+// are 21 at 20 fps, 20 pairs. The left toe slides at 0.6 m/s over pairs 0-9
+// and then stands; the right over pairs 4-15, lifted to 6 cm at 20 fps frame
+// 11. A pair skates when its own speed and the 5-pair mean (zeros past the
+// ends) both exceed 0.5 m/s: the left's mean is 0.36, 0.48 over pairs 0, 1
+// and 8, 9, so it skates over 2-7; the right over 6-13 less 10 and 11 (not in
+// contact). Either toe: pairs 2-9, 12, 13, ten of twenty. Frames between the
+// 20 fps ones jitter and must not count.
+TEST(Metrics, GmdSkateRatioOfAHandBuiltClip) {
+  const int frames = 61;
+  std::vector<Vec3> world(size_t(frames) * kJoints, Vec3(0.0, 1.0, 0.0));
+  auto toe_x = [](int pair20, int first, int last) {  // x after pair20 pairs, sliding 0.6 m/s over [first, last]
+    double x = 0;
+    for (int i = 0; i < pair20; ++i) x += (i >= first && i <= last) ? 0.6 / 20 : 0.0;
+    return x;
+  };
+  for (int f = 0; f < frames; ++f) {
+    Vec3& l = world[size_t(f) * kJoints + kLToe];
+    Vec3& r = world[size_t(f) * kJoints + kRToe];
+    if (f % 3) {
+      l = Vec3(5.0 * (f % 2), 0.0, 0.0), r = Vec3(0.0, 0.0, -3.0 * (f % 2));  // between 20 fps frames
+      continue;
+    }
+    const int i = f / 3;
+    l = Vec3(toe_x(i, 0, 9), 0.01, 0.0);
+    r = Vec3(0.0, i == 11 ? 0.06 : 0.02, toe_x(i, 4, 15));
+  }
+  GmdSkating g = gmd_skating(world, frames);
+  EXPECT_EQ(g.pairs, 20);
+  EXPECT_EQ(g.skating, 10);
+  EXPECT_DOUBLE_EQ(smoothness_metrics(world, frames).skate_ratio_gmd, 0.5);
+  // Ankles and heels are not the figure's joints: sliding them changes nothing.
+  for (int f = 0; f < frames; ++f) world[size_t(f) * kJoints + kLAnkle] = Vec3(f * 0.05, 0.01, 0.0);
+  EXPECT_EQ(gmd_skating(world, frames).skating, 10);
+  // Below two 20 fps frames there is no pair to score.
+  EXPECT_EQ(gmd_skating(world, 3).pairs, 0);
+  EXPECT_EQ(gmd_skating(world, 4).pairs, 1);
+}
