@@ -31,20 +31,20 @@ std::function<bool()> add_control_command(CLI::App& app) {
     ReplayLoader replay = [](const std::filesystem::path& clip, int) { return replay_control(clip); };
     ControlScriptInfo info;
     ControlSignal s = read_control_script(a->script, replay, &info);
-    std::printf("%s: %d part%s; %s\n", a->script.c_str(), info.parts, info.parts == 1 ? "" : "s", control_summary(s).c_str());
-    std::fflush(stdout);
+    // The model's range first: a broken model file fails before anything is printed.
+    std::vector<std::string> warnings;
+    std::string why;
     std::error_code ec;
     if (!a->models.empty() && std::filesystem::exists(a->models, ec)) {
       DatasetOptions d;
       d.skeleton_for_subject["35"] = "09.asf";
       ControlRange range;
-      std::string why;
-      if (trained_control_range(a->models, d, range, why, cache_directory())) {
-        for (const std::string& w : range_warnings(s, range, a->script, a->models)) log_warn(w);
-      } else {
-        log_info("trained control range unknown: " + why);
-      }
+      if (trained_control_range(a->models, d, range, why, cache_directory())) warnings = range_warnings(s, range, a->script, a->models);
     }
+    std::printf("%s: %d part%s; %s\n", a->script.c_str(), info.parts, info.parts == 1 ? "" : "s", control_summary(s).c_str());
+    std::fflush(stdout);
+    for (const std::string& w : warnings) log_warn(w);
+    if (!why.empty()) log_info("trained control range unknown: " + why);
     if (!a->plot.empty()) {
       write_picture(a->plot, control_plot(s, std::filesystem::path(a->script).filename().string()));
       log_info("wrote " + a->plot);

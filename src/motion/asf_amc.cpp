@@ -142,7 +142,8 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
     if (section == ":units") {
       if (key == "length" && t.size() >= 2) {
         asf.length_unit = parse_double(t[1], in.where("units length"));
-        if (asf.length_unit <= 0) fail(in.where("units length"), "must be positive");
+        if (!(asf.length_unit >= 1e-4 && asf.length_unit <= 1e4))
+          fail(in.where("units length"), "expected a scale in [1e-4, 1e4] (CMU: 0.45), found " + format_number(asf.length_unit, "%g"));
       } else if (key == "angle" && t.size() >= 2) {
         std::string a = to_lower(t[1]);
         if (a != "deg" && a != "rad") fail(in.where("units angle"), "expected deg or rad, found '" + a + "'");
@@ -212,6 +213,14 @@ AsfSkeleton read_asf(const std::filesystem::path& path) {
     if (!progress) break;
   }
   if (asf.bones.size() != bones.size()) fail({asf.file, 0, ":hierarchy"}, "some bones are not connected to the root");
+  // In metres, no bone of a human body is longer than 2 m (a femur is about
+  // half a metre); longer ones come from a wrong ":units length" or a broken
+  // file, and would make a body of absurd size without an error.
+  for (const AsfBone& b : asf.bones)
+    if (b.length * asf.metres_per_unit() > 2.0)
+      fail({asf.file, 0, "bone " + b.name + ".length"},
+           "is " + format_number(b.length * asf.metres_per_unit(), "%g") + " m with \":units length " + format_number(asf.length_unit, "%g") +
+               "\" (0.0254 / length metres per unit); expected a human bone of at most 2 m");
   return asf;
 }
 

@@ -185,8 +185,9 @@ BatchReport run_batch(const std::filesystem::path& manifest, const BatchOptions&
   progress.finish();
   report.index = write_batch_index(report.out_root);
   if (!failures.empty()) {
-    std::string msg = std::to_string(failures.size()) + " of " + std::to_string(in_shard) + " shots failed:";
-    for (auto& f : failures) msg += "\n  " + f;
+    // One line, as every error strider prints: each failure was also logged on its own line as it happened.
+    std::string msg = std::to_string(failures.size()) + " of " + std::to_string(in_shard) + " shots failed: ";
+    for (size_t i = 0; i < failures.size(); ++i) msg += (i ? "; " : "") + failures[i];
     fail(msg);
   }
   return report;

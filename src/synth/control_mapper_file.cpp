@@ -38,6 +38,8 @@ MapperFile load_control_mapper(const std::filesystem::path& path) {
       fail(Where{ctx, 0, "config.hidden"}, "expected widths in [1, 16384]");
     mc.hidden.push_back(h.get<int>());
   }
+  if (c.contains("relu_output") && !c["relu_output"].is_boolean()) fail(Where{ctx, 0, "config.relu_output"}, "expected true or false");
+  if (c.contains("latent_sigma") && !c["latent_sigma"].is_number()) fail(Where{ctx, 0, "config.latent_sigma"}, "expected a number of frames");
   mc.relu_output = c.value("relu_output", false);
   mc.latent_sigma = c.value("latent_sigma", 0.0);
   if (!(mc.latent_sigma >= 0 && mc.latent_sigma < 100)) fail(Where{ctx, 0, "config.latent_sigma"}, "expected frames in [0, 100)");

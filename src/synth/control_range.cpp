@@ -5,11 +5,13 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/error.h"
 #include "core/files.h"
 #include "core/hash.h"
 #include "core/log.h"
 #include "core/safetensors.h"
 #include "motion/replay_control.h"
+#include "synth/dataset_sources.h"
 
 namespace strider {
 namespace {
@@ -73,12 +75,22 @@ std::filesystem::path control_range_cache_file(const std::filesystem::path& cach
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   add("executable " + exe.string() + " " + size_and_time(exe));
   add("data " + fs::weakly_canonical(data, ec).string());
-  std::vector<std::string> files;
-  for (auto it = fs::recursive_directory_iterator(data, fs::directory_options::skip_permission_denied, ec);
-       !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-    if (it->is_regular_file(ec)) files.push_back(it->path().lexically_relative(data).string() + " " + size_and_time(it->path()));
-  std::sort(files.begin(), files.end());
-  for (const std::string& f : files) add("file " + f);
+  // A description's own text and every source folder's files are the inputs.
+  std::vector<fs::path> folders{data};
+  if (is_dataset_description(data)) {
+    add("description " + read_file(data));
+    folders.clear();
+    for (const DataSource& s : read_dataset_description(data).sources) folders.push_back(s.folder);
+  }
+  for (const fs::path& folder : folders) {
+    if (folders.front() != data) add("folder " + fs::weakly_canonical(folder, ec).string());
+    std::vector<std::string> files;
+    for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+      if (it->is_regular_file(ec)) files.push_back(it->path().lexically_relative(folder).string() + " " + size_and_time(it->path()));
+    std::sort(files.begin(), files.end());
+    for (const std::string& f : files) add("file " + f);
+  }
   for (const std::string& s : train) add("train " + s);
   for (const auto& [subject, asf] : options.skeleton_for_subject) add("skeleton " + subject + " " + asf);
   add(options.read_clip ? "reader: the caller's" : "reader: motion/load.h");
@@ -115,13 +127,21 @@ bool trained_control_range(const std::filesystem::path& weights, const DatasetOp
     why = weights.string() + " has unreadable training info";
     return false;
   }
-  if (!info.contains("data") || !info.contains("subjects") || !info["subjects"].contains("train")) {
+  // Older files record no training data (no range, no warning); a header
+  // that records it in the wrong form is a broken file, named with its key.
+  if (!info.is_object() || !info.contains("data") || !info.contains("subjects") || !info["subjects"].is_object() ||
+      !info["subjects"].contains("train")) {
     why = weights.string() + " records no training data";
     return false;
   }
+  if (!info["data"].is_string()) fail(Where{weights.string(), 0, "__metadata__.info.data"}, "expected the training data's path (a string)");
+  const nlohmann::json& listed = info["subjects"]["train"];
+  if (!listed.is_array()) fail(Where{weights.string(), 0, "__metadata__.info.subjects.train"}, "expected an array of subject names");
+  for (const auto& s : listed)
+    if (!s.is_string()) fail(Where{weights.string(), 0, "__metadata__.info.subjects.train"}, "expected subject names (strings), found " + s.dump());
   std::filesystem::path data = info["data"].get<std::string>();
   std::error_code ec;
-  if (!std::filesystem::is_directory(data, ec)) {
+  if (is_dataset_description(data) ? !std::filesystem::is_regular_file(data, ec) : !std::filesystem::is_directory(data, ec)) {
     why = "its training data " + data.string() + " is not here";
     return false;
   }

@@ -53,8 +53,12 @@ TEST(CliRender, BatchShardsAndGolden) {
   EXPECT_NE(out.find("m.toml"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "renders"));
   EXPECT_EQ(test::run_strider("batch -q " + manifest.string() + " -o " + (dir / "all").string(), &out), 2);
-  EXPECT_NE(out.find("1 of 3 shots failed"), std::string::npos) << out;
+  EXPECT_NE(out.find("1 of 3 shots failed: "), std::string::npos) << out;
   EXPECT_NE(out.find("m.toml"), std::string::npos) << out;
+  // The summary is one line, its failures named on it (not an escaped "\n").
+  const std::string summary = out.substr(out.find("1 of 3 shots failed"));
+  EXPECT_NE(summary.substr(0, summary.find('\n')).find("m.toml"), std::string::npos) << out;
+  EXPECT_EQ(out.find("\\n"), std::string::npos) << out;
   EXPECT_TRUE(std::filesystem::exists(dir / "all" / "a" / "shot.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "all" / "b" / "shot.json"));
   manifest = dir.write("m.toml", "out = \"renders\"\n[[shot]]\nglob = \"[ab].toml\"\n");

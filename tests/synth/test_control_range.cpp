@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "core/files.h"
 #include "core/safetensors.h"
 #include "motion/features.h"
@@ -99,4 +100,51 @@ TEST(ControlRange, ADamagedOrUnwritableCacheIsPassedOver) {
   // A cache "folder" that is a file: nothing can be written under it, and the range still comes.
   const std::filesystem::path blocked = t.dir.write("not-a-folder", "x");
   expect_same(t.range(blocked), truth);
+}
+
+// A header that records its training data in the wrong form is a broken
+// file: a located input error naming the key, not an internal one.
+TEST(ControlRange, AWronglyTypedTrainingRecordNamesItsKey) {
+  TrainedOnAFolder t;
+  auto message_for = [&](const nlohmann::json& info) {
+    SafeTensors st;
+    st.tensors["w"] = StTensor{"F32", {1}, std::vector<uint8_t>(4, 0)};
+    st.metadata["info"] = info.dump();
+    write_safetensors(t.weights, st);
+    ControlRange r;
+    std::string why;
+    try {
+      trained_control_range(t.weights, {}, r, why);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return "no error; why: " + why;
+  };
+  std::string m = message_for({{"data", 3}, {"subjects", {{"train", {"01"}}}}});
+  EXPECT_NE(m.find("model.safetensors: __metadata__.info.data: expected the training data's path"), std::string::npos) << m;
+  m = message_for({{"data", t.data.string()}, {"subjects", {{"train", {1, 2}}}}});
+  EXPECT_NE(m.find("__metadata__.info.subjects.train: expected subject names (strings), found 1"), std::string::npos) << m;
+  m = message_for({{"data", t.data.string()}, {"subjects", {{"train", "01"}}}});
+  EXPECT_NE(m.find("__metadata__.info.subjects.train: expected an array"), std::string::npos) << m;
+  m = message_for({{"command", "older files record no data"}});
+  EXPECT_NE(m.find("no error; why: "), std::string::npos) << "no record is no range, not an error: " << m;
+}
+
+// A model trained on a dataset description: its qualified training groups
+// give the range the clips of those groups give, cached like a folder's.
+TEST(ControlRange, ADescriptionAsTrainingDataGivesItsGroupsRange) {
+  TrainedOnAFolder t;
+  const auto desc = t.dir.write("data.toml", "[[source]]\nname = \"lab\"\nfolder = \"data\"\ntest = [\"02\"]\n");
+  SafeTensors st;
+  st.tensors["w"] = StTensor{"F32", {1}, std::vector<uint8_t>(4, 0)};
+  st.metadata["info"] = nlohmann::json{{"data", desc.string()}, {"subjects", {{"train", {"lab:01"}}}}}.dump();
+  write_safetensors(t.weights, st);
+  const ControlRange folder_range = [&] {
+    TrainedOnAFolder plain;
+    return plain.range({});
+  }();
+  const ControlRange from_description = t.range(t.cache);
+  expect_same(from_description, folder_range);  // subject 01's walk either way
+  EXPECT_TRUE(std::filesystem::exists(control_range_cache_file(t.cache, desc, {"lab:01"}, {})));
+  expect_same(t.range(t.cache), from_description);  // and read back from the cache
 }
