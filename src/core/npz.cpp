@@ -153,7 +153,20 @@ std::string encode_npy(const NpyArray& a) {
   return out;
 }
 
-NpyArray decode_npy(const std::vector<uint8_t>& b, const std::string& context) {
+namespace {
+
+// An .npy header parsed: the array without its bytes, where they start, and
+// how many there are (objects: a pickle of whatever length follows).
+struct NpyHeader {
+  NpyArray array;
+  size_t data_offset = 0, data_bytes = 0;
+  bool objects = false;
+};
+
+// Parses the header at the front of `b`. `data_available` bounds the values
+// a shape may declare: the bytes after the header (decode_npy), or what the
+// archive entry declares (read_npz, before the entry is inflated).
+NpyHeader parse_npy_header(const std::vector<uint8_t>& b, size_t data_available, const std::string& context) {
   if (b.size() < 10 || std::memcmp(b.data(), "\x93NUMPY", 6) != 0) fail({context}, "not a .npy array (bad magic)");
   int major = b[6];
   size_t header_len, offset;
@@ -182,7 +195,7 @@ NpyArray decode_npy(const std::vector<uint8_t>& b, const std::string& context) {
   // Objects ('|O', numpy.save with allow_pickle) are a pickle, read only by
   // core/pickle.h's restricted reader; each takes at least a byte of it.
   const bool objects = a.dtype == "|O";
-  const size_t itemsize = objects ? 1 : dtype_itemsize(a.dtype, context), available = b.size() - std::min(b.size(), offset + header_len);
+  const size_t itemsize = objects ? 1 : dtype_itemsize(a.dtype, context), available = data_available;
   size_t values = 1;
   for (auto tok : split_tokens(dims, true)) {
     const long long d = parse_int(tok, {context, 0, "shape"});
@@ -192,14 +205,34 @@ NpyArray decode_npy(const std::vector<uint8_t>& b, const std::string& context) {
     values *= size_t(d);
     a.shape.push_back(size_t(d));
   }
-  size_t data_offset = offset + header_len;
-  if (objects) {
-    a.bytes.assign(b.begin() + long(data_offset), b.end());
+  NpyHeader h;
+  h.data_offset = offset + header_len;
+  h.data_bytes = values * itemsize;
+  h.objects = objects;
+  h.array = std::move(a);
+  return h;
+}
+
+// The bytes of an .npy header at the front of an entry: the magic, the
+// version's length field and the header it gives (0 when `b` is too short to say).
+size_t npy_header_bytes(const std::vector<uint8_t>& b) {
+  if (b.size() < 12) return 0;
+  return b[6] == 1 ? 10 + (b[8] | (size_t(b[9]) << 8))
+                   : 12 + (b[8] | (size_t(b[9]) << 8) | (size_t(b[10]) << 16) | (size_t(b[11]) << 24));
+}
+
+}  // namespace
+
+NpyArray decode_npy(const std::vector<uint8_t>& b, const std::string& context) {
+  NpyHeader h = parse_npy_header(b, b.size() - std::min(b.size(), npy_header_bytes(b)), context);
+  NpyArray a = std::move(h.array);
+  if (h.objects) {
+    a.bytes.assign(b.begin() + long(h.data_offset), b.end());
     return a;
   }
-  size_t need = values * itemsize;
-  if (b.size() - data_offset < need) fail({context}, "array data is truncated: expected " + std::to_string(need) + " bytes");
-  a.bytes.assign(b.begin() + long(data_offset), b.begin() + long(data_offset + need));
+  if (b.size() - h.data_offset < h.data_bytes)
+    fail({context}, "array data is truncated: expected " + std::to_string(h.data_bytes) + " bytes");
+  a.bytes.assign(b.begin() + long(h.data_offset), b.begin() + long(h.data_offset + h.data_bytes));
   return a;
 }
 
@@ -258,18 +291,42 @@ NpzArchive read_npz(const std::filesystem::path& path) {
       fail({path.string(), 0, name}, "declares " + std::to_string(st.size) + " bytes, more than the archive can hold (" +
                                          std::to_string(file_bytes) + " bytes on disk); a damaged or hostile file");
     }
-    std::vector<uint8_t> bytes(st.size);
+    // An .npy entry is inflated in steps: its magic and header first, so an
+    // entry that is no array, or holds more bytes than its header describes
+    // (a bomb of zeros), fails before anything near its declared size is
+    // allocated.
+    const bool npy = name.size() > 4 && name.substr(name.size() - 4) == ".npy";
+    const std::string context = path.string() + ":" + (npy ? name.substr(0, name.size() - 4) : name);
+    std::vector<uint8_t> bytes;
     zip_file_t* f = zip_fopen_index(zip, zip_uint64_t(i), 0);
-    zip_int64_t got = f ? zip_fread(f, bytes.data(), st.size) : -1;
-    if (f) zip_fclose(f);
-    if (got != zip_int64_t(st.size)) {
-      zip_discard(zip);
-      fail({path.string(), 0, name}, "cannot read archive entry");
-    }
-    if (name.size() > 4 && name.substr(name.size() - 4) == ".npy") name.resize(name.size() - 4);
+    bool ok = f != nullptr;
+    auto read_to = [&](uint64_t upto) {
+      const size_t have = bytes.size();
+      if (!ok || upto <= have) return;
+      bytes.resize(size_t(upto));
+      ok = zip_fread(f, bytes.data() + have, upto - have) == zip_int64_t(upto - have);
+    };
     try {
-      out[name] = decode_npy(bytes, path.string() + ":" + name);
+      if (npy) {
+        read_to(std::min<uint64_t>(st.size, 12));
+        if (ok && (bytes.size() < 10 || std::memcmp(bytes.data(), "\x93NUMPY", 6) != 0)) fail({context}, "not a .npy array (bad magic)");
+        const uint64_t head = npy_header_bytes(bytes);
+        if (ok && head > 0 && head <= st.size) {
+          read_to(head);
+          const NpyHeader h = parse_npy_header(bytes, size_t(st.size - head), context);
+          if (ok && !h.objects && head + h.data_bytes < st.size)
+            fail({context}, "holds " + std::to_string(st.size) + " bytes; its .npy header describes " +
+                                std::to_string(head + h.data_bytes) + " (a damaged or hostile file)");
+        }
+      }
+      read_to(st.size);
+      if (f) zip_fclose(f);
+      f = nullptr;
+      if (!ok) fail({path.string(), 0, name}, "cannot read archive entry");
+      if (npy) name.resize(name.size() - 4);
+      out[name] = decode_npy(bytes, context);
     } catch (...) {
+      if (f) zip_fclose(f);
       zip_discard(zip);
       throw;
     }

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <zip.h>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -105,4 +106,53 @@ TEST(Npz, ShapesThatOverflowOrGoNegativeAreRefused) {
     }
   }
   EXPECT_EQ(decode_npy(with_shape("(4, 4)"), "x.npy").size(), 16u) << "the same bytes with a shape that fits still read";
+}
+
+namespace {
+// An archive of one deflated entry holding `bytes` as they are (libzip
+// directly: write_npz only writes well-formed arrays).
+void write_raw_npz(const std::filesystem::path& path, const std::string& name, const std::string& bytes) {
+  int err = 0;
+  zip_t* zip = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
+  ASSERT_NE(zip, nullptr);
+  zip_source_t* src = zip_source_buffer(zip, bytes.data(), bytes.size(), 0);
+  ASSERT_GE(zip_file_add(zip, name.c_str(), src, ZIP_FL_OVERWRITE), 0);
+  ASSERT_EQ(zip_close(zip), 0);
+}
+
+std::string npz_error(const std::filesystem::path& path) {
+  try {
+    read_npz(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+// An entry that inflates to far more than its file (16 MB of zeros in a
+// 16 KB archive) is read header first: it fails on its magic, naming the
+// entry, before the entry's declared size is allocated. And a valid header
+// followed by more bytes than its shape describes is refused too.
+TEST(Npz, AnEntryIsCheckedByItsHeaderBeforeItIsInflated) {
+  test::ScratchDir dir;
+  write_raw_npz(dir / "bomb.npz", "joints.npy", std::string(size_t(16) << 20, '\0'));
+  EXPECT_LT(std::filesystem::file_size(dir / "bomb.npz"), size_t(1) << 20);
+  std::string m = npz_error(dir / "bomb.npz");
+  EXPECT_NE(m.find("bomb.npz:joints: not a .npy array (bad magic)"), std::string::npos) << m;
+
+  const std::string array = encode_npy(npy_float32(std::vector<float>(16, 1.f), {16}));
+  write_raw_npz(dir / "padded.npz", "x.npy", array + std::string(size_t(1) << 20, '\0'));
+  m = npz_error(dir / "padded.npz");
+  EXPECT_NE(m.find("padded.npz:x: holds " + std::to_string(array.size() + (size_t(1) << 20)) + " bytes; its .npy header describes " +
+                   std::to_string(array.size())),
+            std::string::npos)
+      << m;
+  write_raw_npz(dir / "exact.npz", "x.npy", array);
+  EXPECT_EQ(read_npz(dir / "exact.npz").at("x").size(), 16u) << "an entry of exactly its header's size reads";
+  write_raw_npz(dir / "short.npz", "x.npy", array.substr(0, array.size() - 4));
+  EXPECT_NE(npz_error(dir / "short.npz").find("shape: declares more values than the file holds (60 bytes of data)"), std::string::npos)
+      << npz_error(dir / "short.npz");
+  write_raw_npz(dir / "tiny.npz", "x.npy", "\x93NUMPY");
+  EXPECT_NE(npz_error(dir / "tiny.npz").find("tiny.npz:x: not a .npy array (bad magic)"), std::string::npos) << npz_error(dir / "tiny.npz");
 }
