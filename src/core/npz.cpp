@@ -292,9 +292,9 @@ NpzArchive read_npz(const std::filesystem::path& path) {
                                          std::to_string(file_bytes) + " bytes on disk); a damaged or hostile file");
     }
     // An .npy entry is inflated in steps: its magic and header first, so an
-    // entry that is no array, or holds more bytes than its header describes
-    // (a bomb of zeros), fails before anything near its declared size is
-    // allocated.
+    // entry that is no array, or holds far more bytes than its header
+    // describes (a bomb of zeros), fails before anything near its declared
+    // size is allocated.
     const bool npy = name.size() > 4 && name.substr(name.size() - 4) == ".npy";
     const std::string context = path.string() + ":" + (npy ? name.substr(0, name.size() - 4) : name);
     std::vector<uint8_t> bytes;
@@ -314,7 +314,9 @@ NpzArchive read_npz(const std::filesystem::path& path) {
         if (ok && head > 0 && head <= st.size) {
           read_to(head);
           const NpyHeader h = parse_npy_header(bytes, size_t(st.size - head), context);
-          if (ok && !h.objects && head + h.data_bytes < st.size)
+          // numpy reads what the header describes and ignores what follows;
+          // so does strider, up to twice the array and 64 KiB.
+          if (ok && !h.objects && st.size > 2 * (head + h.data_bytes) + (uint64_t(1) << 16))
             fail({context}, "holds " + std::to_string(st.size) + " bytes; its .npy header describes " +
                                 std::to_string(head + h.data_bytes) + " (a damaged or hostile file)");
         }

@@ -133,7 +133,7 @@ std::string npz_error(const std::filesystem::path& path) {
 // An entry that inflates to far more than its file (16 MB of zeros in a
 // 16 KB archive) is read header first: it fails on its magic, naming the
 // entry, before the entry's declared size is allocated. And a valid header
-// followed by more bytes than its shape describes is refused too.
+// followed by far more bytes than its shape describes is refused too.
 TEST(Npz, AnEntryIsCheckedByItsHeaderBeforeItIsInflated) {
   test::ScratchDir dir;
   write_raw_npz(dir / "bomb.npz", "joints.npy", std::string(size_t(16) << 20, '\0'));
@@ -150,6 +150,8 @@ TEST(Npz, AnEntryIsCheckedByItsHeaderBeforeItIsInflated) {
       << m;
   write_raw_npz(dir / "exact.npz", "x.npy", array);
   EXPECT_EQ(read_npz(dir / "exact.npz").at("x").size(), 16u) << "an entry of exactly its header's size reads";
+  write_raw_npz(dir / "trailing.npz", "x.npy", array + std::string(100, '\0'));
+  EXPECT_EQ(read_npz(dir / "trailing.npz").at("x").size(), 16u) << "a few bytes past the array are ignored, as numpy does";
   write_raw_npz(dir / "short.npz", "x.npy", array.substr(0, array.size() - 4));
   EXPECT_NE(npz_error(dir / "short.npz").find("shape: declares more values than the file holds (60 bytes of data)"), std::string::npos)
       << npz_error(dir / "short.npz");
