@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
 #include <set>
+#include <thread>
 #include <vector>
 
 #include "core/error.h"
@@ -69,14 +71,17 @@ TEST(Parallel, ErrorsInsideTheLoopReachTheCaller) {
 
 TEST(Parallel, TwoThreadsRunConcurrently) {
   Threads t(2);
-  // Two chunks that each wait for the other: finishes only when both run at once.
-  std::atomic<int> arrived{0};
+  // Two chunks that each wait, up to 10 s, for the other to arrive. Run at
+  // once, each sees the other; run one after the other, the first gives up
+  // alone and only the second meets anyone.
+  std::atomic<int> arrived{0}, met{0};
   parallel_for(2, 1, [&](long, long) {
     ++arrived;
-    for (long spins = 0; arrived.load() < 2 && spins < 2'000'000'000L; ++spins) {
-    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (arrived.load() < 2 && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+    if (arrived.load() == 2) ++met;
   });
-  EXPECT_EQ(arrived.load(), 2);
+  EXPECT_EQ(met.load(), 2) << "a chunk waited 10 s alone: the two chunks ran one after the other";
   EXPECT_EQ(thread_count(), 2);
 }
 
