@@ -121,12 +121,7 @@ void write_raw_npz(const std::filesystem::path& path, const std::string& name, c
 }
 
 std::string npz_error(const std::filesystem::path& path) {
-  try {
-    read_npz(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { read_npz(path); });
 }
 }  // namespace
 

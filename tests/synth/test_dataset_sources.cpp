@@ -32,15 +32,6 @@ test::ScratchDir two_sources() {
   return dir;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 TEST(DatasetSources, NameFieldsSplitTheStemAtUnderscores) {
@@ -90,10 +81,10 @@ TEST(DatasetSources, BadDescriptionsNameTheFileTheLineAndTheKey) {
   test::ScratchDir dir = two_sources();
   auto message = [&](const std::string& text) {
     const auto p = dir.write("bad.toml", text);
-    return error_of([&] { read_dataset_description(p); });
+    return test::input_error_of([&] { read_dataset_description(p); });
   };
   const std::string good = "[[source]]\nname = \"cmu\"\nfolder = \"cmu\"\n";
-  EXPECT_EQ(message(good), "");
+  EXPECT_EQ(message(good), "(no error)");
   auto has = [](const std::string& m, const std::string& part) { return m.find(part) != std::string::npos; };
   EXPECT_TRUE(has(message("jobs = 2\n"), "bad.toml:1: jobs: unknown key")) << message("jobs = 2\n");
   EXPECT_TRUE(has(message("# nothing\n"), "expected one or more [[source]] tables"));
@@ -108,10 +99,10 @@ TEST(DatasetSources, BadDescriptionsNameTheFileTheLineAndTheKey) {
   EXPECT_TRUE(has(message(good + "group_field = -1\n"), "source[0].group_field: expected a value in [0, 16]"));
   EXPECT_TRUE(has(message(good + "skeleton_for = { \"35\" = 9 }\n"), "source[0].skeleton_for.35: expected the name of an .asf"));
   EXPECT_TRUE(has(message("[[source]\n"), "bad.toml:1:")) << "a TOML syntax error is located too";
-  EXPECT_TRUE(has(error_of([&] { read_dataset_description(dir / "missing.toml"); }), "missing.toml: no such dataset description"));
+  EXPECT_TRUE(has(test::input_error_of([&] { read_dataset_description(dir / "missing.toml"); }), "missing.toml: no such dataset description"));
   // A name without the field the source groups by names the clip and the source's line.
   const auto p = dir.write("short.toml", "[[source]]\nname = \"cmu\"\nfolder = \"cmu\"\ngroup_field = 3\n");
-  const std::string m = error_of([&] { load_clips(p); });
+  const std::string m = test::input_error_of([&] { load_clips(p); });
   EXPECT_TRUE(has(m, "01_01.npz: its name has no field 3 (group_field of source 'cmu', ")) << m;
   EXPECT_TRUE(has(m, "short.toml:1)")) << m;
 }
