@@ -8,7 +8,9 @@
 #                                 the node is idle; prints the SLURM_CONF to export
 #   tools/slurm_local.sh stop     stop them
 # The daemons run as root with no cgroups (proctrack/linuxproc, task/none),
-# which containers allow.
+# which containers allow. Job credentials live 15 s, not Slurm's 120: a
+# requeued job waits that long before it may start again, and on one local
+# node nothing needs longer to launch a step.
 set -euo pipefail
 dir="${STRIDER_SLURM_DIR:-/tmp/strider-slurm}"
 conf="$dir/slurm.conf"
@@ -40,7 +42,7 @@ SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
 CryptoType=crypto/munge
-AuthInfo=socket=$dir/munge/munge.socket
+AuthInfo=socket=$dir/munge/munge.socket,cred_expire=15
 StateSaveLocation=$dir/state
 SlurmdSpoolDir=$dir/spool
 SlurmctldPidFile=$dir/slurmctld.pid
