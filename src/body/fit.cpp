@@ -238,8 +238,10 @@ void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, i
   for (int t = 0; t < kJoints; ++t)
     if (kSmplOf21[size_t(t)] >= 0) pairs.push_back({kSmplOf21[size_t(t)], t});
   const int R = 3 * int(pairs.size()), P = 3 * kSmplJoints + 3;
+  // The Jacobian takes P + 1 residuals per iteration: they reuse one posed
+  // body, one perturbed pose and one step, so the loop allocates nothing.
+  PosedBody posed;
   auto residual = [&](const BodyPose& p, Eigen::VectorXd& r) {
-    PosedBody posed;
     pose_joints(b, s, p, posed);
     r.resize(R);
     for (size_t i = 0; i < pairs.size(); ++i) {
@@ -247,31 +249,33 @@ void refine_pose(const BodyModel& b, const BodyShape& s, const JointMotion& m, i
       r.segment<3>(3 * Eigen::Index(i)) = posed.joints[size_t(j)] + posed.global_rotations[size_t(j)] * offsets[size_t(t)] - target(m, frame, t);
     }
   };
-  auto apply = [&](const BodyPose& p, const Eigen::VectorXd& d) {
-    BodyPose q = p;
+  auto apply = [&](const BodyPose& p, const Eigen::VectorXd& d, BodyPose& q) {
+    q = p;
     for (int j = 0; j < kSmplJoints; ++j) {
       V3 w = d.segment<3>(3 * j);
       if (w.norm() > 0) q.rotations[size_t(j)] = p.rotations[size_t(j)] * Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
     }
     q.translation += d.tail<3>();
-    return q;
   };
   double lambda = 1e-3;
   Eigen::VectorXd r, r2;
   residual(pose, r);
   Eigen::MatrixXd Jac(R, P);
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(P);
+  BodyPose next = pose;
   for (int it = 0; it < iterations; ++it) {
     const double h = 1e-6;
     for (int k = 0; k < P; ++k) {
-      Eigen::VectorXd d = Eigen::VectorXd::Zero(P);
       d[k] = h;
-      residual(apply(pose, d), r2);
+      apply(pose, d, next);
+      d[k] = 0;
+      residual(next, r2);
       Jac.col(k) = (r2 - r) / h;
     }
     Eigen::MatrixXd A = Jac.transpose() * Jac;
     A.diagonal().array() += lambda;
-    Eigen::VectorXd step = A.ldlt().solve(-Jac.transpose() * r);
-    BodyPose next = apply(pose, step);
+    const Eigen::VectorXd step = A.ldlt().solve(-Jac.transpose() * r);
+    apply(pose, step, next);
     residual(next, r2);
     if (r2.squaredNorm() < r.squaredNorm()) {
       pose = next;
