@@ -6,14 +6,18 @@
 #   tools/check_isa_goldens.sh [x86-64-v2|x86-64-v4 ...]   (default: both)
 # Each build goes to build-isa-ARCH/ (about 10 minutes on 2 cores);
 # STRIDER_ISA_BUILD_DIR=DIR uses a build for that one baseline that exists
-# already (CI: the sanitized build-asan/, made for x86-64-v2). Exit 1 when a
-# golden fails; the report is BUILD/golden_report/.
+# already (CI: the sanitized build-asan/, made for x86-64-v2), and
+# STRIDER_ISA_PASSES=baseline runs only the forced-baseline pass (CI: the
+# unit suite has just run the dispatched one in that same build). Exit 1
+# when a golden fails; the report is BUILD/tests/golden_report/.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 archs=("$@")
 [[ ${#archs[@]} -gt 0 ]] || archs=(x86-64-v2 x86-64-v4)
 jobs="$(nproc 2>/dev/null || echo 2)"
-filter='Golden.*:GoldenShots.*:NeutralBody.*:Gemm*'
+# The golden tests, as ctest names them: run two at a time, one process each.
+tests='^(Golden|GoldenShots|NeutralBody)\.|^Gemm'
+passes=(${STRIDER_ISA_PASSES:-dispatched baseline})
 status=0
 for arch in "${archs[@]}"; do
   case "$arch" in x86-64-v2 | x86-64-v3 | x86-64-v4) ;; *) echo "check_isa_goldens: unknown arch '$arch' (expected x86-64-v2, -v3 or -v4)" >&2; exit 2 ;; esac
@@ -41,13 +45,14 @@ for arch in "${archs[@]}"; do
     echo "$shared" | head -n 10 >&2
     status=1
   fi
-  for isa in dispatched baseline; do
+  for isa in "${passes[@]}"; do
+    [[ $isa == dispatched || $isa == baseline ]] || { echo "check_isa_goldens: unknown pass '$isa' (dispatched, baseline)" >&2; exit 2; }
     echo "== $arch, matrix products $isa"
     if [[ $isa == baseline ]]; then export STRIDER_GEMM_ISA=baseline; else unset STRIDER_GEMM_ISA; fi
-    if (cd "$build" && ./tests/strider_tests --gtest_filter="$filter" >"$build/goldens-$isa.log" 2>&1); then
-      tail -n 1 "$build/goldens-$isa.log"
+    if (cd "$build" && ctest -R "$tests" --no-tests=error -j "$jobs" --output-on-failure >"$build/goldens-$isa.log" 2>&1); then
+      grep -E "tests passed" "$build/goldens-$isa.log"
     else
-      grep -E "FAILED|failing" "$build/goldens-$isa.log" | head -n 10
+      grep -E "\*\*\*|FAILED|failing" "$build/goldens-$isa.log" | head -n 10
       echo "check_isa_goldens: $arch ($isa) failed (log: $build/goldens-$isa.log)" >&2
       status=1
     fi
