@@ -75,19 +75,52 @@ set(strider_pch_headers <Eigen/Dense> <Eigen/Geometry> <algorithm> <filesystem> 
 # once per file (docs/build.md has the measurement). A fresh build of the
 # strider binary is what a new user waits for; -DSTRIDER_UNITY=OFF compiles
 # file by file, which rebuilds less after an edit to one source.
-# The sanitized build compiles file by file: its coverage ignore list
-# (tests/fuzz/coverage_ignorelist.txt) names source files.
-if(STRIDER_SANITIZE)
-  option(STRIDER_UNITY "compile each stage's sources in unity batches" OFF)
-else()
-  option(STRIDER_UNITY "compile each stage's sources in unity batches" ON)
+# The sanitized build batches too, but no batch mixes the files the coverage
+# ignore list (tests/fuzz/coverage_ignorelist.txt) names with those it does
+# not: each batch is a UNITY_GROUP, `*_nocov_*` for the former, and the list
+# names those batches' unity sources as well. The list's `src:` globs stay
+# the one place that says which files go without coverage hooks.
+option(STRIDER_UNITY "compile each stage's sources in unity batches" ON)
+set(strider_nocov_regexes "")
+if(STRIDER_SANITIZE AND NOT STRIDER_COVERAGE_EVERYWHERE)
+  file(STRINGS ${CMAKE_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt strider_nocov_globs REGEX "^src:")
+  foreach(glob ${strider_nocov_globs})
+    string(REGEX REPLACE "^src:" "" glob "${glob}")
+    string(REPLACE "." "\\." glob "${glob}")
+    string(REPLACE "*" ".*" glob "${glob}")
+    list(APPEND strider_nocov_regexes "^${glob}$")
+  endforeach()
 endif()
 # Batches of 6 for the stage libraries; 4 for the front ends, whose seven
 # heavy CLI sources then split 4 + 3 over two cores instead of 6 + 1.
 function(strider_unity target batch)
-  if(STRIDER_UNITY)
-    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  if(NOT STRIDER_UNITY)
+    return()
   endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  if(NOT strider_nocov_regexes)
+    return()
+  endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD_MODE GROUP)
+  set(count_cov 0)
+  set(count_nocov 0)
+  get_target_property(srcs ${target} SOURCES)
+  foreach(src ${srcs})
+    get_filename_component(path ${src} ABSOLUTE)
+    get_source_file_property(skip ${path} SKIP_UNITY_BUILD_INCLUSION)
+    if(skip OR NOT path MATCHES "\\.cpp$")
+      continue()
+    endif()
+    set(kind cov)
+    foreach(re ${strider_nocov_regexes})
+      if(path MATCHES "${re}")
+        set(kind nocov)
+      endif()
+    endforeach()
+    math(EXPR batch_index "${count_${kind}} / ${batch}")
+    math(EXPR count_${kind} "${count_${kind}} + 1")
+    set_source_files_properties(${path} PROPERTIES UNITY_GROUP ${target}_${kind}_${batch_index})
+  endforeach()
 endfunction()
 function(strider_stage name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)

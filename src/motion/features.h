@@ -16,6 +16,7 @@
 namespace strider {
 
 constexpr int kFeatures = 73;
+constexpr double kFeatureFps = 60;  // every feature clip's rate (DESIGN.md)
 constexpr int kFeatVelX = 66, kFeatVelZ = 67, kFeatYaw = 68, kFeatContacts = 69;
 
 struct Features {

@@ -7,14 +7,9 @@
 
 namespace strider {
 
-namespace {
-constexpr const char* kFormat = kMapperFileFormat;
-
-}  // namespace
-
 void save_control_mapper(const std::filesystem::path& path, ControlMapper& mapper, const std::filesystem::path& autoencoder,
                          const nlohmann::json& info) {
-  SafeTensors st = weights_tensors(kFormat, mapper.params(), mapper.config_json(), info);
+  SafeTensors st = weights_tensors(kMapperFileFormat, mapper.params(), mapper.config_json(), info);
   std::filesystem::path base = std::filesystem::absolute(path).parent_path();
   st.metadata["autoencoder"] = std::filesystem::absolute(autoencoder).lexically_relative(base).generic_string();
   write_safetensors(path, st);
@@ -22,7 +17,7 @@ void save_control_mapper(const std::filesystem::path& path, ControlMapper& mappe
 
 MapperFile load_control_mapper(const std::filesystem::path& path) {
   const std::string ctx = path.string();
-  SafeTensors st = read_weights_file(path, kFormat, "a ControlMapper weights file");
+  SafeTensors st = read_weights_file(path, kMapperFileFormat, "a ControlMapper weights file");
   nlohmann::json c = metadata_json(st, "config", ctx);
   if (!c.is_object()) fail(Where{ctx, 0, "__metadata__.config"}, "expected a JSON object");
   ControlMapperConfig mc;

@@ -18,7 +18,6 @@
 namespace strider {
 
 namespace {
-constexpr const char* kFormat = kFootstepFileFormat;
 constexpr int kWindow = 240, kStride = 120;
 
 // Stacks per-clip rows into windows of kWindow frames (tails padded with the last row).
@@ -110,7 +109,7 @@ double footstep_net_agreement(const FootstepNet& net, const std::vector<DatasetC
 }
 
 void save_footstep_net(const std::filesystem::path& path, FootstepNet& net, const nlohmann::json& info) {
-  SafeTensors st = weights_tensors(kFormat, net.params(), net.config(), info);
+  SafeTensors st = weights_tensors(kFootstepFileFormat, net.params(), net.config(), info);
   st.tensors["norm.control.mean"] = st_float32(net.in_norm.mean, {3});
   st.tensors["norm.control.std"] = st_float32(net.in_norm.std, {3});
   st.tensors["norm.footsteps.mean"] = st_float32(net.out_norm.mean, {5});
@@ -120,7 +119,7 @@ void save_footstep_net(const std::filesystem::path& path, FootstepNet& net, cons
 
 FootstepNet load_footstep_net(const std::filesystem::path& path) {
   const std::string ctx = path.string();
-  SafeTensors st = read_weights_file(path, kFormat, "a FootstepNet weights file");
+  SafeTensors st = read_weights_file(path, kFootstepFileFormat, "a FootstepNet weights file");
   const nlohmann::json c = metadata_json(st, "config", ctx);
   const FootstepNetConfig d;
   FootstepNet net({config_int(c, "hidden", d.hidden, 1, 4096, ctx), config_int(c, "width1", d.width1, 1, 1023, ctx),

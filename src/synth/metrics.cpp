@@ -9,7 +9,7 @@ namespace strider {
 
 namespace {
 
-constexpr double kFootHeight = 0.05, kSkateSpeed = 0.5, kFps = 60.0;
+constexpr double kFootHeight = 0.05, kSkateSpeed = 0.5;
 // Skating is measured between frames 1/20 s apart: GMD and OmniControl score
 // it on HumanML3D at 20 fps, and at 60 fps marker jitter alone triples the
 // per-frame speed of a planted toe.
@@ -44,7 +44,7 @@ void add_smoothness(const std::vector<Vec3>& p, int length, Smoothness& s) {
       const Vec3& a = p[size_t(t) * kJoints + j];
       const Vec3& b = p[size_t(t + kSkateStep) * kJoints + j];
       if (a.y >= kFootHeight || b.y >= kFootHeight) continue;
-      double speed = std::hypot(b.x - a.x, b.z - a.z) * kFps / kSkateStep;
+      double speed = std::hypot(b.x - a.x, b.z - a.z) * kFeatureFps / kSkateStep;
       s.skate_speed += speed * kCm;
       s.skating += speed > kSkateSpeed;
       ++s.skate_pairs;
@@ -77,7 +77,7 @@ GmdSkating gmd_skating(const std::vector<Vec3>& p, int length) {
     for (int i = 0; i < pairs; ++i) {
       const Vec3& a = p[size_t(i * kSkateStep) * kJoints + j];
       const Vec3& b = p[size_t((i + 1) * kSkateStep) * kJoints + j];
-      speed[size_t(i)] = std::hypot(b.x - a.x, b.z - a.z) * (kFps / kSkateStep);
+      speed[size_t(i)] = std::hypot(b.x - a.x, b.z - a.z) * (kFeatureFps / kSkateStep);
     }
     for (int i = 0; i < pairs; ++i) {
       double sum = 0;
@@ -95,7 +95,7 @@ GmdSkating gmd_skating(const std::vector<Vec3>& p, int length) {
 
 std::vector<Vec3> window_world_joints(const MatrixF& window) {
   Features f;
-  f.fps = kFps;
+  f.fps = kFeatureFps;
   f.values.resize(size_t(window.rows()) * kFeatures);
   for (Eigen::Index t = 0; t < window.rows(); ++t)
     for (int k = 0; k < kFeatures; ++k) f.values[size_t(t) * kFeatures + size_t(k)] = double(window(t, k));

@@ -10,10 +10,8 @@ namespace strider {
 
 namespace {
 
-constexpr const char* kFormat = kModelFileFormat;
-
 SafeTensors pack(Autoencoder& model, const Normalization& norm, const nlohmann::json& info) {
-  SafeTensors st = weights_tensors(kFormat, model.params(), model.config(), info);
+  SafeTensors st = weights_tensors(kModelFileFormat, model.params(), model.config(), info);
   st.tensors["norm.mean"] = st_float32(norm.mean, {kFeatures});
   st.tensors["norm.std"] = st_float32(norm.std, {kFeatures});
   return st;
@@ -39,7 +37,7 @@ void take(const SafeTensors& st, const std::string& name, nn::Matrix<float>& m, 
 bool is_autoencoder_file(const std::filesystem::path& path) {
   SafeTensors st = read_safetensors(path);
   auto it = st.metadata.find("format");
-  return it != st.metadata.end() && it->second == kFormat && !st.metadata.count("state");
+  return it != st.metadata.end() && it->second == kModelFileFormat && !st.metadata.count("state");
 }
 
 void save_model(const std::filesystem::path& path, Autoencoder& model, const Normalization& norm, const nlohmann::json& info) {
@@ -48,7 +46,7 @@ void save_model(const std::filesystem::path& path, Autoencoder& model, const Nor
 
 ModelFile load_model(const std::filesystem::path& path) {
   const std::string ctx = path.string();
-  SafeTensors st = read_weights_file(path, kFormat, "a strider autoencoder weights file");
+  SafeTensors st = read_weights_file(path, kModelFileFormat, "a strider autoencoder weights file");
   ModelFile mf;
   mf.model = make_autoencoder(metadata_json(st, "config", ctx), ctx);
   unpack(st, *mf.model, mf.norm, ctx);

@@ -12,7 +12,7 @@
 namespace strider {
 
 namespace {
-constexpr double kFps = 60, kDeg = 180.0 / kPi;
+constexpr double kDeg = 180.0 / kPi;
 
 }  // namespace
 
@@ -31,7 +31,7 @@ ControlFollowing control_following(const Features& f, const MatrixF& requested) 
   for (Eigen::Index t = 0; t < n; ++t)
     for (int k = 0; k < 3; ++k) sq[k] += std::pow(double(got(t, k) - requested(t, k)), 2);
   auto rms = [&](int k) { return n ? std::sqrt(sq[k] / double(n)) : 0.0; };
-  return {rms(0) * kFps * kCm, rms(1) * kFps * kCm, rms(2) * kFps * kDeg};
+  return {rms(0) * kFeatureFps * kCm, rms(1) * kFeatureFps * kCm, rms(2) * kFeatureFps * kDeg};
 }
 
 void SeamSums::add(const Features& seamed, const std::vector<std::pair<int, int>>& blends, const Features& reference,
