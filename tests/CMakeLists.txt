@@ -12,8 +12,11 @@ target_compile_definitions(strider_tests PRIVATE
   STRIDER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STRIDER_BINARY="$<TARGET_FILE:strider>")
 add_dependencies(strider_tests strider strider-bench)
-# GoogleTest and Eigen parsed once for the 77 test sources (docs/build.md).
+# GoogleTest and Eigen parsed once for all test sources, which compile in
+# unity batches like the stage libraries (docs/build.md): a test file's
+# helpers therefore have names of their own, or live in a shared header.
 target_precompile_headers(strider_tests PRIVATE <gtest/gtest.h> ${strider_pch_headers})
+strider_unity(strider_tests 6)
 # ctest's limit per test: 600 s, and 1,800 s in the ASan + UBSan build, where
 # the same work takes 10-30x longer (docs/reliability.md). A hang still ends.
 if(STRIDER_SANITIZE)
@@ -33,18 +36,22 @@ add_test(NAME TorchCrossCheck.LayersAndModels
   COMMAND sh -c "$<TARGET_FILE:strider-bench> nn-dump torch_dump && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/torch_check.py check torch_dump")
 set_tests_properties(TorchCrossCheck.LayersAndModels PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-# Kill trials (issue 13): renders and batches killed with SIGKILL at random
+# Kill trials: renders and batches killed with SIGKILL at random
 # moments, rerun, compared byte for byte with an uninterrupted run; the
 # script runs 20 and more by hand (docs/reliability.md "Faults").
-# Three trials each in the release suite; one in the sanitized build, where
-# each trial's uninterrupted run and rerun take 10-30x longer.
+# Three trials each in the release suite; in the sanitized build, where
+# each trial's uninterrupted run and rerun take 10-30x longer, one trial of
+# the same shot with one subject instead of two.
 if(STRIDER_SANITIZE)
-  set(kill_trials 1)
+  set(kill_trial_count 1)
+  set(kill_trial_shot kill_trial_one_subject.toml)
 else()
-  set(kill_trials 3)
+  set(kill_trial_count 3)
+  set(kill_trial_shot kill_trial.toml)
 endif()
 foreach(mode render batch)
   add_test(NAME KillTrials.${mode}
-    COMMAND ${CMAKE_COMMAND} -E env STRIDER_BINARY=$<TARGET_FILE:strider> bash ${CMAKE_SOURCE_DIR}/tools/kill_trials.sh ${kill_trials} ${mode})
+    COMMAND ${CMAKE_COMMAND} -E env STRIDER_BINARY=$<TARGET_FILE:strider>
+      bash ${CMAKE_SOURCE_DIR}/tools/kill_trials.sh ${kill_trial_count} ${mode} ${CMAKE_CURRENT_SOURCE_DIR}/faults/${kill_trial_shot})
   set_tests_properties(KillTrials.${mode} PROPERTIES TIMEOUT ${strider_test_timeout})
 endforeach()

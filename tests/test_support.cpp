@@ -10,6 +10,8 @@
 #include <sstream>
 #include <vector>
 
+#include "synth/dataset.h"
+
 namespace strider::test {
 
 namespace {
@@ -46,11 +48,24 @@ std::filesystem::path ScratchDir::write(const std::string& name, const std::stri
   return p;
 }
 
+std::filesystem::path repository_root() { return std::filesystem::path(STRIDER_TEST_DIR) / ".."; }
+
 std::filesystem::path cmu_dir() {
   std::filesystem::path p = std::filesystem::path(STRIDER_TEST_DIR) / ".." / ".." / "shared" / "mocap" / "cmu";
   std::error_code ec;
   if (std::filesystem::is_directory(p / "asfamc", ec)) return std::filesystem::weakly_canonical(p);
   return {};
+}
+
+std::filesystem::path cmu_subjects_dir(const ScratchDir& dir, const std::set<std::string>& subjects) {
+  const std::filesystem::path from = cmu_dir(), to = dir / "cmu";
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(from)) {
+    if (!entry.is_regular_file() || (entry.path().extension() != ".asf" && !subjects.count(subject_of(entry.path())))) continue;
+    const std::filesystem::path link = to / std::filesystem::relative(entry.path(), from);
+    std::filesystem::create_directories(link.parent_path());
+    std::filesystem::create_symlink(entry.path(), link);
+  }
+  return to;
 }
 
 int run_strider(const std::string& args, std::string* output) { return run_shell(std::string(STRIDER_BINARY) + " " + args, output); }

@@ -3,6 +3,7 @@
 #pragma once
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -76,8 +77,19 @@ class ScopedEnv {
   bool had_ = false;
 };
 
+// The repository's root folder (models/, scenes/, smpl/ ...).
+std::filesystem::path repository_root();
+
 // ../shared/mocap/cmu beside the checkout, or empty when it is not there.
 std::filesystem::path cmu_dir();
+// A folder under `dir` of links to the clips of `subjects` in cmu_dir() and
+// to every skeleton, laid out as there: a test that uses some subjects only
+// reads those, not the whole folder (the same loader, fewer files).
+std::filesystem::path cmu_subjects_dir(const ScratchDir& dir, const std::set<std::string>& subjects);
+// What an eval in the sanitized build reads: test subject 09's three clips
+// (a run, a jog and the sideways walk 09_12) and, for the motion-matching
+// database, seven training walks of five people instead of all 140 clips.
+inline const std::set<std::string> kSanitizedEvalSubjects{"09", "01", "32", "38", "43", "55"};
 
 // Runs the strider binary with `args` (no shell quoting needed for simple
 // args); returns the exit status and puts stderr+stdout into `output`.

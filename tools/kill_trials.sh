@@ -4,12 +4,15 @@
 # checks that the rerun's files are byte for byte those of an uninterrupted
 # run (shot.json compared without its timings), that nothing else is left
 # in the folder, and that no ffmpeg outlived the killed strider.
-#   tools/kill_trials.sh [TRIALS] [render|batch]    (default: 20 render)
+#   tools/kill_trials.sh [TRIALS] [render|batch] [SHOT]
+#   (default: 20 render tests/faults/kill_trial.toml)
 # Prints one line per trial and a summary; exits 1 on any failure.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-trials="${1:-20}" mode="${2:-render}"
-[[ "$trials" =~ ^[0-9]+$ && ( "$mode" == render || "$mode" == batch ) ]] || { sed -n '2,8p' "$0" >&2; exit 2; }
+trials="${1:-20}" mode="${2:-render}" shot="${3:-$root/tests/faults/kill_trial.toml}"
+[[ "$trials" =~ ^[0-9]+$ && ( "$mode" == render || "$mode" == batch ) ]] || { sed -n '2,9p' "$0" >&2; exit 2; }
+[[ -f "$shot" ]] || { echo "kill_trials.sh: no shot file $shot" >&2; exit 2; }
+shot="$(cd "$(dirname "$shot")" && pwd)/$(basename "$shot")"
 # STRIDER_BINARY (ctest sets it) skips the launcher, which builds when needed.
 if [[ -z "${STRIDER_BINARY:-}" ]]; then
   "$root/tools/strider" --help >/dev/null
@@ -18,7 +21,7 @@ strider="${STRIDER_BINARY:-${STRIDER_BUILD_DIR:-$root/build}/strider}"
 work="$(pwd)/kill-trials-$mode"
 [[ -n "${STRIDER_BINARY:-}" ]] || work="${STRIDER_BUILD_DIR:-$root/build}/kill-trials-$mode"
 rm -rf "$work" && mkdir -p "$work"
-cp "$root/tests/faults/kill_trial.toml" "$work/shot.toml"
+cp "$shot" "$work/shot.toml"
 printf 'out = "batch"\n[[shot]]\nfile = "shot.toml"\n' >"$work/batch.toml"
 cd "$work"
 if [[ $mode == render ]]; then

@@ -12,16 +12,13 @@
 #include "core/error.h"
 #include "core/npz.h"
 #include "test_support.h"
+#include "body/neutral_body_once.h"
 
 using namespace strider;
 using strider::test::write_amass;
 using strider::test::yup_pose;
 
 namespace {
-const BodyModel& neutral() {
-  static const BodyModel b = generate_neutral_body();
-  return b;
-}
 
 }  // namespace
 
@@ -29,7 +26,7 @@ TEST(Amass, ReadsPosesAt60FpsYUpAndTheirJoints) {
   test::ScratchDir dir;
   write_amass(dir / "walk_poses.npz", 241);  // 2 s at 120 fps
   ASSERT_TRUE(is_amass_npz(dir / "walk_poses.npz"));
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   AmassMotion a = read_amass(dir / "walk_poses.npz", b);
   EXPECT_DOUBLE_EQ(a.source_fps, 120);
   ASSERT_EQ(a.poses.size(), 121u) << "2 s at 60 fps";
@@ -56,7 +53,7 @@ TEST(Amass, BadFilesNameTheKey) {
   z["mocap_framerate"] = npy_scalar(60);
   write_npz(dir / "bad.npz", z);
   try {
-    read_amass(dir / "bad.npz", neutral());
+    read_amass(dir / "bad.npz", test::neutral_body());
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.npz: poses: expected shape (N, 72), (N, 156) or (N, 165)"), std::string::npos) << e.what();
@@ -65,7 +62,7 @@ TEST(Amass, BadFilesNameTheKey) {
   z["poses"] = npy_float64(std::vector<double>(10 * 72, 0.0), {10, 72});
   z["betas"] = npy_float64({0.5, std::nan(""), 0, 0, 0, 0, 0, 0}, {8});
   write_npz(dir / "bad.npz", z);
-  EXPECT_NE(test::input_error_of([&] { read_amass(dir / "bad.npz", neutral()); }).find("bad.npz: betas: expected shape coefficients in [-10, 10]"),
+  EXPECT_NE(test::input_error_of([&] { read_amass(dir / "bad.npz", test::neutral_body()); }).find("bad.npz: betas: expected shape coefficients in [-10, 10]"),
             std::string::npos);
 }
 
@@ -112,7 +109,7 @@ TEST(Amass, RootAndBodyRotationsApartReadAsOnePosesArray) {
   smplx["transl"] = whole.at("trans");
   smplx["fps"] = npy_scalar(120);
   write_npz(dir / "smplx.npz", smplx);
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   const JointMotion want = amass_joints(b, read_amass(dir / "walk_poses.npz", b), "walk");
   for (const char* name : {"smplh.npz", "smplx.npz"}) {
     ASSERT_TRUE(is_amass_npz(dir / name)) << name;
@@ -137,7 +134,7 @@ TEST(Amass, RootAndBodyRotationsApartReadAsOnePosesArray) {
 // read back as the same poses, and the file opens where AMASS files do.
 TEST(Amass, WrittenPosesReadBackExactly) {
   test::ScratchDir dir;
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   std::vector<BodyPose> poses;
   for (int f = 0; f < 61; ++f) {
     BodyPose p = yup_pose(f / 60.0);

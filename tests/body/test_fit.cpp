@@ -6,15 +6,11 @@
 
 #include "body/fit.h"
 #include "body/neutral_body.h"
+#include "body/neutral_body_once.h"
 
 using namespace strider;
 
 namespace {
-
-const BodyModel& neutral() {
-  static const BodyModel b = generate_neutral_body();
-  return b;
-}
 
 Eigen::Matrix3d rot(double x, double y, double z) {
   return (Eigen::AngleAxisd(y, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(x, Eigen::Vector3d::UnitX()) *
@@ -62,7 +58,7 @@ JointMotion joints_of(const BodyModel& b, const std::vector<double>& betas, int 
 }  // namespace
 
 TEST(BodyFit, RecoversShapeAndJointsOfABodyPosedByTheTest) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   // Length-like shapes only: bone lengths do not decide girth or belly (the fit pulls those to 0).
   const std::vector<double> betas = {0.8, 0.0, -0.5, 0.4, 1.0, -0.7, 0.6, 0.0};
   JointMotion m = joints_of(b, betas, 30);
@@ -79,7 +75,7 @@ TEST(BodyFit, RecoversShapeAndJointsOfABodyPosedByTheTest) {
 }
 
 TEST(BodyFit, TheRestPoseFitsToIdentity) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   BodyShape s = shape_body(b, {});
   JointMotion m;
   m.fps = 60;
@@ -98,7 +94,7 @@ TEST(BodyFit, TheRestPoseFitsToIdentity) {
 TEST(BodyFit, MarkerOffsetsAbsorbASkeletonThatPutsJointsElsewhere) {
   // Targets from another skeleton: the root 4 cm below SMPL's pelvis and the
   // shoulders 2 cm up, each fixed in its joint's frame.
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   JointMotion m = joints_of(b, {}, 30);
   BodyShape s = shape_body(b, {});
   for (int f = 0; f < m.frames(); ++f) {
@@ -145,7 +141,7 @@ TEST(BodyFit, LimbTwistComesFromTheBendPlane) {
   // Joint positions alone do not fix a limb's twist; the bend plane does. The
   // fitted shoulders, hips, elbows and knees must match the true rotations,
   // and so must the skin.
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   BodyShape s = shape_body(b, std::vector<double>(size_t(b.shapes()), 0.0));
   BodyPose truth = twisted_limbs_pose();
   PosedBody p, q;

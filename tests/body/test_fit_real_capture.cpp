@@ -23,7 +23,8 @@ TEST(BodyFit, EveryTestClipOfRealCaptureFitsWithinTheDocumentedError) {
   const BodyModel body = read_body_npz(std::filesystem::path(STRIDER_TEST_DIR) / ".." / "smpl" / "strider_neutral.npz");
   DatasetOptions o;
   o.skeleton_for_subject["35"] = "09.asf";
-  const std::vector<DatasetClip> clips = load_clips(test::cmu_dir(), o);
+  test::ScratchDir dir;
+  const std::vector<DatasetClip> clips = load_clips(test::cmu_subjects_dir(dir, {"09", "35"}), o);
   std::vector<int> test_clips = clips_with_role(clips, Split{}, "test");
   ASSERT_EQ(test_clips.size(), 12u) << "the test subjects 09 and 35 have 12 clips";
   test_clips = test::fewer_when_sanitized(test_clips, 3);
@@ -59,7 +60,8 @@ TEST(BodyFit, PlantedSolesRestOnTheFloor) {
   const BodyModel body = read_body_npz(std::filesystem::path(STRIDER_TEST_DIR) / ".." / "smpl" / "strider_neutral.npz");
   DatasetOptions o;
   o.skeleton_for_subject["35"] = "09.asf";
-  const std::vector<DatasetClip> clips = load_clips(test::cmu_dir(), o);
+  test::ScratchDir dir;
+  const std::vector<DatasetClip> clips = load_clips(test::cmu_subjects_dir(dir, {"09", "35"}), o);
   const SoleVertices soles = sole_vertices(body);
   ASSERT_GT(soles.left.size(), 50u);
   ASSERT_GT(soles.right.size(), 50u);

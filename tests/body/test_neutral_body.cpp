@@ -9,19 +9,16 @@
 #include "body/surface_mesh.h"
 #include "core/files.h"
 #include "test_support.h"
+#include "body/neutral_body_once.h"
 
 using namespace strider;
 
 namespace {
-const BodyModel& neutral() {
-  static const BodyModel b = generate_neutral_body();
-  return b;
-}
 double stature(const MatrixXdR& v) { return v.col(1).maxCoeff() - v.col(1).minCoeff(); }
 }  // namespace
 
 TEST(NeutralBody, IsAClosedAdultSizedMeshOnTheFloor) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   EXPECT_GT(b.vertices(), 3000);
   EXPECT_LE(b.vertices(), 10000);
   TriangleMesh m{b.v_template, b.faces};
@@ -36,7 +33,7 @@ TEST(NeutralBody, IsAClosedAdultSizedMeshOnTheFloor) {
 }
 
 TEST(NeutralBody, WeightsAreConvexSparseAndStayOnTheirSide) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   const std::vector<int> right = {kRHipS, kRKneeS, kRAnkleS, kRFoot, kRCollar, kRShoulderS, kRElbowS, kRWristS, kRHand};
   for (int v = 0; v < b.vertices(); ++v) {
     ASSERT_NEAR(b.weights.row(v).sum(), 1.0, 1e-12);
@@ -48,14 +45,14 @@ TEST(NeutralBody, WeightsAreConvexSparseAndStayOnTheirSide) {
 }
 
 TEST(NeutralBody, RegressorReproducesTheRestJoints) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   BodyShape s = shape_body(b, {});
   auto want = neutral_rest_joints(1.70);
   for (int j = 0; j < kSmplJoints; ++j) EXPECT_LT((s.joints[size_t(j)] - want[size_t(j)]).norm(), 1e-9) << body_layout(BodyFamily::Smpl).names[size_t(j)];
 }
 
 TEST(NeutralBody, ShapesDoWhatTheirNamesSay) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   auto with = [&](int k, double v) {
     std::vector<double> beta(8, 0.0);
     beta[size_t(k)] = v;

@@ -8,18 +8,12 @@
 #include "body/neutral_body.h"
 #include "body/skinning.h"
 #include "core/error.h"
+#include "body/neutral_body_once.h"
 
 using namespace strider;
 
-namespace {
-const BodyModel& neutral() {
-  static const BodyModel b = generate_neutral_body();
-  return b;
-}
-}  // namespace
-
 TEST(Skinning, RestPoseIsTheTemplate) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   BodyShape s = shape_body(b, {});
   PosedBody p;
   pose_body(b, s, BodyPose(), p);
@@ -28,7 +22,7 @@ TEST(Skinning, RestPoseIsTheTemplate) {
 }
 
 TEST(Skinning, ShapeDirectionsAreLinear) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   std::vector<double> a = {0.5, -1, 0, 2, 0, 0, 1, 0}, c = {1, 0.5, -1, 0, 0.3, 0, 0, 2}, sum(8);
   for (size_t i = 0; i < 8; ++i) sum[i] = a[i] + c[i];
   MatrixXdR da = shape_body(b, a).vertices - b.v_template, dc = shape_body(b, c).vertices - b.v_template;
@@ -40,7 +34,7 @@ TEST(Skinning, ShapeDirectionsAreLinear) {
 }
 
 TEST(Skinning, RotatingTheRootTurnsTheWholeBodyRigidly) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   BodyShape s = shape_body(b, {});
   BodyPose pose;
   pose.rotations[kPelvis] = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
@@ -55,7 +49,7 @@ TEST(Skinning, RotatingTheRootTurnsTheWholeBodyRigidly) {
 }
 
 TEST(Skinning, BendingAKneeMovesTheShinNotTheThigh) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   BodyShape s = shape_body(b, {});
   BodyPose pose;
   pose.rotations[kLKneeS] = Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitX()).toRotationMatrix();
@@ -82,7 +76,7 @@ TEST(Skinning, BendingAKneeMovesTheShinNotTheThigh) {
 }
 
 TEST(Skinning, PoseCorrectivesAddOnWhenTheModelHasThem) {
-  BodyModel b = neutral();
+  BodyModel b = test::neutral_body();
   b.posedirs = MatrixXdR::Zero(3 * b.vertices(), 207);
   // A head vertex (far from the rotated hip) moves up by 1 cm per unit of
   // (R − I)[0][0] of joint 1.
@@ -94,7 +88,7 @@ TEST(Skinning, PoseCorrectivesAddOnWhenTheModelHasThem) {
   pose.rotations[1] = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   PosedBody with, without;
   pose_body(b, s, pose, with);
-  BodyModel plain = neutral();
+  BodyModel plain = test::neutral_body();
   pose_body(plain, s, pose, without);
   const double expected = 0.01 * (std::cos(0.5) - 1.0);
   Eigen::Vector3d delta = with.vertices.row(head) - without.vertices.row(head);
@@ -104,7 +98,7 @@ TEST(Skinning, PoseCorrectivesAddOnWhenTheModelHasThem) {
 }
 
 TEST(Skinning, NormalsPointOutOfTheBody) {
-  const BodyModel& b = neutral();
+  const BodyModel& b = test::neutral_body();
   PosedBody p;
   pose_body(b, shape_body(b, {}), BodyPose(), p);
   // Moving a little along the normal leaves the body: the point is farther

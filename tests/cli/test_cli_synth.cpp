@@ -18,8 +18,7 @@
 using namespace strider;
 
 namespace {
-const std::filesystem::path kRoot = std::filesystem::path(STRIDER_TEST_DIR) / "..";
-std::string models_arg() { return " --models " + (kRoot / "models").string(); }
+std::string models_arg() { return " --models " + (test::repository_root() / "models").string(); }
 
 // Standard deviation of the forward (local z) gap between the toes over
 // [a, b) seconds: large while stepping, small while standing.
@@ -50,7 +49,7 @@ TEST(CliSynth, DemoWalksTurnsAndStopsAsTheScriptSays) {
     std::string out;
     auto npz = dir / (std::string(model) + ".npz");
     ASSERT_EQ(test::run_strider(
-                  "synth " + (kRoot / "scenes" / "demo.toml").string() + " --model " + model + models_arg() + " -o " + npz.string(), &out),
+                  "synth " + (test::repository_root() / "scenes" / "demo.toml").string() + " --model " + model + models_arg() + " -o " + npz.string(), &out),
               0)
         << out;
     EXPECT_NE(out.find("600 frames (10.0 s at 60 fps), 3 decoder windows,"), std::string::npos) << out;
@@ -79,7 +78,7 @@ TEST(CliSynth, EveryControlFormSynthesizes) {
   test::ScratchDir dir;
   int done = 0;
   std::string left_out;
-  for (auto& e : std::filesystem::directory_iterator(kRoot / "scenes")) {
+  for (auto& e : std::filesystem::directory_iterator(test::repository_root() / "scenes")) {
     if (e.path().extension() != ".toml") continue;
     // The sanitized build synthesizes one scene per control form: the demo's
     // segments and the control_*.toml keyframes, path, replay and trace.
@@ -112,7 +111,9 @@ TEST(CliSynth, WritesBvhAndMotionMatchingWorks) {
   Clip clip = read_bvh(dir / "w.bvh");
   EXPECT_EQ(clip.frames(), 180);
   if (test::cmu_dir().empty()) GTEST_SKIP() << "motion matching reads the training clips in ../shared";
-  ASSERT_EQ(test::run_strider("synth " + script.string() + " --model nn" + models_arg() + " --data " + test::cmu_dir().string() + " -o " +
+  // The sanitized build's motion matching searches a small database.
+  const std::filesystem::path cmu = test::kSanitized ? test::cmu_subjects_dir(dir, test::kSanitizedEvalSubjects) : test::cmu_dir();
+  ASSERT_EQ(test::run_strider("synth " + script.string() + " --model nn" + models_arg() + " --data " + cmu.string() + " -o " +
                                   (dir / "nn.npz").string(),
                               &out),
             0)
@@ -162,27 +163,28 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
   test::ScratchDir dir;
   std::string out;
-  // The sanitized build takes subject 09's three clips (a run, a jog and the
-  // sideways walk 09_12) of the twelve, and 10 of the refinement's 40 steps;
-  // the bounds below hold there too (TransformerAE forward 6.5 against the
-  // raw 18.5 cm/s in the release build).
-  const std::string subjects = test::kSanitized ? " --test-subjects 09 --constrain-iterations 10" : "";
-  ASSERT_EQ(test::run_strider("eval --synthesis only" + models_arg() + subjects + " --cmu " + test::cmu_dir().string() + " -o " +
-                                  dir.path().string(),
+  // The sanitized build takes subject 09's three clips of the twelve, a
+  // small motion-matching database (test::kSanitizedEvalSubjects) and 10 of
+  // the refinement's 40 steps; the bounds below hold there too
+  // (TransformerAE forward 6.5 against the raw 18.5 cm/s in the release build).
+  const std::filesystem::path cmu = test::kSanitized ? test::cmu_subjects_dir(dir, test::kSanitizedEvalSubjects) : test::cmu_dir();
+  const std::string steps = test::kSanitized ? " --constrain-iterations 10" : "";
+  ASSERT_EQ(test::run_strider("eval --synthesis only" + models_arg() + steps + " --cmu " + cmu.string() + " -o " +
+                                  (dir / "eval").string(),
                               &out),
             0)
       << out;
-  std::string md = read_file(dir / "synthesis.md");
+  std::string md = read_file(dir / "eval" / "synthesis.md");
   for (const char* row :
        {"| ground truth |", "| TransformerAE |", "| TransformerAE unconstrained |", "| ConvAE |", "| ConvAE unconstrained |",
         "| motion matching |", "| TransformerAE + foot locking |", "Worst clips by MPJPE", "- TransformerAE:"})
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
-  std::string csv = read_file(dir / "synthesis.csv");
+  std::string csv = read_file(dir / "eval" / "synthesis.csv");
   EXPECT_EQ(csv.rfind("synthesizer,mpjpe_cm,", 0), 0u);
   // Every registered kind with shipped weights is evaluated (tae, convae, ffae).
   std::vector<std::string> kinds;
   for (const ModelKind& k : model_kinds())
-    if (std::filesystem::exists(mapper_path(kRoot / "models", k.name))) kinds.push_back(k.name);
+    if (std::filesystem::exists(mapper_path(test::repository_root() / "models", k.name))) kinds.push_back(k.name);
   ASSERT_GE(kinds.size(), 3u);
   const long per_clip = 3 * long(kinds.size()) + 2;  // each pipeline unconstrained, constrained and locked; motion matching and locked
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2 + per_clip) << "header, ground truth and the synthesizers' rows";
@@ -215,17 +217,17 @@ TEST(CliSynth, EvalWritesTheControlToMotionTable) {
   // 0.246 → 0.291; ground truth 0.316).
   for (const std::string& kind : kinds)
     EXPECT_GT(column(kind, "feet_down"), column(std::string(kind) + "-raw", "feet_down") - 0.05) << kind;
-  EXPECT_TRUE(std::filesystem::exists(dir / "synthesis_control.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "eval" / "synthesis_control.png"));
   // One row per clip and synthesizer, ground truth included.
-  std::string clips = read_file(dir / "synthesis_clips.csv");
+  std::string clips = read_file(dir / "eval" / "synthesis_clips.csv");
   EXPECT_EQ(clips.rfind("clip,content,synthesizer,mpjpe_cm,", 0), 0u);
   // The same syntheses by kind of motion: subject 09's runs are a group with
   // ground truth and every synthesizer (docs/synthesis.md "By kind of motion").
-  const std::string content = read_file(dir / "synthesis_content.csv");
+  const std::string content = read_file(dir / "eval" / "synthesis_content.csv");
   EXPECT_EQ(content.rfind("content,clips,sources,synthesizer,mpjpe_cm,skate_ratio,skate_ratio_gmd,", 0), 0u) << content;
   EXPECT_NE(content.find("\nrun,"), std::string::npos) << content;
   for (const std::string& kind : kinds) EXPECT_NE(content.find("," + kind + ","), std::string::npos) << kind << "\n" << content;
-  EXPECT_NE(read_file(dir / "synthesis.md").find("| **run** ("), std::string::npos);
+  EXPECT_NE(read_file(dir / "eval" / "synthesis.md").find("| **run** ("), std::string::npos);
   long rows = std::count(clips.begin(), clips.end(), '\n') - 1;
   EXPECT_EQ(rows % (per_clip + 1), 0) << "ground truth and the synthesizers' rows per clip\n" << clips;
   const long clips_evaluated = test::kSanitized ? 3 : 10;  // 12 test clips (3 of subject 09), less any under 60 frames

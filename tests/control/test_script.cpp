@@ -16,7 +16,7 @@ namespace {
 ControlSignal parse(const std::string& toml, const ReplayLoader& replay = nullptr) {
   return parse_control_script(toml, "script.toml", ".", replay);
 }
-std::string error_of(const std::string& toml) {
+std::string parse_error_of(const std::string& toml) {
   try {
     parse(toml);
   } catch (const InputError& e) {
@@ -135,7 +135,7 @@ TEST(ControlScript, PartsOfDifferentKindsPlayInFileOrder) {
 
 TEST(ControlScript, BadScriptsNameTheLineAndKey) {
   auto expect = [](const std::string& toml, const std::string& where, const std::string& what) {
-    std::string e = error_of(toml);
+    std::string e = parse_error_of(toml);
     EXPECT_NE(e.find(where), std::string::npos) << "want '" << where << "' in: " << e;
     EXPECT_NE(e.find(what), std::string::npos) << "want '" << what << "' in: " << e;
   };

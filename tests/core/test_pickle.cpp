@@ -22,7 +22,7 @@ NpyArray npy_file(const std::filesystem::path& path) {
   return decode_npy(std::vector<uint8_t>(b.begin(), b.end()), path.string());
 }
 
-std::string error_of(const std::string& pickle) {
+std::string pickle_error_of(const std::string& pickle) {
   try {
     read_pickle(std::vector<uint8_t>(pickle.begin(), pickle.end()), "p.pkl");
   } catch (const InputError& e) {
@@ -61,23 +61,23 @@ TEST(Pickle, NumpysPickleOfMdmResultsHoldsTheArraysAndTexts) {
 
 TEST(Pickle, AnythingThatWouldRunCodeIsRefused) {
   // os.system as protocol 0 writes it (the REDUCE that would call it never comes), and eval as protocol 4 does.
-  EXPECT_EQ(error_of("cos\nsystem\n(S'echo hi'\ntR."),
+  EXPECT_EQ(pickle_error_of("cos\nsystem\n(S'echo hi'\ntR."),
             "p.pkl: pickle byte 0: refers to 'os system': only numpy's array reconstructors are read, nothing that could run code");
-  EXPECT_EQ(error_of("cos\nsystem\n."), "p.pkl: pickle byte 0: refers to 'os system': only numpy's array reconstructors are read, nothing that could run code");
-  EXPECT_NE(error_of(std::string("\x80\x04\x8c\x08" "builtins" "\x8c\x04" "eval" "\x93.", 20)).find("refers to 'builtins eval'"), std::string::npos);
+  EXPECT_EQ(pickle_error_of("cos\nsystem\n."), "p.pkl: pickle byte 0: refers to 'os system': only numpy's array reconstructors are read, nothing that could run code");
+  EXPECT_NE(pickle_error_of(std::string("\x80\x04\x8c\x08" "builtins" "\x8c\x04" "eval" "\x93.", 20)).find("refers to 'builtins eval'"), std::string::npos);
   // INST and OBJ build arbitrary classes: not opcodes a data pickle needs.
-  EXPECT_NE(error_of("(i__main__\nEvil\n.").find("opcode 0x69"), std::string::npos);
-  EXPECT_NE(error_of(std::string("\x80\x02(o.", 5)).find("opcode 0x6f"), std::string::npos);
+  EXPECT_NE(pickle_error_of("(i__main__\nEvil\n.").find("opcode 0x69"), std::string::npos);
+  EXPECT_NE(pickle_error_of(std::string("\x80\x02(o.", 5)).find("opcode 0x6f"), std::string::npos);
 }
 
 TEST(Pickle, MalformedPicklesAreLocatedErrors) {
-  EXPECT_EQ(error_of(""), "p.pkl: pickle byte 0: the pickle ends before its STOP");
-  EXPECT_EQ(error_of(std::string("\x80\x03X\xff\xff\x00\x00" "ab", 9)), "p.pkl: pickle byte 7: the pickle ends inside a value of 65535 bytes");
-  EXPECT_EQ(error_of("h\x05."), "p.pkl: pickle byte 0: refers to memo entry 5, which was never stored");
-  EXPECT_EQ(error_of("."), "p.pkl: pickle byte 0: the stack is empty");
-  EXPECT_EQ(error_of("Na."), "p.pkl: pickle byte 1: the stack is empty");
-  EXPECT_EQ(error_of("(."), "p.pkl: pickle byte 1: a MARK where a value was expected");
-  EXPECT_NE(error_of("N]e.").find("no MARK to pop to"), std::string::npos);
+  EXPECT_EQ(pickle_error_of(""), "p.pkl: pickle byte 0: the pickle ends before its STOP");
+  EXPECT_EQ(pickle_error_of(std::string("\x80\x03X\xff\xff\x00\x00" "ab", 9)), "p.pkl: pickle byte 7: the pickle ends inside a value of 65535 bytes");
+  EXPECT_EQ(pickle_error_of("h\x05."), "p.pkl: pickle byte 0: refers to memo entry 5, which was never stored");
+  EXPECT_EQ(pickle_error_of("."), "p.pkl: pickle byte 0: the stack is empty");
+  EXPECT_EQ(pickle_error_of("Na."), "p.pkl: pickle byte 1: the stack is empty");
+  EXPECT_EQ(pickle_error_of("(."), "p.pkl: pickle byte 1: a MARK where a value was expected");
+  EXPECT_NE(pickle_error_of("N]e.").find("no MARK to pop to"), std::string::npos);
 }
 
 TEST(Pickle, CyclesAndDeepNestingCostNothingToFree) {
@@ -115,5 +115,5 @@ TEST(Pickle, PythonsProtocolsThreeToFiveReadTheSameData) {
   }
   // Protocol 2 writes bytes through _codecs.encode: a global, refused like any other.
   const std::string b2 = read_file(std::filesystem::path(STRIDER_SOURCE_DIR) / "tests" / "fuzz" / "seeds" / "pickle" / "data_protocol2.pkl");
-  EXPECT_NE(error_of(b2).find("refers to '_codecs encode'"), std::string::npos) << error_of(b2);
+  EXPECT_NE(pickle_error_of(b2).find("refers to '_codecs encode'"), std::string::npos) << pickle_error_of(b2);
 }

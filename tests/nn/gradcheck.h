@@ -10,6 +10,10 @@ namespace strider::test {
 
 using MatrixD = nn::Matrix<double>;
 
+// <y, w>: a scalar of a layer's output whose gradient with respect to y is w,
+// so a finite difference of it checks the backward pass given dy = w.
+inline double project(const MatrixD& y, const MatrixD& w) { return y.cwiseProduct(w).sum(); }
+
 inline MatrixD random_matrix(int rows, int cols, uint64_t seed, double scale = 1.0) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n(0.0, scale);

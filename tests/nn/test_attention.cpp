@@ -10,7 +10,6 @@ using namespace strider;
 using test::MatrixD;
 
 namespace {
-double project(const MatrixD& y, const MatrixD& w) { return y.cwiseProduct(w).sum(); }
 
 // Attention written the slow way, from the definition, one output at a time.
 MatrixD naive_attention(const nn::SelfAttention<double>& a, const MatrixD& x, int batch, const MatrixD* mask) {
@@ -75,7 +74,7 @@ TEST(NnAttention, GradientsMatchFiniteDifferences) {
   auto loss = [&] {
     nn::SelfAttention<double>::Cache scratch;
     a.forward(x, batch, y, scratch);
-    return project(y, w);
+    return test::project(y, w);
   };
   std::vector<nn::Param<double>*> params;
   a.params(params);
@@ -106,7 +105,7 @@ TEST(NnTransformer, EncoderLayerGradientsMatchFiniteDifferences) {
     auto loss = [&] {
       nn::EncoderLayer<double>::Cache scratch;
       layer.forward(x, batch, y, scratch);
-      return project(y, w);
+      return test::project(y, w);
     };
     for (auto* p : params) p->zero_grad();
     layer.forward(x, batch, y, cache);

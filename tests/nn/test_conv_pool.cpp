@@ -8,7 +8,6 @@ using namespace strider;
 using test::MatrixD;
 
 namespace {
-double project(const MatrixD& y, const MatrixD& w) { return y.cwiseProduct(w).sum(); }
 
 nn::Conv1d<double> make_conv(int in, int out, int k, uint64_t seed) {
   nn::Conv1d<double> c("c", in, out, k);
@@ -46,7 +45,7 @@ TEST(NnConv1d, GradientsMatchFiniteDifferences) {
     MatrixD x = test::random_matrix(batch * time, 3, 4), w = test::random_matrix(batch * time, 5, 5), y, dx;
     auto loss = [&] {
       conv.forward(x, batch, y, cache);
-      return project(y, w);
+      return test::project(y, w);
     };
     conv.weight.zero_grad();
     conv.bias.zero_grad();
@@ -77,7 +76,7 @@ TEST(NnConv1d, TransposeGradientsMatchFiniteDifferences) {
   MatrixD h = test::random_matrix(batch * time, 4, 10), w = test::random_matrix(batch * time, 3, 11), y, dh;
   auto loss = [&] {
     conv.transpose_forward(h, batch, y, cache);
-    return project(y, w);
+    return test::project(y, w);
   };
   conv.weight.zero_grad();
   conv.transpose_forward(h, batch, y, cache);
@@ -103,7 +102,7 @@ TEST(NnPool, MaxPoolPicksTheLargerAndRoutesGradients) {
   MatrixD w = test::random_matrix(2, 2, 1);
   auto loss = [&] {
     pool.forward(x, y, cache);
-    return project(y, w);
+    return test::project(y, w);
   };
   pool.forward(x, y, cache);
   pool.backward(w, dx, cache);
@@ -123,7 +122,7 @@ TEST(NnPool, UnpoolInferenceIsTheExpectationAndTrainingPicksOneSlot) {
   MatrixD w = test::random_matrix(10, 3, 3);
   auto infer = [&] {
     up.forward(h, y, nullptr, cache);
-    return project(y, w);
+    return test::project(y, w);
   };
   up.forward(h, y, nullptr, cache);
   up.backward(w, dh, cache);

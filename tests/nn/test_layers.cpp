@@ -12,7 +12,6 @@ using test::MatrixD;
 
 namespace {
 // A fixed random projection turns any layer output into a scalar loss.
-double project(const MatrixD& y, const MatrixD& w) { return y.cwiseProduct(w).sum(); }
 }  // namespace
 
 TEST(NnLinear, ForwardMatchesDefinition) {
@@ -60,7 +59,7 @@ TEST(NnLinear, GradientsMatchFiniteDifferences) {
   MatrixD x = test::random_matrix(6, 5, 1), w = test::random_matrix(6, 4, 2), y, dx;
   auto loss = [&] {
     lin.forward(x, y);
-    return project(y, w);
+    return test::project(y, w);
   };
   lin.weight.zero_grad();
   lin.bias.zero_grad();
@@ -86,13 +85,13 @@ TEST(NnActivations, GradientsMatchFiniteDifferences) {
   MatrixD xr = x.unaryExpr([](double v) { return std::abs(v) < 1e-3 ? v + 0.01 : v; });
   auto relu_loss = [&] {
     nn::relu_forward(xr, y);
-    return project(y, w);
+    return test::project(y, w);
   };
   nn::relu_backward(xr, w, dx);
   EXPECT_LT(test::relative_error(dx, test::numeric_gradient(xr, relu_loss)), 1e-8);
   auto gelu_loss = [&] {
     nn::gelu_forward(x, y);
-    return project(y, w);
+    return test::project(y, w);
   };
   nn::gelu_backward(x, w, dx);
   EXPECT_LT(test::relative_error(dx, test::numeric_gradient(x, gelu_loss)), 1e-8);

@@ -9,7 +9,6 @@ using namespace strider;
 using test::MatrixD;
 
 namespace {
-double project(const MatrixD& y, const MatrixD& w) { return y.cwiseProduct(w).sum(); }
 }  // namespace
 
 TEST(NnLayerNorm, NormalizesRowsAndMatchesFiniteDifferences) {
@@ -26,7 +25,7 @@ TEST(NnLayerNorm, NormalizesRowsAndMatchesFiniteDifferences) {
   }
   auto loss = [&] {
     ln.forward(x, y, cache);
-    return project(y, w);
+    return test::project(y, w);
   };
   ln.gamma.zero_grad();
   ln.beta.zero_grad();
@@ -71,7 +70,7 @@ TEST(NnPositional, LearnedGradientSumsOverBatchAndSinusoidIsTheFormula) {
   MatrixD x = test::random_matrix(batch * time, 4, 2), w = test::random_matrix(batch * time, 4, 3), y;
   auto loss = [&] {
     pe.forward(x, batch, y);
-    return project(y, w);
+    return test::project(y, w);
   };
   pe.table.zero_grad();
   pe.backward(w, batch);

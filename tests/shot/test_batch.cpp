@@ -150,23 +150,23 @@ TEST(Batch, IndexWaitsForTheLockAndThenSeesEveryShot) {
 
 TEST(Batch, ShippedScenesShardedEqualUnsharded) {
   // The shipped scenes (every scene in scenes/, the three synthesizers and
-  // the replays' ground truth), at a few pixels and frames; three of them in
+  // the replays' ground truth), at a few pixels and frames; two of them in
   // the sanitized build.
   if (test::cmu_dir().empty()) GTEST_SKIP() << "no ../shared/mocap/cmu (motion matching and the replays need it)";
   test::ScratchDir dir;
   const std::filesystem::path shipped = std::filesystem::path(STRIDER_TEST_DIR) / ".." / "scenes" / "batches" / "shipped.toml";
   std::filesystem::path manifest = shipped;
   if (test::kSanitized) {
-    // Three of the shipped shots, through the same batch: the demo (the
-    // TransformerAE, ConvAE and motion matching), the FF-encoder ablation and
-    // a replay with its ground truth.
+    // Two of the shipped shots, one per shard, through the same batch: the
+    // demo (the TransformerAE, ConvAE and motion matching) and a replay with
+    // its ground truth.
     std::string part;
     for (const auto& shot : manifest_shots(shipped, nullptr, true)) {
       const std::string name = shot.stem().string();
-      if (name == "demo" || name == "ablation_ffae" || name == "replay_16_15") part += "[[shot]]\nfile = \"" + shot.string() + "\"\n";
+      if (name == "demo" || name == "replay_16_15") part += "[[shot]]\nfile = \"" + shot.string() + "\"\n";
     }
     manifest = dir.write("shipped_part.toml", part);
-    ASSERT_EQ(manifest_shots(manifest, nullptr, true).size(), 3u) << part;
+    ASSERT_EQ(manifest_shots(manifest, nullptr, true).size(), 2u) << part;
   }
   BatchOptions o;
   o.overrides.width = 32, o.overrides.height = 18, o.overrides.spp = 1, o.overrides.fps = 5, o.overrides.seconds = 0.4;

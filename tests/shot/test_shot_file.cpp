@@ -12,7 +12,7 @@ namespace {
 
 const std::filesystem::path kScenes = std::filesystem::path(STRIDER_TEST_DIR) / ".." / "scenes";
 
-std::string error_of(const std::filesystem::path& path) {
+std::string shot_error_of(const std::filesystem::path& path) {
   try {
     read_shot(path);
   } catch (const InputError& e) {
@@ -57,7 +57,7 @@ TEST(ShotFile, EveryRegisteredModelKindIsASubjectKind) {
   ASSERT_EQ(s.subjects.size(), 1u);
   EXPECT_EQ(s.subjects[0].kind, "ffae");
   EXPECT_EQ(s.subjects[0].label, "FF-encoder TAE");
-  const std::string e = error_of(dir.write("bad.toml", std::string(kWalk) + "[[subject]]\nkind = \"rnn\"\n"));
+  const std::string e = shot_error_of(dir.write("bad.toml", std::string(kWalk) + "[[subject]]\nkind = \"rnn\"\n"));
   EXPECT_NE(e.find("bad.toml:5: subject[0].kind: expected one of: truth, tae, convae, ffae, nn, motion, found 'rnn'"), std::string::npos)
       << e;
 }
@@ -128,7 +128,7 @@ TEST(ShotFile, ErrorsNameFileLineAndKey) {
   };
   dir.write("m.npy", "");  // exists: the layout keys are checked before any array is read
   for (const Case& c : cases) {
-    std::string e = error_of(dir.write("s.toml", c.text));
+    std::string e = shot_error_of(dir.write("s.toml", c.text));
     EXPECT_NE(e.find(c.expect), std::string::npos) << "for:\n" << c.text << "got: " << e;
   }
 }

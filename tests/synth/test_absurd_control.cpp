@@ -16,7 +16,6 @@ using namespace strider;
 
 namespace {
 
-const std::filesystem::path kRoot = std::filesystem::path(STRIDER_TEST_DIR) / "..";
 constexpr double kPi = 3.14159265358979323846;
 
 // (N, 3) in feature units: sideways, forward m/frame; yaw rad/frame at 60 fps.
@@ -81,15 +80,18 @@ void expect_human(const Features& f, const std::array<double, kJoints>& walk_bon
 
 TEST(AbsurdControl, EverySynthesizerKeepsAHumanBody) {
   std::error_code ec;
-  if (!std::filesystem::exists(kRoot / "models" / "footsteps.safetensors", ec)) GTEST_SKIP() << "no shipped weights";
+  if (!std::filesystem::exists(test::repository_root() / "models" / "footsteps.safetensors", ec)) GTEST_SKIP() << "no shipped weights";
   std::vector<std::string> kinds;  // every registered kind with shipped weights
   for (const ModelKind& k : model_kinds())
-    if (std::filesystem::exists(mapper_path(kRoot / "models", k.name), ec)) kinds.push_back(k.name);
+    if (std::filesystem::exists(mapper_path(test::repository_root() / "models", k.name), ec)) kinds.push_back(k.name);
   EXPECT_GE(kinds.size(), 3u) << "tae, convae and ffae are shipped";
   auto cmu = test::cmu_dir();
-  if (!cmu.empty())
+  test::ScratchDir dir;
+  if (!cmu.empty()) {
     kinds.push_back("nn");
-  else
+    // The sanitized build's motion matching searches a small database.
+    if (test::kSanitized) cmu = test::cmu_subjects_dir(dir, test::kSanitizedEvalSubjects);
+  } else
     std::fprintf(stderr, "AbsurdControl: ../shared/mocap/cmu not found, motion matching not swept\n");
   const int n = 300;
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
@@ -108,7 +110,7 @@ TEST(AbsurdControl, EverySynthesizerKeepsAHumanBody) {
   set_quiet(true);
   for (const std::string& kind : kinds) {
     SynthesizerPaths paths;
-    paths.models = kRoot / "models";
+    paths.models = test::repository_root() / "models";
     if (!cmu.empty()) paths.data = cmu;
     paths.data_options.skeleton_for_subject["35"] = "09.asf";
     Synthesizer s(kind, paths);

@@ -17,8 +17,6 @@ using namespace strider;
 
 namespace {
 
-const std::filesystem::path kRoot = std::filesystem::path(STRIDER_TEST_DIR) / "..";
-
 // A synthetic walk's features with some noise, feet pushed below the floor
 // in places, and contacts on for stretches, so every term is active.
 struct Case {
@@ -131,8 +129,8 @@ TEST(Constraints, EachTermVanishesOnMotionThatMeetsIt) {
 
 TEST(Constraints, RefinementMakesTheShippedBodyFollowItsRoot) {
   std::error_code ec;
-  if (!std::filesystem::exists(kRoot / "models" / "tae_mapper.safetensors", ec)) GTEST_SKIP() << "no shipped weights";
-  Pipeline p = load_pipeline(kRoot / "models" / "tae_mapper.safetensors", kRoot / "models" / "footsteps.safetensors");
+  if (!std::filesystem::exists(test::repository_root() / "models" / "tae_mapper.safetensors", ec)) GTEST_SKIP() << "no shipped weights";
+  Pipeline p = load_pipeline(test::repository_root() / "models" / "tae_mapper.safetensors", test::repository_root() / "models" / "footsteps.safetensors");
   // 10 s: walk, turn left, speed up, sidestep.
   const int n = 600;
   MatrixF control(n, 3);

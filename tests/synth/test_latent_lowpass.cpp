@@ -13,7 +13,7 @@ using namespace strider;
 
 namespace {
 
-MatrixF random_rows(int rows, int cols, unsigned seed) {
+MatrixF gaussian_rows(int rows, int cols, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<float> g;
   MatrixF x(rows, cols);
@@ -43,7 +43,7 @@ MatrixF reference_lowpass(const MatrixF& x, double sigma) {
 }  // namespace
 
 TEST(LatentLowpass, AtAWalkIsTheTrainedFilterBitForBit) {
-  const MatrixF x = random_rows(90, 5, 1);
+  const MatrixF x = gaussian_rows(90, 5, 1);
   const std::vector<double> sigma = pace_scaled_sigma(control_at(90, 90, 0), 90, 1, 4.0, PaceScaledSigma{});
   for (double s : sigma) ASSERT_EQ(s, 4.0);
   MatrixF fixed, varying, back_fixed, back_varying;
@@ -81,7 +81,7 @@ TEST(LatentLowpass, NarrowsInProportionToSpeedAboveAWalkAndNoFurtherThanTheFloor
 
 TEST(LatentLowpass, BackwardIsTheAdjointOfForward) {
   // <A x, y> = <x, Aᵀ y> with σ varying from row to row and clamped edges.
-  const MatrixF x = random_rows(60, 3, 2), y = random_rows(60, 3, 3);
+  const MatrixF x = gaussian_rows(60, 3, 2), y = gaussian_rows(60, 3, 3);
   std::vector<double> sigma(60);
   for (int t = 0; t < 60; ++t) sigma[size_t(t)] = 1.0 + 3.0 * t / 59.0;
   MatrixF ax, aty;

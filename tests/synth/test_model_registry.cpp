@@ -17,8 +17,6 @@ using namespace strider;
 
 namespace {
 
-MatrixF noise(int rows, uint64_t seed) { return test::noise_features(rows, seed); }
-
 // A small model of each kind, so the test runs in milliseconds.
 nlohmann::json small(const ModelKind& kind) {
   nlohmann::json given = nlohmann::json::object();
@@ -33,7 +31,7 @@ nlohmann::json small(const ModelKind& kind) {
   return complete_config(kind, given, [](const std::string& key) { return Where{"test", 0, key}; });
 }
 
-std::string error_of(const nlohmann::json& config) {
+std::string config_error_of(const nlohmann::json& config) {
   try {
     make_autoencoder(config, "weights.safetensors");
   } catch (const InputError& e) {
@@ -72,7 +70,7 @@ TEST(ModelRegistry, EveryKindsConfigRoundTripsThroughItsWeightsFile) {
     ModelFile loaded = load_model(dir / (k.name + ".safetensors"));
     EXPECT_EQ(loaded.model->kind(), k.name);
     EXPECT_EQ(loaded.model->config(), config);
-    MatrixF x = noise(32, 5), a, b;
+    MatrixF x = test::noise_features(32, 5), a, b;
     model->reconstruct(x, 1, a);
     loaded.model->reconstruct(x, 1, b);
     EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.f) << k.name;
@@ -80,24 +78,24 @@ TEST(ModelRegistry, EveryKindsConfigRoundTripsThroughItsWeightsFile) {
 }
 
 TEST(ModelRegistry, BadConfigsNameTheFileAndTheField) {
-  EXPECT_NE(error_of({{"kind", "rnn"}}).find("config.kind"), std::string::npos);
-  EXPECT_NE(error_of({{"kind", "rnn"}}).find("\"ffae\""), std::string::npos) << "the message lists the kinds there are";
-  EXPECT_NE(error_of({{"kind", "tae"}, {"dim", 0}}).find("weights.safetensors: config.dim: expected a positive integer"), std::string::npos)
-      << error_of({{"kind", "tae"}, {"dim", 0}});
-  EXPECT_NE(error_of({{"kind", "tae"}, {"dim", "wide"}}).find("config.dim"), std::string::npos);
-  EXPECT_NE(error_of({{"kind", "tae"}, {"dim", 12288}, {"heads", 4}}).find("config.dim: expected a positive integer of at most 4096"),
+  EXPECT_NE(config_error_of({{"kind", "rnn"}}).find("config.kind"), std::string::npos);
+  EXPECT_NE(config_error_of({{"kind", "rnn"}}).find("\"ffae\""), std::string::npos) << "the message lists the kinds there are";
+  EXPECT_NE(config_error_of({{"kind", "tae"}, {"dim", 0}}).find("weights.safetensors: config.dim: expected a positive integer"), std::string::npos)
+      << config_error_of({{"kind", "tae"}, {"dim", 0}});
+  EXPECT_NE(config_error_of({{"kind", "tae"}, {"dim", "wide"}}).find("config.dim"), std::string::npos);
+  EXPECT_NE(config_error_of({{"kind", "tae"}, {"dim", 12288}, {"heads", 4}}).find("config.dim: expected a positive integer of at most 4096"),
             std::string::npos)
       << "a 1 KB file may not ask for 7 GB of weights";
-  EXPECT_NE(error_of({{"kind", "tae"}, {"dim", 30}, {"heads", 4}}).find("config.heads"), std::string::npos);
-  EXPECT_NE(error_of({{"kind", "tae"}, {"positions", "rotary"}}).find("config.positions"), std::string::npos);
-  EXPECT_NE(error_of({{"kind", "tae"}, {"encoder_attention", "yes"}}).find("config.encoder_attention"), std::string::npos);
-  EXPECT_NE(error_of({{"kind", "convae"}, {"dropout", 1.5}}).find("config.dropout"), std::string::npos);
-  EXPECT_NE(error_of({{"kind", "convae"}, {"alpha", -1}}).find("config.alpha"), std::string::npos);
-  EXPECT_NE(error_of({{"kind", "ffae"}, {"encoder_attention", true}}).find("config.encoder_attention: not a field of ffae"),
+  EXPECT_NE(config_error_of({{"kind", "tae"}, {"dim", 30}, {"heads", 4}}).find("config.heads"), std::string::npos);
+  EXPECT_NE(config_error_of({{"kind", "tae"}, {"positions", "rotary"}}).find("config.positions"), std::string::npos);
+  EXPECT_NE(config_error_of({{"kind", "tae"}, {"encoder_attention", "yes"}}).find("config.encoder_attention"), std::string::npos);
+  EXPECT_NE(config_error_of({{"kind", "convae"}, {"dropout", 1.5}}).find("config.dropout"), std::string::npos);
+  EXPECT_NE(config_error_of({{"kind", "convae"}, {"alpha", -1}}).find("config.alpha"), std::string::npos);
+  EXPECT_NE(config_error_of({{"kind", "ffae"}, {"encoder_attention", true}}).find("config.encoder_attention: not a field of ffae"),
             std::string::npos)
       << "ffae never has encoder attention, so a file claiming it is not one";
-  EXPECT_NE(error_of({{"kind", "convae"}, {"dim", 128}}).find("config.dim"), std::string::npos);
-  EXPECT_EQ(error_of({{"kind", "convae"}}), "") << "missing fields take their defaults (files older than a field)";
+  EXPECT_NE(config_error_of({{"kind", "convae"}, {"dim", 128}}).find("config.dim"), std::string::npos);
+  EXPECT_EQ(config_error_of({{"kind", "convae"}}), "") << "missing fields take their defaults (files older than a field)";
 }
 
 TEST(ModelRegistry, FieldValuesFromTheCommandLineAreTyped) {
@@ -121,9 +119,9 @@ TEST(ModelRegistry, TheFeedForwardEncoderKindHasNoTemporalContext) {
     std::unique_ptr<Autoencoder> model = make_autoencoder(small(*find_model_kind(name)), "test");
     model->init(11);
     auto ws = model->make_workspace();
-    MatrixF x = noise(32, 7), z0, z1;
+    MatrixF x = test::noise_features(32, 7), z0, z1;
     model->encode(x, 1, z0, *ws, nullptr);
-    x.row(5) = noise(1, 8);
+    x.row(5) = test::noise_features(1, 8);
     model->encode(x, 1, z1, *ws, nullptr);
     const float at_5 = (z1.row(5) - z0.row(5)).cwiseAbs().maxCoeff();
     const float elsewhere =

@@ -18,7 +18,6 @@
 using namespace strider;
 
 namespace {
-MatrixF noise(int rows, uint64_t seed) { return test::noise_features(rows, seed); }
 TransformerAEConfig small_tae() {
   TransformerAEConfig c;
   c.dim = 32;
@@ -41,7 +40,7 @@ TEST(Models, SaveLoadGivesIdenticalOutputs) {
   models.push_back(std::make_unique<ConvAE>(ConvAEConfig{32, 5, 0.2, 0.0006}));
   for (auto& m : models) {
     m->init(3);
-    MatrixF x = noise(2 * 240, 4), y, y2;
+    MatrixF x = test::noise_features(2 * 240, 4), y, y2;
     m->reconstruct(x, 2, y);
     auto path = dir / (m->kind() + ".safetensors");
     save_model(path, *m, fake_norm(), {{"note", "test"}});
@@ -58,7 +57,7 @@ TEST(Models, SaveLoadGivesIdenticalOutputs) {
 TEST(Models, InferenceIsDeterministicAndTrainingModeIsNot) {
   ConvAE m(ConvAEConfig{32, 5, 0.2, 0.0006});
   m.init(1);
-  MatrixF x = noise(240, 2), a, b, z;
+  MatrixF x = test::noise_features(240, 2), a, b, z;
   m.reconstruct(x, 1, a);
   m.reconstruct(x, 1, b);
   EXPECT_EQ(a, b);
@@ -80,7 +79,7 @@ TEST(Models, OneAndTwoThreadsGiveTheSameBits) {
   models.push_back(std::make_unique<ConvAE>(ConvAEConfig{64, 5, 0.2, 0.0006}));
   for (auto& m : models) {
     m->init(3);
-    const MatrixF x = noise(4 * 240, 4);
+    const MatrixF x = test::noise_features(4 * 240, 4);
     std::vector<MatrixF> out[2], grads[2];
     for (int threads : {1, 2}) {
       set_thread_count(threads);
@@ -125,7 +124,7 @@ TEST(Models, GroupedPassesGiveTheWholeBatchBits) {
     set_thread_count(2);  // one thread runs a pass as one group
     const std::string name = std::to_string(k.windows) + " windows of " + std::to_string(k.time);
     ASSERT_GE(m.task_groups(k.windows, k.time), 3) << name << " runs in groups";
-    const MatrixF x = noise(k.windows * k.time, 8);
+    const MatrixF x = test::noise_features(k.windows * k.time, 8);
     std::vector<MatrixF> out[2], grads[2];
     for (bool grouped : {false, true}) {
       m.set_grouped(grouped);
@@ -174,7 +173,7 @@ TEST(Models, OneModelServesTwoThreadsAtOnce) {
       }
       out = {z, y, dz};
     };
-    const MatrixF x1 = noise(2 * 240, 11), x2 = noise(2 * 240, 12);
+    const MatrixF x1 = test::noise_features(2 * 240, 11), x2 = test::noise_features(2 * 240, 12);
     std::vector<MatrixF> alone1, alone2, together1, together2;
     pass(x1, alone1);
     pass(x2, alone2);
@@ -205,9 +204,9 @@ TEST(Models, LoadRejectsOtherFilesAndBadConfigs) {
 TEST(Models, TrainingLearnsRepeatsPerSeedAndResumesExactly) {
   test::ScratchDir dir;
   WindowSet train, val;
-  train.data = noise(6 * 240, 7) * 0.5f;
+  train.data = test::noise_features(6 * 240, 7) * 0.5f;
   for (int i = 0; i < 6; ++i) train.clip.push_back(0), train.start.push_back(0);
-  val.data = noise(2 * 240, 8) * 0.5f;
+  val.data = test::noise_features(2 * 240, 8) * 0.5f;
   val.clip = {0, 0};
   val.start = {0, 0};
   Normalization norm;

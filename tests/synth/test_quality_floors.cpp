@@ -49,10 +49,13 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
   if (test::cmu_dir().empty()) GTEST_SKIP() << "needs ../shared/mocap/cmu";
   test::ScratchDir dir;
   std::string out;
-  // The sanitized build: subject 09's three clips, 10 refinement steps of 40.
-  const std::string subjects = test::kSanitized ? " --test-subjects 09 --constrain-iterations 10" : "";
-  ASSERT_EQ(test::run_strider("eval -q --models " + (std::filesystem::path(STRIDER_SOURCE_DIR) / "models").string() + subjects +
-                                  " --cmu " + test::cmu_dir().string() + " -o " + (dir / "eval").string(),
+  // The sanitized build: subject 09's three clips, a motion-matching
+  // database of seven walks (test::kSanitizedEvalSubjects), 10 refinement
+  // steps of 40.
+  const std::filesystem::path cmu = test::kSanitized ? test::cmu_subjects_dir(dir, test::kSanitizedEvalSubjects) : test::cmu_dir();
+  const std::string steps = test::kSanitized ? " --constrain-iterations 10" : "";
+  ASSERT_EQ(test::run_strider("eval -q --models " + (std::filesystem::path(STRIDER_SOURCE_DIR) / "models").string() + steps +
+                                  " --cmu " + cmu.string() + " -o " + (dir / "eval").string(),
                               &out),
             0)
       << out;

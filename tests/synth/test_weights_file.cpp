@@ -9,17 +9,6 @@
 
 using namespace strider;
 
-namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
-
 TEST(WeightsFile, FormatAndConfigErrorsNameTheFileAndField) {
   test::ScratchDir dir;
   FootstepNet net(FootstepNetConfig{8, 5, 3});
@@ -33,13 +22,13 @@ TEST(WeightsFile, FormatAndConfigErrorsNameTheFileAndField) {
   SafeTensors st = read_safetensors(dir / "steps.safetensors");
   st.metadata["config"] = R"({"hidden": 8, "width1": -5, "width2": 3})";
   write_safetensors(dir / "bad.safetensors", st);
-  const std::string e = error_of([&] { load_footstep_net(dir / "bad.safetensors"); });
+  const std::string e = test::input_error_of([&] { load_footstep_net(dir / "bad.safetensors"); });
   EXPECT_NE(e.find("bad.safetensors: config.width1: expected an integer in [1, 1023]"), std::string::npos) << e;
 
   st.metadata["config"] = "{not json";
   write_safetensors(dir / "bad.safetensors", st);
-  EXPECT_NE(error_of([&] { load_footstep_net(dir / "bad.safetensors"); }).find("__metadata__.config: invalid JSON"), std::string::npos);
+  EXPECT_NE(test::input_error_of([&] { load_footstep_net(dir / "bad.safetensors"); }).find("__metadata__.config: invalid JSON"), std::string::npos);
 
-  const std::string f = error_of([&] { read_weights_file(dir / "steps.safetensors", "strider-model-1", "an autoencoder"); });
+  const std::string f = test::input_error_of([&] { read_weights_file(dir / "steps.safetensors", "strider-model-1", "an autoencoder"); });
   EXPECT_NE(f.find("steps.safetensors: __metadata__.format: expected \"strider-model-1\" (an autoencoder)"), std::string::npos) << f;
 }
