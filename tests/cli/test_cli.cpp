@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
+#include <sstream>
 
 #include "compose/picture.h"
 #include "core/hash.h"
@@ -34,17 +36,33 @@ int count_files(const std::filesystem::path& dir) {
 TEST(Cli, HelpListsSubcommands) {
   std::string out;
   EXPECT_EQ(test::run_strider("--help", &out), 0);
-  for (const char* cmd :
-       {"render", "batch", "golden", "view", "features", "convert", "export", "synth", "body", "train", "eval", "control", "metrics"})
-    EXPECT_NE(out.find(cmd), std::string::npos) << out;
+  // The "Subcommands:" section, one per line: two spaces, the name, its
+  // description. Every command a user can run is there, and each one's own
+  // --help works and names it.
+  const size_t section = out.find("\nSubcommands:\n");
+  ASSERT_NE(section, std::string::npos) << out;
+  std::set<std::string> listed;
+  std::istringstream lines(out.substr(section + 14));
+  for (std::string line; std::getline(lines, line) && line.rfind("  ", 0) == 0;) {
+    std::istringstream words(line);
+    std::string name, description;
+    words >> name;
+    std::getline(words, description);
+    EXPECT_GT(description.find_first_not_of(' '), 0u) << "no description: " << line;
+    listed.insert(name);
+  }
+  const std::set<std::string> commands{"view", "features", "convert", "export", "train", "eval", "model",
+                                       "control", "synth", "body", "render", "batch", "golden", "metrics"};
+  EXPECT_EQ(listed, commands) << out;
   EXPECT_NE(out.find("tools/strider test"), std::string::npos) << "the launcher's commands are listed too: " << out;
+  for (const std::string& cmd : commands) {
+    EXPECT_EQ(test::run_strider(cmd + " --help", &out), 0) << cmd;
+    EXPECT_NE(out.find("Usage: "), std::string::npos) << cmd << ":\n" << out;
+    EXPECT_NE(out.find(" " + cmd + " [OPTIONS]"), std::string::npos) << cmd << ":\n" << out;
+    EXPECT_EQ(out.find("{false}"), std::string::npos) << "CLI11's \"{false}\" default shown by " << cmd << ":\n" << out;
+  }
   EXPECT_EQ(test::run_strider("view --help", &out), 0);
   EXPECT_NE(out.find("--camera"), std::string::npos);
-  // No flag shows CLI11's "{false}" default (issue 17).
-  for (const char* cmd : {"synth", "eval", "view", "render", "batch"}) {
-    EXPECT_EQ(test::run_strider(std::string(cmd) + " --help", &out), 0);
-    EXPECT_EQ(out.find("{false}"), std::string::npos) << cmd << ":\n" << out;
-  }
 }
 
 // OpenImageIO's libraries load with the first image (compose/image_module.h):

@@ -1,6 +1,9 @@
 // `strider control` as a user runs it, and every shipped script in scenes/.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <regex>
+
 #include "core/files.h"
 #include "test_support.h"
 
@@ -35,8 +38,19 @@ TEST(CliControl, EveryShippedScriptReads) {
       left_out += " " + e.path().filename().string();
       continue;
     }
+    // The summary says what the script asks for: its length in seconds and
+    // in 60 fps frames, which agree, and a path the body walks.
     std::string out;
-    EXPECT_EQ(test::run_strider("control -q " + e.path().string(), &out), 0) << e.path() << ": " << out;
+    EXPECT_EQ(test::run_strider("control " + e.path().string(), &out), 0) << e.path() << ": " << out;
+    const size_t at = out.find(e.path().string() + ": ");
+    ASSERT_NE(at, std::string::npos) << out;
+    std::smatch m;
+    const std::string summary = out.substr(at, out.find('\n', at) - at);
+    ASSERT_TRUE(std::regex_search(summary, m, std::regex(R"(; ([0-9.]+) s, ([0-9]+) frames at 60 fps;.*; path ([0-9.]+) m$)"))) << summary;
+    const double seconds = std::stod(m[1]), frames = std::stod(m[2]), path = std::stod(m[3]);
+    EXPECT_GE(frames, 60) << summary;
+    EXPECT_LE(std::abs(frames - 60 * seconds), 0.5) << summary;  // seconds to 2 decimals
+    EXPECT_GT(path, 0.5) << summary;
     ++read;
   }
   EXPECT_GE(read, 4);

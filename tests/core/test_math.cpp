@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/math.h"
 #include "core/text.h"
 
@@ -19,11 +21,36 @@ TEST(Math, EulerRoundTripAllOrders) {
   }
 }
 
+namespace {
+// The three axis rotations written out as matrices (right-handed, acting
+// on column vectors), independent of axis_rotation and of glm's quaternions.
+Vec3 rotate_x(double a, Vec3 v) { return {v.x, std::cos(a) * v.y - std::sin(a) * v.z, std::sin(a) * v.y + std::cos(a) * v.z}; }
+Vec3 rotate_y(double a, Vec3 v) { return {std::cos(a) * v.x + std::sin(a) * v.z, v.y, -std::sin(a) * v.x + std::cos(a) * v.z}; }
+Vec3 rotate_z(double a, Vec3 v) { return {std::cos(a) * v.x - std::sin(a) * v.y, std::sin(a) * v.x + std::cos(a) * v.y, v.z}; }
+}  // namespace
+
 TEST(Math, EulerOrderIsIntrinsic) {
-  // "ZYX" with (a, b, c) is Rz(a)·Ry(b)·Rx(c).
-  Quat q = euler_to_quat("ZYX", Vec3(0.5, 0.2, -0.3));
-  Quat expect = axis_rotation('z', 0.5) * axis_rotation('y', 0.2) * axis_rotation('x', -0.3);
-  EXPECT_LT(quat_distance(q, expect), 1e-14);
+  // BVH's "Zrotation Yrotation Xrotation" with angles (a, b, c) is
+  // Rz(a)·Ry(b)·Rx(c): rotations about the axes as each previous one left
+  // them (intrinsic), so the last-named axis acts on a vector first.
+  // Quarter turns give answers one can check on a hand: ZYX (90°, 90°, 0)
+  // takes x to -z (Ry first: x to -z, then Rz leaves -z alone), where the
+  // extrinsic reading Ry·Rz would take x to y.
+  const double q = kPi / 2;
+  auto near = [](Vec3 a, Vec3 b) { return glm::length(a - b) < 1e-12; };
+  EXPECT_TRUE(near(euler_to_quat("ZYX", Vec3(q, q, 0)) * Vec3(1, 0, 0), Vec3(0, 0, -1)));
+  EXPECT_TRUE(near(euler_to_quat("ZYX", Vec3(q, q, 0)) * Vec3(0, 1, 0), Vec3(-1, 0, 0)));
+  EXPECT_TRUE(near(euler_to_quat("ZYX", Vec3(0, q, q)) * Vec3(0, 1, 0), Vec3(1, 0, 0)));  // extrinsic: (0, 0, 1)
+  EXPECT_TRUE(near(euler_to_quat("XYZ", Vec3(q, 0, q)) * Vec3(1, 0, 0), Vec3(0, 0, 1)));  // Rz: x to y, then Rx: y to z
+  // Any angles and every order: the product of the written-out matrices.
+  const Vec3 angles(0.5, 0.2, -0.3);
+  for (const char* order : {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}) {
+    auto axis = [&](char c, double a, Vec3 v) { return c == 'X' ? rotate_x(a, v) : c == 'Y' ? rotate_y(a, v) : rotate_z(a, v); };
+    for (Vec3 v : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(0.3, -1.1, 0.7)}) {
+      const Vec3 want = axis(order[0], angles[0], axis(order[1], angles[1], axis(order[2], angles[2], v)));
+      EXPECT_LT(glm::length(euler_to_quat(order, angles) * v - want), 1e-12) << order;
+    }
+  }
 }
 
 TEST(Math, YawTurnsForwardTowardLeft) {

@@ -148,20 +148,25 @@ TEST(Parallel, AJoinLostWhenItsChunksWorkedLessThanItsWallTimeOnTwoLanes) {
   EXPECT_FALSE(join_lost(2e6, 2e6, 1)) << "one lane is serial already";
 }
 
-// Whether it goes serial or not, a loop of short chunks gives the same result.
+// Whether it goes serial or not, a loop gives the same chunks: [k·7,
+// (k+1)·7) each once, on one thread and on two, of either kind.
 TEST(Parallel, ShortChunksGiveTheSameResultEitherWay) {
-  std::vector<long> a(1000, 0), b(1000, 0);
-  parallel_for(
-      1000, 7,
-      [&](long i0, long i1) {
-        for (long i = i0; i < i1; ++i) a[size_t(i)] = i * i + i0;
-      },
-      Chunks::Short);
-  parallel_for(
-      1000, 7,
-      [&](long i0, long i1) {
-        for (long i = i0; i < i1; ++i) b[size_t(i)] = i * i + i0;
-      },
-      Chunks::Long);
-  EXPECT_EQ(a, b);
+  std::vector<long> want(1000);
+  for (long i = 0; i < 1000; ++i) want[size_t(i)] = i / 7 * 7;
+  for (int threads : {1, 2})
+    for (Chunks kind : {Chunks::Short, Chunks::Long}) {
+      set_thread_count(threads);
+      std::vector<long> first(1000, -1);
+      std::vector<std::atomic<int>> visits(1000);
+      parallel_for(
+          1000, 7,
+          [&](long i0, long i1) {
+            EXPECT_EQ(i1 - i0, std::min(7L, 1000 - i0)) << "chunk at " << i0;
+            for (long i = i0; i < i1; ++i) first[size_t(i)] = i0, ++visits[size_t(i)];
+          },
+          kind);
+      EXPECT_EQ(first, want) << threads << " threads, " << (kind == Chunks::Short ? "short" : "long") << " chunks";
+      for (long i = 0; i < 1000; ++i) ASSERT_EQ(visits[size_t(i)].load(), 1) << "index " << i << ", " << threads << " threads";
+    }
+  set_thread_count(0);
 }
