@@ -113,6 +113,10 @@ std::function<bool()> add_render_commands(CLI::App& app) {
   gc->add_option("--fail-share", g->g.max_failing_share, "a file fails when more than this share of pixels fail")
       ->default_val(g->g.max_failing_share)
       ->check(CLI::Range(0.0, 1.0));
+  gc->add_option("--max-mean", g->g.max_mean_difference,
+                 "a file fails when its mean channel difference is larger (0-255): a shading change no pixel's threshold catches")
+      ->default_val(g->g.max_mean_difference)
+      ->check(CLI::Range(0.0, 255.0));
   add_override_options(gc, g->o);
 
   return [r, rc, b, bc, g, gc]() {

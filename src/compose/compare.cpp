@@ -4,7 +4,7 @@
 
 namespace strider {
 
-CompareResult compare_pictures(const Picture& e, const Picture& a, int threshold, double max_share) {
+CompareResult compare_pictures(const Picture& e, const Picture& a, int threshold, double max_share, double max_mean) {
   CompareResult r;
   r.same_size = e.width == a.width && e.height == a.height;
   if (!r.same_size) return r;
@@ -30,7 +30,7 @@ CompareResult compare_pictures(const Picture& e, const Picture& a, int threshold
   }
   r.failing_share = double(failing) / double(n);
   r.mean_difference = sum / double(3 * n);
-  r.passed = r.failing_share <= max_share;
+  r.passed = r.failing_share <= max_share && r.mean_difference <= max_mean;
   return r;
 }
 

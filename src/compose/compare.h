@@ -1,6 +1,9 @@
 // idiff-style image comparison for golden tests: a pixel fails when any
 // channel differs by more than `pixel_threshold` (0-255), and the images
-// match when at most `max_failing_share` of the pixels fail.
+// match when at most `max_failing_share` of the pixels fail and the mean
+// channel difference is at most `max_mean_difference` (0-255). The mean
+// bound catches a change of shading that moves every pixel a little, none
+// of them past the threshold.
 #pragma once
 #include "compose/picture.h"
 
@@ -16,6 +19,6 @@ struct CompareResult {
 };
 
 CompareResult compare_pictures(const Picture& expected, const Picture& actual, int pixel_threshold = 24,
-                               double max_failing_share = 0.002);
+                               double max_failing_share = 0.002, double max_mean_difference = 1.0);
 
 }  // namespace strider

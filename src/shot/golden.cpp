@@ -103,10 +103,12 @@ GoldenReport run_golden(const std::vector<std::filesystem::path>& shots, const G
       g.missing = !std::filesystem::exists(golden, ec);
       CompareResult c;
       if (!g.missing) {
-        c = compare_pictures(picture_of(golden), picture_of(actual), o.pixel_threshold, o.max_failing_share);
+        c = compare_pictures(picture_of(golden), picture_of(actual), o.pixel_threshold, o.max_failing_share,
+                             o.max_mean_difference);
         g.passed = c.same_size && c.passed;
         g.max_difference = c.max_difference;
         g.failing_share = c.same_size ? c.failing_share : 1.0;
+        g.mean_difference = c.same_size ? c.mean_difference : 255.0;
       }
       if (!g.passed) {
         ++report.failed;
@@ -123,10 +125,10 @@ GoldenReport run_golden(const std::vector<std::filesystem::path>& shots, const G
             cells += "<td><img src=\"images/diff_" + html_escape(base) + "\"></td>";
           }
         }
-        char stats[160];
-        std::snprintf(stats, sizeof stats, "%s: %.3f %% of pixels over %d (max difference %d)",
+        char stats[200];
+        std::snprintf(stats, sizeof stats, "%s: %.3f %% of pixels over %d (max difference %d, mean difference %.2f)",
                       g.missing ? "no golden" : (c.same_size ? "differs" : "size differs"), 100 * g.failing_share,
-                      o.pixel_threshold, g.max_difference);
+                      o.pixel_threshold, g.max_difference, g.mean_difference);
         rows += "<tr><th>" + html_escape(spec.name + "/" + rel) + "<br><small>" + stats + "</small></th>" + cells + "</tr>\n";
         log_warn("golden " + spec.name + "/" + rel + ": " + stats);
       }
@@ -134,9 +136,15 @@ GoldenReport run_golden(const std::vector<std::filesystem::path>& shots, const G
     }
   }
   ensure_directory(o.report);
-  char summary[200];
-  std::snprintf(summary, sizeof summary, "%zu files, %d failed, %d updated; a pixel fails above %d/255, a file above %.2f %%",
-                report.files.size(), report.failed, report.updated, o.pixel_threshold, 100 * o.max_failing_share);
+  double largest_mean = 0;
+  for (const GoldenFile& g : report.files)
+    if (!g.missing) largest_mean = std::max(largest_mean, g.mean_difference);
+  char summary[300];
+  std::snprintf(summary, sizeof summary,
+                "%zu files, %d failed, %d updated; a pixel fails above %d/255, a file above %.2f %% of its pixels or a mean "
+                "difference above %.2f/255 (the largest here: %.3f)",
+                report.files.size(), report.failed, report.updated, o.pixel_threshold, 100 * o.max_failing_share,
+                o.max_mean_difference, largest_mean);
   report.index = o.report / "index.html";
   write_file_atomic(report.index,
                     "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>strider goldens</title><style>"

@@ -1,7 +1,8 @@
 // Golden-image tests of shots: render fixed shots and compare their images
 // with stored goldens, idiff-style (compose/compare.h): a pixel fails when a
 // channel differs by more than `pixel_threshold` (0-255), a file fails when
-// more than `max_failing_share` of its pixels fail. Compared per shot: the
+// more than `max_failing_share` of its pixels fail or its mean channel
+// difference passes `max_mean_difference` (0-255). Compared per shot: the
 // strip, the sequence still, and the first, middle and last frame (the PNG,
 // and the EXR when the shot writes AOVs, as a mosaic of beauty, depth,
 // normal, albedo and id pictures). Goldens live in GOLDENS/SHOT_NAME/ and
@@ -25,6 +26,7 @@ struct GoldenOptions {
   bool update = false;            // write the goldens from this render instead of comparing
   int pixel_threshold = 24;
   double max_failing_share = 0.002;
+  double max_mean_difference = 1.0;
   ShotOverrides overrides;
   ShotPaths paths = default_shot_paths();
 };
@@ -35,6 +37,7 @@ struct GoldenFile {
   bool passed = false;
   int max_difference = 0;
   double failing_share = 0;
+  double mean_difference = 0;  // mean absolute channel difference, 0-255
 };
 
 struct GoldenReport {

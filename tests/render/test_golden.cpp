@@ -2,6 +2,8 @@
 // Regenerate on purpose only: STRIDER_UPDATE_GOLDENS=1 tools/strider test -R Golden
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "compose/compare.h"
@@ -57,6 +59,19 @@ TEST(Golden, DetectsAChangedImage) {
   EXPECT_TRUE(r.same_size);
   EXPECT_FALSE(r.passed);
   EXPECT_GT(r.failing_share, 0.002);
+}
+
+TEST(Golden, DetectsAUniformShadingChange) {
+  // Every channel 5 % brighter: no pixel moves past the 24/255 threshold,
+  // so only the mean bound sees it.
+  const Picture expected = render_golden_frame();
+  Picture brighter = expected;
+  for (uint8_t& v : brighter.rgb) v = uint8_t(std::min(255L, std::lround(v * 1.05)));
+  const CompareResult r = compare_pictures(expected, brighter);
+  EXPECT_EQ(r.failing_share, 0.0) << "max difference " << r.max_difference;
+  EXPECT_GT(r.mean_difference, 1.0);
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(compare_pictures(expected, brighter, 24, 0.002, 2 * r.mean_difference).passed) << "a looser mean bound lets it through";
 }
 
 TEST(Render, SameBytesOnRerenderAndAnyThreadCount) {

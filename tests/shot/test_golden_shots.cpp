@@ -6,6 +6,8 @@
 // Regenerate on purpose only: STRIDER_UPDATE_GOLDENS=1 (or strider golden --update-goldens).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 #include "compose/exr_aovs.h"
@@ -39,9 +41,16 @@ TEST(GoldenShots, MatchTheStoredImages) {
   if (o.update) GTEST_SKIP() << "updated " << r.updated << " goldens in " << kGoldens;
   // Two shots: strip, still and three frames each, plus three AOV EXRs of the world shot.
   EXPECT_EQ(r.files.size(), 13u);
-  for (const GoldenFile& f : r.files)
+  double largest_mean = 0;
+  for (const GoldenFile& f : r.files) {
     EXPECT_TRUE(f.passed) << f.shot << "/" << f.file << (f.missing ? ": no golden (STRIDER_UPDATE_GOLDENS=1 makes it)" : "") << ": "
-                          << f.failing_share * 100 << " % failing, max difference " << f.max_difference << "; see " << r.index;
+                          << f.failing_share * 100 << " % failing, max difference " << f.max_difference << ", mean difference "
+                          << f.mean_difference << "; see " << r.index;
+    largest_mean = std::max(largest_mean, f.mean_difference);
+  }
+  // How far this machine's renders are from the goldens (docs/shots.md: the mean bound is 1/255).
+  RecordProperty("largest_mean_difference", std::to_string(largest_mean));
+  std::printf("largest mean difference from the goldens: %.4f/255\n", largest_mean);
 }
 
 TEST(GoldenShots, AChangedImageFailsWithADiffReport) {

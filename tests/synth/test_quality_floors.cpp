@@ -1,4 +1,4 @@
-// Quality floors for the shipped models (issue 16): the test subjects run
+// Quality floors for the shipped models: the test subjects run
 // through reconstruction and control → motion exactly as `strider eval`
 // scores them, and each headline figure of the model card
 // (models/README.md) must hold within the margin written beside it. A
@@ -72,14 +72,24 @@ TEST(QualityFloors, ShippedModelsHoldTheirModelCardOnTheTestSubjects) {
         Floor{"tae", "feet_down", 0.298, 0.27, true}, Floor{"tae+lock", "skate_ratio", 0.087, 0.096},
         Floor{"tae", "sideways_rmse_cm_s", 4.9, 5.6}, Floor{"tae", "forward_rmse_cm_s", 3.5, 4.2},
         Floor{"tae", "turn_rmse_deg_s", 5.3, 5.8}, Floor{"tae", "seam_accel_ratio", 0.944, 1.1},
-        // Runs keep their acceleration (issue 12: within 20 % of the capture's 0.477).
+        // Runs keep their acceleration (within 20 % of the capture's 0.477).
         Floor{"tae", "accel_cm", 0.463, 0.42, true}, Floor{"convae", "mpjpe_cm", 13.10, 13.8},
         Floor{"convae", "skate_ratio", 0.341, 0.375}, Floor{"convae", "feet_down", 0.255, 0.23, true},
         Floor{"convae+lock", "skate_ratio", 0.085, 0.094}, Floor{"convae", "sideways_rmse_cm_s", 5.4, 6.2},
         Floor{"convae", "seam_accel_ratio", 1.00, 1.1}, Floor{"nn", "mpjpe_cm", 14.46, 15.2},
         Floor{"nn+lock", "skate_ratio", 0.055, 0.061},
         Floor{"ffae", "mpjpe_cm", 13.57, 14.3}, Floor{"ffae", "skate_ratio", 0.322, 0.355}, Floor{"ffae", "feet_down", 0.188, 0.17, true},
-        Floor{"ffae+lock", "skate_ratio", 0.067, 0.074}, Floor{"ffae", "sideways_rmse_cm_s", 5.5, 6.1}})
+        Floor{"ffae+lock", "skate_ratio", 0.067, 0.074}, Floor{"ffae", "sideways_rmse_cm_s", 5.5, 6.1},
+        // Every pipeline follows the control: forward speed and turn rate too.
+        Floor{"convae", "forward_rmse_cm_s", 3.49, 4.0}, Floor{"convae", "turn_rmse_deg_s", 4.75, 5.3},
+        Floor{"ffae", "forward_rmse_cm_s", 3.42, 4.0}, Floor{"ffae", "turn_rmse_deg_s", 4.81, 5.3},
+        Floor{"nn", "sideways_rmse_cm_s", 8.13, 8.9}, Floor{"nn", "forward_rmse_cm_s", 1.30, 1.6},
+        Floor{"nn", "turn_rmse_deg_s", 5.31, 5.8},
+        // Jitter raises the joints' acceleration (capture: 0.477 cm/frame²) and its
+        // error against the capture (MAC): an upper bound on each pipeline's.
+        Floor{"tae", "accel_cm", 0.463, 0.53}, Floor{"tae+lock", "accel_cm", 0.604, 0.68}, Floor{"convae", "accel_cm", 0.296, 0.34},
+        Floor{"ffae", "accel_cm", 0.328, 0.37}, Floor{"nn", "accel_cm", 0.583, 0.65}, Floor{"tae", "mac_cm", 0.622, 0.70},
+        Floor{"convae", "mac_cm", 0.495, 0.55}, Floor{"ffae", "mac_cm", 0.534, 0.60}, Floor{"nn", "mac_cm", 0.688, 0.76}})
     check(synth, f);
 }
 
