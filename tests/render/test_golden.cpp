@@ -88,17 +88,46 @@ TEST(Render, SameBytesOnRerenderAndAnyThreadCount) {
   EXPECT_EQ(two.rgb, first.rgb);
 }
 
+// The ray counts against a count of our own: the recorded camera rays are
+// intersected analytically with the sphere and the ground, and each hit
+// casts one ambient-occlusion ray and at most one sun ray (none when the
+// sun is behind the surface).
 TEST(Render, CountsEveryRay) {
   SceneDesc desc;
-  desc.spheres.push_back({glm::vec3(0, 1, 0), 0.5f, Colour(0.8f)});
+  const glm::vec3 centre(0, 1, 0);
+  const float radius = 0.5f;
+  desc.spheres.push_back({centre, radius, Colour(0.8f)});
   EmbreeScene scene(desc);
   RenderSettings s;
   s.width = 32;
   s.height = 24;
   s.spp = 2;
+  s.ao_rays = 1;
   RenderStats stats;
   std::vector<RayRecord> rays;
   render_image(scene, Camera{}, s, 0, &stats, &rays);
   EXPECT_EQ(stats.primary_rays, uint64_t(32 * 24 * 2));
-  EXPECT_EQ(stats.total(), rays.size());
+  uint64_t camera = 0, shadow = 0, hits = 0;
+  for (const RayRecord& r : rays) {
+    if (r.shadow) {
+      ++shadow;
+      continue;
+    }
+    ++camera;
+    const glm::vec3 d = glm::normalize(r.direction), oc = r.origin - centre;
+    const float b = glm::dot(oc, d), c = glm::dot(oc, oc) - radius * radius;
+    const bool sphere = b * b - c >= 0 && -b + std::sqrt(std::max(0.0f, b * b - c)) > 0;
+    bool ground = false;
+    if (d.y < 0) {
+      const glm::vec3 p = r.origin + d * (-r.origin.y / d.y);
+      ground = std::abs(p.x) <= desc.ground.half_size && std::abs(p.z) <= desc.ground.half_size;
+    }
+    hits += sphere || ground;
+  }
+  EXPECT_EQ(camera, stats.primary_rays);
+  EXPECT_EQ(shadow, stats.shadow_rays);
+  EXPECT_GT(hits, 0u);
+  EXPECT_LT(hits, camera) << "the camera sees sky too";
+  EXPECT_GE(stats.shadow_rays, hits) << "one ambient-occlusion ray per hit";
+  EXPECT_LE(stats.shadow_rays, 2 * hits) << "and at most one sun ray";
 }
